@@ -1,0 +1,1 @@
+"""Command-line shells. All I/O of the project happens here and in the service."""

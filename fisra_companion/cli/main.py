@@ -1,0 +1,69 @@
+"""``fisra``: the researcher's tool (SPEC §2): eval, train, detect, fis, paper."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from fisra_companion import __version__
+from fisra_companion.cli.common import Parser, UsageError, run_cli
+
+
+def _cmd_eval(args: argparse.Namespace) -> int:
+    from fisra_companion import evaluate
+
+    report = evaluate.evaluate_files(
+        args.scenarios,
+        fis_path=None if args.no_avoidance else args.fis,
+        avoidance=not args.no_avoidance,
+        trajectories_dir=args.trajectories,
+    )
+    text = json.dumps(report, indent=2, sort_keys=True)
+    if args.json:
+        Path(args.json).write_text(text + "\n")
+    else:
+        print(text)
+    return 0
+
+
+def _not_built(name: str):
+    def cmd(args: argparse.Namespace) -> int:
+        raise UsageError(f"'fisra {name}' is not built yet in this version")
+
+    return cmd
+
+
+def build_parser() -> Parser:
+    p = Parser(prog="fisra", description="FIS-RA collision avoidance: research tools.")
+    p.add_argument("--version", action="version", version=f"fisra {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=Parser, metavar="COMMAND")
+
+    e = sub.add_parser("eval", help="fast-time simulation of encounters (no MAVLink)")
+    e.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="fisra-scenario/1 files")
+    g = e.add_mutually_exclusive_group()
+    g.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
+    g.add_argument("--no-avoidance", action="store_true", help="fly every aircraft straight")
+    e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
+    e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
+    e.set_defaults(func=_cmd_eval)
+
+    for name, text in [
+        ("train", "GA training of a FIS file (eq. 30-31)"),
+        ("detect", "replay a DAIDALUS .daa encounter through detection"),
+        ("paper", "reproduce the paper's three result sets"),
+    ]:
+        s = sub.add_parser(name, help=text)
+        s.set_defaults(func=_not_built(name))
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    return run_cli(args.func, args, "fisra")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

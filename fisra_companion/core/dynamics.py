@@ -1,0 +1,159 @@
+"""Fixed-wing point-mass dynamics with its inner PD loops (paper eq. 7-15).
+
+Frames and units: positions are NED [m] relative to the scenario origin,
+``p_d`` is down (height ``h = -p_d``), angles are radians, speeds m/s.
+There is no wind, so ground speed equals airspeed (``V_g = V_a``).
+
+Integrator: semi-implicit (symplectic) Euler with a fixed step. Each step
+first advances the attitude/speed states from the control laws (eq. 11-15),
+then the position with the *new* speed and angles (eq. 7-10). It is
+first-order like explicit Euler but stays stable for the stiff roll loop at
+the default dt = 0.05 s, needs one evaluation per step, and (because every
+operation is elementwise) gives bit-identical results whether one aircraft or
+ten thousand are stepped together.
+
+Every function is pure and elementwise: arrays of any common shape work,
+``(n_aircraft,)`` or ``(n_encounters, n_aircraft)``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+
+import numpy as np
+
+from fisra_companion.core.angles import wrap_pi
+from fisra_companion.units import DEG, G
+
+
+@dataclass(frozen=True)
+class Gains:
+    """Inner-loop gains of eq. 11-15. The defaults give a well-damped response
+    for a 15-35 m/s small fixed-wing (see docs/dynamics.md for the step tests)."""
+
+    k_h: float = 0.3  # altitude error -> climb-rate demand, eq. 11 [1/s]
+    k_gamma: float = 2.0  # flight-path-angle loop, eq. 12 [1/s]
+    k_psi: float = 0.6  # heading error -> turn-rate demand, eq. 14 [1/s]
+    k_va: float = 0.3  # airspeed loop, eq. 13 [1/s]
+    kp_phi: float = 12.0  # roll PD proportional gain, eq. 15 [1/s^2]
+    kd_phi: float = 6.0  # roll PD derivative gain, eq. 15 [1/s]
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Performance limits per aircraft (floats or arrays broadcastable to the state)."""
+
+    v_min_mps: np.ndarray | float = 15.0
+    v_max_mps: np.ndarray | float = 35.0
+    bank_max_rad: np.ndarray | float = 45.0 * DEG
+    gamma_max_rad: np.ndarray | float = 15.0 * DEG
+    climb_max_mps: np.ndarray | float = 8.0
+
+
+@dataclass(frozen=True)
+class State:
+    """Aircraft state y = [p_n p_e p_d V_a psi gamma phi phi_dot] (paper §2.3)."""
+
+    p_n: np.ndarray  # north [m]
+    p_e: np.ndarray  # east [m]
+    p_d: np.ndarray  # down [m]
+    v_a: np.ndarray  # airspeed [m/s]
+    psi: np.ndarray  # heading, (-pi, pi] [rad]
+    gamma: np.ndarray  # flight-path angle, up positive [rad]
+    phi: np.ndarray  # roll, right wing down positive [rad]
+    phi_dot: np.ndarray  # roll rate [rad/s]
+
+    @classmethod
+    def from_arrays(cls, **arrays) -> State:
+        """Build a state, broadcasting every field to a common float64 shape."""
+        names = [f.name for f in fields(cls)]
+        values = np.broadcast_arrays(*(np.asarray(arrays[n], dtype=float) for n in names))
+        return cls(**{n: np.array(v) for n, v in zip(names, values, strict=True)})
+
+    @property
+    def h(self) -> np.ndarray:
+        """Height above the origin, up positive [m]."""
+        return -self.p_d
+
+    def velocity_ned(self) -> np.ndarray:
+        """NED velocity [m/s], shape (..., 3), with SPEC §6 erratum 1 applied (eq. 21)."""
+        return velocity_ned(self.v_a, self.psi, self.gamma)
+
+    def take(self, index) -> State:
+        """The sub-state at ``index`` (any numpy index)."""
+        return replace(self, **{f.name: getattr(self, f.name)[index] for f in fields(self)})
+
+
+@dataclass(frozen=True)
+class Command:
+    """Commanded [psi^c h^c V_a^c] given to the inner loops."""
+
+    psi_c: np.ndarray  # heading [rad]
+    h_c: np.ndarray  # height, up positive [m]
+    va_c: np.ndarray  # airspeed [m/s]
+
+
+def velocity_ned(v_a, psi, gamma) -> np.ndarray:
+    """NED velocity [m/s] of eq. 21 as corrected by erratum 1, shape (..., 3)."""
+    horizontal = v_a * np.cos(gamma)
+    return np.stack([horizontal * np.cos(psi), horizontal * np.sin(psi), -v_a * np.sin(gamma)], -1)
+
+
+def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) -> State:
+    """Advance every aircraft by ``dt_s`` seconds under command ``cmd``.
+
+    The command is first saturated to the aircraft's limits: airspeed to
+    [v_min, v_max], the climb demand of eq. 11 to +-min(V, climb_max),
+    gamma to +-gamma_max and the bank demand of eq. 14 to +-bank_max.
+    """
+    v = state.v_a
+    # eq. 11: V sin(gamma^c) = sat(k_h (h^c - h)); the climb limit tightens the paper's +-V_g.
+    climb_lim = np.minimum(limits.climb_max_mps, v)
+    climb_demand = _clip(gains.k_h * (cmd.h_c - state.h), -climb_lim, climb_lim)
+    gamma_c = _clip(np.arcsin(climb_demand / v), -limits.gamma_max_rad, limits.gamma_max_rad)
+    # eq. 14: (g / V) tan(phi^c) = k_psi (psi^c - psi), heading error wrapped (erratum 8).
+    turn_demand = gains.k_psi * wrap_pi(cmd.psi_c - state.psi)
+    phi_c = _clip(np.arctan(turn_demand * v / G), -limits.bank_max_rad, limits.bank_max_rad)
+    va_c = _clip(cmd.va_c, limits.v_min_mps, limits.v_max_mps)
+
+    # eq. 15: roll PD; the bank is held inside its limit (no overshoot past it).
+    phi_ddot = gains.kp_phi * (phi_c - state.phi) - gains.kd_phi * state.phi_dot
+    phi_dot = state.phi_dot + dt_s * phi_ddot
+    phi = state.phi + dt_s * phi_dot
+    inside = np.abs(phi) <= limits.bank_max_rad
+    phi = _clip(phi, -limits.bank_max_rad, limits.bank_max_rad)
+    phi_dot = phi_dot * inside
+    # eq. 13 and 12: first-order airspeed and flight-path-angle loops.
+    v_a = _clip(v + dt_s * gains.k_va * (va_c - v), limits.v_min_mps, limits.v_max_mps)
+    gamma = _clip(
+        state.gamma + dt_s * gains.k_gamma * (gamma_c - state.gamma),
+        -limits.gamma_max_rad,
+        limits.gamma_max_rad,
+    )
+    sin_gamma = np.sin(gamma)
+    # The climb limit at the new airspeed; arcsin only where it binds (it rarely does).
+    over = np.abs(v_a * sin_gamma) > limits.climb_max_mps
+    if over.any():
+        capped = np.copysign(np.broadcast_to(limits.climb_max_mps, over.shape)[over], gamma[over])
+        sin_gamma[over] = capped / v_a[over]
+        gamma[over] = np.arcsin(sin_gamma[over])
+    # eq. 10: coordinated turn.
+    psi = wrap_pi(state.psi + dt_s * G * np.tan(phi) / v_a)
+    # eq. 7-9 with the new speed and angles (semi-implicit Euler).
+    # |gamma| <= 15 deg, so cos(gamma) > 0: sqrt is exact to rounding and 5x cheaper.
+    horizontal = v_a * np.sqrt(1.0 - sin_gamma * sin_gamma)
+    return State(
+        p_n=state.p_n + dt_s * horizontal * np.cos(psi),
+        p_e=state.p_e + dt_s * horizontal * np.sin(psi),
+        p_d=state.p_d - dt_s * v_a * sin_gamma,
+        v_a=v_a,
+        psi=psi,
+        gamma=gamma,
+        phi=phi,
+        phi_dot=phi_dot,
+    )
+
+
+def _clip(x, lo, hi):
+    """np.clip, but as minimum/maximum: 3x faster on numpy 1.26 for small arrays."""
+    return np.minimum(np.maximum(x, lo), hi)

@@ -1,0 +1,96 @@
+"""Encounter metrics from a batch run: separations, collisions, NMACs, path cost.
+
+All separations are between active aircraft pairs, in metres.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fisra_companion.simulate import Run
+from fisra_companion.units import FT
+
+NMAC_HORIZONTAL_M = 500 * FT  # 152.4 m
+NMAC_VERTICAL_M = 100 * FT  # 30.48 m
+
+
+@dataclass(frozen=True)
+class Volume:
+    """A cylinder: horizontal radius and vertical half-height [m]."""
+
+    horizontal_m: float
+    vertical_m: float
+
+
+NMAC = Volume(NMAC_HORIZONTAL_M, NMAC_VERTICAL_M)
+
+
+def pair_separations(run: Run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Horizontal and vertical separation for each aircraft pair over time.
+
+    Returns ``(horizontal_m, vertical_m, pair_active)``: the first two are
+    (T, E, P) for the P = A(A-1)/2 pairs (i < j), the last is (E, P).
+    """
+    s, active = run.states, run.batch.active
+    i, j = np.triu_indices(active.shape[1], k=1)
+    horizontal = np.hypot(s.p_n[..., i] - s.p_n[..., j], s.p_e[..., i] - s.p_e[..., j])
+    vertical = np.abs(s.p_d[..., i] - s.p_d[..., j])
+    return horizontal, vertical, active[:, i] & active[:, j]
+
+
+def path_lengths(run: Run) -> np.ndarray:
+    """Distance flown by each aircraft [m], (E, A); 3-D, summed over steps."""
+    s = run.states
+    step = np.sqrt(
+        np.diff(s.p_n, axis=0) ** 2 + np.diff(s.p_e, axis=0) ** 2 + np.diff(s.p_d, axis=0) ** 2
+    )
+    # Each scenario counts only up to its own duration.
+    limit = np.array([round(sc.duration_s / run.batch.dt_s) for sc in run.batch.scenarios])
+    within = np.arange(step.shape[0])[:, None] < limit[None, :]
+    return np.where(within[..., None], step, 0.0).sum(axis=0)
+
+
+def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = None) -> list[dict]:
+    """One result dict per scenario, with SPEC §3's fixed keys and a few more."""
+    horizontal, vertical, pair_active = pair_separations(run)
+    limit = np.array([round(sc.duration_s / run.batch.dt_s) for sc in run.batch.scenarios])
+    in_time = (np.arange(horizontal.shape[0])[:, None] <= limit[None, :])[..., None]
+    valid = in_time & pair_active[None]
+    big = np.inf
+    h = np.where(valid, horizontal, big)
+    v = np.where(valid, vertical, big)
+    slant = np.where(valid, np.hypot(horizontal, vertical), big)
+    coll = ((h < collision.horizontal_m) & (v < collision.vertical_m)).any(axis=(0, 2))
+    nmac = ((h < NMAC.horizontal_m) & (v < NMAC.vertical_m)).any(axis=(0, 2))
+    lengths = path_lengths(run)
+    avoid_time = run.avoiding.sum(axis=0) * run.batch.dt_s
+    results = []
+    for e, sc in enumerate(run.batch.scenarios):
+        ids = [a.id for a in sc.aircraft]
+        k = len(ids)
+        alert = alerted[e, :k] if alerted is not None else np.zeros(k, bool)
+        results.append(
+            {
+                "scenario": sc.name,
+                "min_horizontal_m": _finite(h[:, e].min()),
+                "min_vertical_m": _finite(v[:, e].min()),
+                "min_slant_m": _finite(slant[:, e].min()),
+                "collision": bool(coll[e]),
+                "nmac": bool(nmac[e]),
+                "alerted": {i: bool(a) for i, a in zip(ids, alert, strict=True)},
+                "path_length_m": {
+                    i: round(float(x), 3) for i, x in zip(ids, lengths[e, :k], strict=True)
+                },
+                "time_avoiding_s": {
+                    i: round(float(x), 3) for i, x in zip(ids, avoid_time[e, :k], strict=True)
+                },
+            }
+        )
+    return results
+
+
+def _finite(x: float) -> float | None:
+    """A separation rounded to mm, or None for a single-aircraft scenario."""
+    return round(float(x), 3) if np.isfinite(x) else None

@@ -1,0 +1,122 @@
+"""The fast-time batch simulator: many encounters stepped in lock-step.
+
+State arrays are (n_encounters, n_aircraft); encounters with fewer aircraft
+are padded with inactive aircraft parked far away and masked out of every
+metric. No I/O here: ``fisra eval`` and the trainer are the shells.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Protocol
+
+import numpy as np
+
+from fisra_companion.core import dynamics, follower
+from fisra_companion.core.dynamics import Command, Gains, Limits, State
+from fisra_companion.scenario import Scenario
+
+_PARK_M = 1.0e7  # where padded aircraft sit: far beyond every sensor and metric [m]
+
+
+@dataclass(frozen=True)
+class Batch:
+    """Scenarios packed into (E, A) arrays."""
+
+    scenarios: tuple[Scenario, ...]
+    active: np.ndarray  # (E, A) bool
+    state0: State  # (E, A)
+    limits: Limits  # fields (E, A)
+    targets_ned: np.ndarray  # (E, A, 3) [m]
+    k_vad: np.ndarray  # (E, A) [1/s]
+    avoidance: np.ndarray  # (E, A) bool: equipped with the FIS resolution
+    dt_s: float
+    n_steps: int
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.active.shape
+
+
+def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
+    """Pack scenarios into one lock-step batch. All must share ``dt_s``."""
+    scenarios = tuple(scenarios)
+    if not scenarios:
+        raise ValueError("no scenarios to simulate")
+    dts = {s.dt_s for s in scenarios}
+    if len(dts) != 1:
+        raise ValueError(f"scenarios in one batch must share dt_s, got {sorted(dts)}")
+    n_enc, n_ac = len(scenarios), max(s.n_aircraft for s in scenarios)
+    active = np.zeros((n_enc, n_ac), bool)
+    state_fields = {f.name: np.zeros((n_enc, n_ac)) for f in fields(State)}
+    state_fields["v_a"][:] = 20.0
+    state_fields["p_n"][:] = _PARK_M * (1 + np.arange(n_ac))  # padded ones apart, too
+    limit_fields = {f.name: np.full((n_enc, n_ac), f.default) for f in fields(Limits)}
+    targets = np.zeros((n_enc, n_ac, 3))
+    targets[..., 0] = state_fields["p_n"]
+    k_vad = np.zeros((n_enc, n_ac))
+    avoidance = np.zeros((n_enc, n_ac), bool)
+    for e, sc in enumerate(scenarios):
+        k = sc.n_aircraft
+        active[e, :k] = True
+        s0, lim = sc.initial_state(), sc.limits()
+        for name in state_fields:
+            state_fields[name][e, :k] = getattr(s0, name)
+        for name in limit_fields:
+            limit_fields[name][e, :k] = getattr(lim, name)
+        targets[e, :k] = sc.targets_ned()
+        k_vad[e, :k] = sc.speed_gains()
+        avoidance[e, :k] = [a.avoidance for a in sc.aircraft]
+    duration = max(s.duration_s for s in scenarios)
+    return Batch(
+        scenarios=scenarios,
+        active=active,
+        state0=State(**state_fields),
+        limits=Limits(**limit_fields),
+        targets_ned=targets,
+        k_vad=k_vad,
+        avoidance=avoidance,
+        dt_s=float(scenarios[0].dt_s),
+        n_steps=round(duration / scenarios[0].dt_s),
+    )
+
+
+class Controller(Protocol):
+    """Turns the follower's desired command into the flown one (collision avoidance)."""
+
+    def __call__(self, t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
+        """Return the command to fly and an (E, A) bool mask of aircraft avoiding."""
+        ...
+
+
+def no_avoidance(t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
+    """The baseline: everybody flies the target follower."""
+    return desired, np.zeros(np.shape(state.p_n), bool)
+
+
+@dataclass
+class Run:
+    """The result of a batch run: samples every step, (T, E, A) per field."""
+
+    batch: Batch
+    t_s: np.ndarray  # (T,)
+    states: State  # fields (T, E, A)
+    avoiding: np.ndarray  # (T, E, A) bool
+
+
+def run(batch: Batch, controller: Controller = no_avoidance, gains: Gains = Gains()) -> Run:
+    """Simulate the batch for its longest duration, recording every step (t = 0 included)."""
+    state = batch.state0
+    n = batch.n_steps + 1
+    record = {f.name: np.empty((n, *batch.shape)) for f in fields(State)}
+    avoiding = np.zeros((n, *batch.shape), bool)
+    for i in range(n):
+        t = i * batch.dt_s
+        desired = follower.desired(state, batch.targets_ned, batch.k_vad, batch.limits)
+        cmd, avoiding[i] = controller(t, state, desired)
+        for name in record:
+            record[name][i] = getattr(state, name)
+        if i + 1 < n:
+            state = dynamics.step(state, cmd, batch.limits, gains, batch.dt_s)
+    avoiding &= batch.active
+    return Run(batch, np.arange(n) * batch.dt_s, State(**record), avoiding)

@@ -1,0 +1,37 @@
+"""Shared test helpers: paths and running the installed console scripts."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = ROOT / "configs"
+SCENARIOS = CONFIGS / "scenarios"
+DATA = Path(__file__).resolve().parent / "data"
+SHARED = ROOT.parent / "shared"
+REFERENCE = SHARED / "reference"
+
+
+def script(name: str) -> str:
+    """Path of an installed console script, next to the running interpreter."""
+    exe = Path(sys.executable).parent / name
+    found = str(exe) if exe.exists() else shutil.which(name)
+    if not found:
+        pytest.fail(f"console script {name!r} is not installed; run the README's install")
+    return found
+
+
+def run_cli(name: str, *args, input: str | None = None, timeout: float = 120, cwd=None):
+    return subprocess.run(
+        [script(name), *map(str, args)],
+        capture_output=True,
+        text=True,
+        input=input,
+        timeout=timeout,
+        cwd=cwd,
+    )

@@ -1,0 +1,7 @@
+# expect: missing-target.yaml: aircraft[0].target: missing required key
+format: fisra-scenario/1
+name: bad
+duration_s: 10
+aircraft:
+  - id: a
+    start: {north_m: 0, east_m: 0, alt_m: 100, airspeed_mps: 25, heading_deg: 0}

@@ -1,0 +1,8 @@
+# expect: string-number.yaml: duration_s: expected a finite number, got string 'long'
+format: fisra-scenario/1
+name: bad
+duration_s: long
+aircraft:
+  - id: a
+    start: {north_m: 0, east_m: 0, alt_m: 100, airspeed_mps: 25, heading_deg: 0}
+    target: {north_m: 1000, east_m: 0, alt_m: 100}
