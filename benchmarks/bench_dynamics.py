@@ -39,7 +39,16 @@ def loop_step(s: list[float], tgt, k_vad, lim: Limits, g: Gains) -> list[float]:
     gam = min(max(gam + DT * g.k_gamma * (gam_c - gam), -gl), gl)
     psi = math.pi - (math.pi - (psi + DT * G * math.tan(phi) / v)) % (2 * math.pi)
     hor = v * math.cos(gam)
-    return [pn + DT * hor * math.cos(psi), pe + DT * hor * math.sin(psi), pd - DT * v * math.sin(gam), v, psi, gam, phi, phid]
+    return [
+        pn + DT * hor * math.cos(psi),
+        pe + DT * hor * math.sin(psi),
+        pd - DT * v * math.sin(gam),
+        v,
+        psi,
+        gam,
+        phi,
+        phid,
+    ]
 
 
 def setup(n: int):
@@ -64,7 +73,10 @@ def bench_vector(n: int, steps: int) -> float:
 def bench_loop(n: int, steps: int) -> float:
     s, tgt, k = setup(n)
     lim, g = Limits(), Gains()
-    ac = [[getattr(s, f)[i] for f in ("p_n", "p_e", "p_d", "v_a", "psi", "gamma", "phi", "phi_dot")] for i in range(n)]
+    ac = [
+        [getattr(s, f)[i] for f in ("p_n", "p_e", "p_d", "v_a", "psi", "gamma", "phi", "phi_dot")]
+        for i in range(n)
+    ]
     t0 = time.perf_counter()
     for _ in range(steps):
         ac = [loop_step(a, tgt[i], k[i], lim, g) for i, a in enumerate(ac)]
