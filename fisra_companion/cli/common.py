@@ -25,6 +25,12 @@ def run_cli(func: Callable[[argparse.Namespace], int], args: argparse.Namespace,
     except (FileFormatError, UsageError) as exc:
         print(f"{prog}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except BrokenPipeError:  # `fisra ... | head`: the reader left, which is fine
+        sys.stderr.close()
+        return 0
+    except OSError as exc:
+        print(f"{prog}: error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
 

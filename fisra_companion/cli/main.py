@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from fisra_companion import __version__
+from fisra_companion.cli import fis_cmd
 from fisra_companion.cli.common import Parser, UsageError, run_cli
 
 
@@ -48,6 +49,8 @@ def build_parser() -> Parser:
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.set_defaults(func=_cmd_eval)
+
+    fis_cmd.add_parser(sub)
 
     for name, text in [
         ("train", "GA training of a FIS file (eq. 30-31)"),

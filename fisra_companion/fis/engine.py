@@ -64,8 +64,9 @@ class _Var:
 
     def term_curves(self, grid: np.ndarray) -> np.ndarray:
         """(*pshape, T, N): every term's membership on the output grid (N,)."""
-        pshape = self.params.shape[:-2]
-        return np.swapaxes(self.membership(np.broadcast_to(grid, (*pshape, grid.size))), -1, -2)
+        # A grid axis before the term axis: params (*pshape, 1, T, 4) against grid (N,).
+        on_grid = replace(self, params=self.params[..., None, :, :])
+        return np.swapaxes(on_grid.membership(grid), -1, -2)
 
 
 @dataclass(frozen=True)

@@ -242,6 +242,11 @@ def topological_order(model: FisModel) -> list[int]:
     return order
 
 
+def validated(model: FisModel, source: str) -> FisModel:
+    """Run a model built in code (an import) through the file validation."""
+    return parse_fis(Node(model_to_dict(model), source))
+
+
 def load_model(path: str | Path) -> FisModel:
     return parse_fis(load_yaml(path))
 
