@@ -257,16 +257,18 @@ def test_per_lane_parameters_are_exact():
     rng = np.random.default_rng(9)
     k, n = 6, 50
     # Shift every breakpoint by a per-lane amount (order is kept); draw new consequents.
-    R = reals[None, :] + np.linspace(0, 1, k)[:, None] * 0.3
+    reals_k = reals[None, :] + np.linspace(0, 1, k)[:, None] * 0.3
     terms = int(ints.max()) + 1
-    I = rng.integers(0, terms, (k, ints.size))
-    lanes = fis.with_parameters(R[:, None, :], I[:, None, :])  # pshape (K, 1) vs batch (K, n)
+    ints_k = rng.integers(0, terms, (k, ints.size))
+    lanes = fis.with_parameters(
+        reals_k[:, None, :], ints_k[:, None, :]
+    )  # pshape (K, 1) vs batch (K, n)
     inputs = {name: rng.uniform(lo, hi, (k, n)) for name, (lo, hi) in tree_universes(fis.model)}
     together = lanes.evaluate(inputs)
     for j in range(k):
         alone = (
             FIS(fis.model)
-            .with_parameters(R[j], I[j])
+            .with_parameters(reals_k[j], ints_k[j])
             .evaluate({x: v[j] for x, v in inputs.items()})
         )
         for name in together:

@@ -146,14 +146,16 @@ def import_matlab(path: str | Path) -> FisModel:
         if any(x < 0 for x in ante + cons):
             raise FileFormatError(f"{source}: line {n}: negated (NOT) terms are unsupported")
 
-        def pick(idx: list[int], vars_: list[Variable]) -> tuple[tuple[str, str], ...]:
+        def pick(
+            idx: list[int], vars_: list[Variable], line: int = n
+        ) -> tuple[tuple[str, str], ...]:
             try:
                 return tuple(
                     (v.name, v.terms[i - 1].name) for i, v in zip(idx, vars_, strict=True) if i > 0
                 )
             except IndexError:
                 raise FileFormatError(
-                    f"{source}: line {n}: rule names a membership function that does not exist"
+                    f"{source}: line {line}: rule names a membership function that does not exist"
                 ) from None
 
         connective = {"1": "and", "2": "or"}.get(m.group(4))
