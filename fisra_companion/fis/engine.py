@@ -8,13 +8,19 @@ each lane (or each row of lanes) its own parameter set with
 ``with_parameters`` — the very same code path, so per-lane and single
 evaluation agree bit for bit.
 
+Sub-systems of the same shape on the same level of the tree (the paper's
+tree has three levels of 2-input, 9-rule systems) are *stacked* along a
+leading system axis and evaluated in one pass: that is what makes a single
+evaluation of the whole tree cost a few dozen numpy calls instead of a few
+hundred. A lone system is a stack of one; there is one inference code path.
+
 Inference per sub-system:
 
 1. inputs are clamped to their universe;
-2. memberships of every term, ``(..., terms)``;
+2. memberships of every term;
 3. rule strengths: AND (min|product) or OR (max|probsum) of the antecedents,
    times the rule weight; a missing antecedent is "don't care";
-4. implication (min|product) of each consequent term curve on the
+4. implication (min|product) of each consequent term's curve on the
    ``resolution``-point output grid, aggregation (max|probsum) over rules;
 5. centroid of the piecewise-linear aggregate (the same integral as
    scikit-fuzzy's ``centroid``); if no rule fires, the output's ``default``.
@@ -22,7 +28,7 @@ Inference per sub-system:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -30,170 +36,256 @@ from fisra_companion.fis import mf
 from fisra_companion.fis.io import topological_order
 from fisra_companion.fis.model import FisModel, System, Variable
 
-_CHUNK = 8192  # lanes per block for large shared-parameter batches (keeps blocks in cache)
+_CHUNK = 2048  # lanes per block for large shared-parameter batches (keeps blocks in cache)
 
 
-def _pad4(params) -> list[float]:
-    p = list(params)
-    return p + [0.0] * (4 - len(p))
+def _kinds(v: Variable) -> tuple[str, ...]:
+    return tuple("trapezoid" if t.kind == "triangle" else t.kind for t in v.terms)
+
+
+def _term_params(v: Variable) -> np.ndarray:
+    """(T, 4) parameters; triangles as trapezoids, shorter types zero-padded."""
+    rows = []
+    for t in v.terms:
+        p = mf.as_trapezoid_params(t.kind, list(t.params))
+        rows.append(p + [0.0] * (4 - len(p)))
+    return np.array(rows, dtype=float)
+
+
+_STEEP = 1e300  # slope standing in for a vertical side (a == b or c == d)
+
+
+def _coefficients(kinds: tuple[str, ...], params: np.ndarray) -> np.ndarray:
+    """Precomputed (..., T, 6) form of the terms: for trapezoids
+    [a, 1/(b-a), shoulder, d, 1/(d-c), shoulder] so that membership is
+    ``clip(min((x-a) k1 + s1, (d-x) k2 + s2), 0, 1)`` with no division and no
+    branch; at a vertical side the slope is huge and the shoulder term makes the
+    value exactly 1 on the flat side (as scikit-fuzzy and fuzzylite do).
+    Other kinds keep their parameters in the first columns."""
+    a, b, c, d = (params[..., k] for k in range(4))
+    up, down = b - a, d - c
+    with np.errstate(divide="ignore"):
+        coef = np.stack(
+            [a, np.where(up > 0, 1.0 / up, _STEEP), (up <= 0) * 1.0,
+             d, np.where(down > 0, 1.0 / down, _STEEP), (down <= 0) * 1.0],
+            axis=-1,
+        )  # fmt: skip
+    trap = np.array([k == "trapezoid" for k in kinds])
+    other = np.concatenate([params, np.zeros((*params.shape[:-1], 2))], -1)
+    return np.where(trap[:, None], coef, other)
+
+
+def _membership(kinds: tuple[str, ...], x: np.ndarray, coef: np.ndarray) -> np.ndarray:
+    """(..., T) membership of every term at ``x`` (...,); ``coef`` (..., T, 6)."""
+    if all(k == "trapezoid" for k in kinds):
+        return _trapezoids(x[..., None], coef)
+    cols = [
+        _trapezoids(x, coef[..., t, :]) if k == "trapezoid" else mf.evaluate(k, x, coef[..., t, :])
+        for t, k in enumerate(kinds)
+    ]
+    return np.stack(cols, axis=-1)
+
+
+def _trapezoids(x, coef):
+    rise = (x - coef[..., 0]) * coef[..., 1] + coef[..., 2]
+    fall = (coef[..., 3] - x) * coef[..., 4] + coef[..., 5]
+    mu = np.minimum(np.minimum(rise, fall), 1.0)
+    return np.maximum(mu, 0.0, out=mu)
+
+
+def _centroid_weights(n: int) -> np.ndarray:
+    """(N, 2) weights on the unit grid u = linspace(0, 1, N) so that
+    centroid_u = (mu @ w[:, 0]) / (mu @ w[:, 1]) is the exact centroid of the
+    piecewise-linear interpolant of ``mu`` (scikit-fuzzy's integral). On a
+    universe [lo, hi] the centroid is lo + (hi - lo) centroid_u."""
+    u = np.linspace(0.0, 1.0, n)
+    du = u[1] - u[0]
+    w = np.zeros((n, 2))
+    # Segment [u_i, u_i+1]: moment = du^2/3 (y_i+1 + y_i/2) + u_i du (y_i + y_i+1)/2.
+    w[1:, 0] += du * du / 3 + u[:-1] * du / 2
+    w[:-1, 0] += du * du / 6 + u[:-1] * du / 2
+    w[:, 1] = du
+    w[[0, -1], 1] = du / 2
+    return w
 
 
 @dataclass(frozen=True)
-class _Var:
-    """A compiled variable: universe, term kinds and the (*pshape, T, 4) parameter array."""
+class SystemParams:
+    """The tunable arrays of one sub-system, with a leading parameter shape."""
 
-    name: str
-    lo: float
-    hi: float
-    kinds: tuple[str, ...]
-    params: np.ndarray
+    inputs: tuple[np.ndarray, ...]  # per input (*p, T_i, 4)
+    outputs: tuple[np.ndarray, ...]  # per output (*p, T_o, 4)
+    consequents: tuple[np.ndarray, ...]  # per output (*p, R) term index, -1 = not set
 
     @classmethod
-    def of(cls, v: Variable) -> _Var:
-        kinds = tuple("trapezoid" if t.kind == "triangle" else t.kind for t in v.terms)
-        p = [_pad4(mf.as_trapezoid_params(t.kind, list(t.params))) for t in v.terms]
-        return cls(v.name, v.universe[0], v.universe[1], kinds, np.array(p, dtype=float))
-
-    def membership(self, x: np.ndarray) -> np.ndarray:
-        """(..., T) membership of every term at x (...,)."""
-        x = x[..., None]
-        if all(k == "trapezoid" for k in self.kinds):
-            return mf.evaluate("trapezoid", x, self.params)
-        cols = [mf.evaluate(k, x[..., 0], self.params[..., t, :]) for t, k in enumerate(self.kinds)]
-        return np.stack(cols, axis=-1)
-
-    def term_curves(self, grid: np.ndarray) -> np.ndarray:
-        """(*pshape, T, N): every term's membership on the output grid (N,)."""
-        # A grid axis before the term axis: params (*pshape, 1, T, 4) against grid (N,).
-        on_grid = replace(self, params=self.params[..., None, :, :])
-        return np.swapaxes(on_grid.membership(grid), -1, -2)
-
-
-@dataclass(frozen=True)
-class _Out:
-    var: _Var
-    default: float
-    grid: np.ndarray  # (N,)
-    curves: np.ndarray  # (*pshape, T, N) term memberships on the grid
-    consequent: np.ndarray  # (*pshape, R) term index per rule, -1 = rule does not set it
-    w_num: np.ndarray  # (N,) centroid weights: numerator
-    w_den: np.ndarray  # (N,) centroid weights: denominator
-
-
-def _centroid_weights(grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Weights so that centroid = (mu @ w_num) / (mu @ w_den) is the exact centroid of
-    the piecewise-linear interpolant of ``mu`` on the uniform ``grid`` (scikit-fuzzy's)."""
-    dx = grid[1] - grid[0]
-    w_den = np.full(grid.size, dx)
-    w_den[[0, -1]] = dx / 2
-    w_num = np.zeros(grid.size)
-    # Segment [x_i, x_i+1]: moment = dx^2/3 (y_i+1 + y_i/2) + x_i dx (y_i + y_i+1)/2.
-    w_num[1:] += dx * dx / 3 + grid[:-1] * dx / 2
-    w_num[:-1] += dx * dx / 6 + grid[:-1] * dx / 2
-    return w_num, w_den
-
-
-@dataclass(frozen=True)
-class CompiledSystem:
-    name: str
-    inputs: tuple[_Var, ...]
-    outputs: tuple[_Out, ...]
-    antecedent: np.ndarray  # (R, n_in) term index, -1 = don't care
-    is_or: np.ndarray  # (R,) bool
-    weight: np.ndarray  # (R,)
-    and_op: str
-    or_op: str
-    implication: str
-    aggregation: str
-
-    @classmethod
-    def of(cls, s: System) -> CompiledSystem:
-        in_names = [v.name for v in s.inputs]
-        ant = np.full((len(s.rules), len(s.inputs)), -1, dtype=np.intp)
-        for r, rule in enumerate(s.rules):
-            for var, term in rule.antecedents:
-                i = in_names.index(var)
-                ant[r, i] = s.inputs[i].term_index(term)
-        outs = []
+    def of(cls, s: System) -> SystemParams:
+        cons = []
         for v in s.outputs:
-            cons = np.full(len(s.rules), -1, dtype=np.intp)
+            c = np.full(len(s.rules), -1, dtype=np.intp)
             for r, rule in enumerate(s.rules):
                 for var, term in rule.consequents:
                     if var == v.name:
-                        cons[r] = v.term_index(term)
-            cv = _Var.of(v)
-            grid = np.linspace(v.universe[0], v.universe[1], s.resolution)
-            w_num, w_den = _centroid_weights(grid)
-            outs.append(_Out(cv, float(v.default), grid, cv.term_curves(grid), cons, w_num, w_den))
-        o = s.operators
+                        c[r] = v.term_index(term)
+            cons.append(c)
         return cls(
-            name=s.name,
-            inputs=tuple(_Var.of(v) for v in s.inputs),
-            outputs=tuple(outs),
-            antecedent=ant,
-            is_or=np.array([r.connective == "or" for r in s.rules]),
-            weight=np.array([r.weight for r in s.rules], dtype=float),
-            and_op=o.and_,
-            or_op=o.or_,
-            implication=o.implication,
-            aggregation=o.aggregation,
+            tuple(_term_params(v) for v in s.inputs),
+            tuple(_term_params(v) for v in s.outputs),
+            tuple(cons),
         )
 
     @property
-    def input_names(self) -> tuple[str, ...]:
-        return tuple(v.name for v in self.inputs)
+    def pshape(self) -> tuple[int, ...]:
+        return self.inputs[0].shape[:-2]
 
-    @property
-    def output_names(self) -> tuple[str, ...]:
-        return tuple(o.var.name for o in self.outputs)
 
-    def strengths(self, x: list[np.ndarray]) -> np.ndarray:
-        """Rule firing strengths (..., R) for clamped inputs."""
-        w_and = w_or = None
-        for i, var in enumerate(self.inputs):
-            mu = var.membership(x[i])
-            idx = self.antecedent[:, i]
-            ones = np.ones((*mu.shape[:-1], 1))
-            g_and = np.concatenate([mu, ones], -1)[..., np.where(idx < 0, mu.shape[-1], idx)]
-            w_and = g_and if w_and is None else _and(self.and_op, w_and, g_and)
-            if self.is_or.any():
-                g_or = np.concatenate([mu, 0 * ones], -1)[..., np.where(idx < 0, mu.shape[-1], idx)]
-                w_or = g_or if w_or is None else _or(self.or_op, w_or, g_or)
-        w = w_and if w_or is None else np.where(self.is_or, w_or, w_and)
-        return w * self.weight
+def _signature(s: System) -> tuple:
+    """Systems with equal signatures can be stacked."""
+    o = s.operators
+    return (
+        tuple(_kinds(v) for v in s.inputs),
+        tuple(_kinds(v) for v in s.outputs),
+        len(s.rules),
+        s.resolution,
+        (o.and_, o.or_, o.implication, o.aggregation),
+        any(r.connective == "or" for r in s.rules),
+    )
 
-    def evaluate(self, x: list[np.ndarray]) -> list[np.ndarray]:
-        """Crisp outputs for inputs ``x`` (one array per input, common batch shape)."""
-        x = [np.clip(xi, v.lo, v.hi) for xi, v in zip(x, self.inputs, strict=True)]
-        w = self.strengths(x)
-        return [self._defuzzify(o, w) for o in self.outputs]
 
-    def _defuzzify(self, o: _Out, w: np.ndarray) -> np.ndarray:
-        n_terms = o.curves.shape[-2]
-        cons = o.consequent
+class Stack:
+    """Sub-systems of one signature, evaluated together.
+
+    Arrays are batch-major: ``(*batch, S, ...)`` with the system axis S right
+    after the batch axes, so parameters ``(*pshape, S, ...)`` broadcast
+    against the batch by plain numpy rules.
+    """
+
+    def __init__(self, systems: list[System], params: list[SystemParams]):
+        s0 = systems[0]
+        n_sys, n_in = len(systems), len(s0.inputs)
+        self.names = tuple(s.name for s in systems)
+        self.flat_inputs = [s.inputs[i].name for s in systems for i in range(n_in)]
+        self.output_names = tuple(tuple(v.name for v in s.outputs) for s in systems)
+        self.n_sys, self.n_in = n_sys, n_in
+        in_kinds = tuple(_kinds(v) for v in s0.inputs)
+        self.in_kinds = in_kinds
+        o = s0.operators
+        self.and_op, self.or_op, self.implication, self.aggregation = (
+            o.and_, o.or_, o.implication, o.aggregation,
+        )  # fmt: skip
+        pax = len(params[0].pshape)  # where the system axis goes in parameter arrays
+        self.lo = np.array([[v.universe[0] for v in s.inputs] for s in systems])  # (S, n_in)
+        self.hi = np.array([[v.universe[1] for v in s.inputs] for s in systems])
+        # One membership call for all inputs when they share their term kinds.
+        self.uniform = len(set(in_kinds)) == 1
+        coefs = [
+            np.stack([_coefficients(in_kinds[i], p.inputs[i]) for p in params], axis=pax)
+            for i in range(n_in)
+        ]  # per input (*p, S, T_i, 6)
+        self.in_coef = np.stack(coefs, axis=-3) if self.uniform else coefs
+        # Antecedents as indices into the flattened (S, n_in, T) memberships; a
+        # "don't care" points at an identity column appended at the end.
+        sizes = [len(k) for k in in_kinds]
+        per_sys = sum(sizes)
+        offsets = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+        identity = n_sys * per_sys
+        gather = np.full((n_sys, n_in, len(s0.rules)), identity, dtype=np.intp)
+        for k, s in enumerate(systems):
+            names = [v.name for v in s.inputs]
+            for r, rule in enumerate(s.rules):
+                for var, term in rule.antecedents:
+                    i = names.index(var)
+                    gather[k, i, r] = k * per_sys + offsets[i] + s.inputs[i].term_index(term)
+        self.gather = gather.ravel()
+        self.dont_care = bool((gather == identity).any())
+        self.n_rules = len(s0.rules)
+        self.is_or = np.array([[r.connective == "or" for r in s.rules] for s in systems])
+        self.any_or = bool(self.is_or.any())
+        self.weight = np.array([[r.weight for r in s.rules] for s in systems])
+        self.weighted = bool((self.weight != 1.0).any())
+        self.w_centroid = _centroid_weights(s0.resolution)
+        unit = np.linspace(0.0, 1.0, s0.resolution)
+        self.outputs = []
+        for j, v0 in enumerate(s0.outputs):
+            kinds = _kinds(v0)
+            curves = []
+            for s, p in zip(systems, params, strict=True):
+                lo, hi = s.outputs[j].universe
+                coef = _coefficients(kinds, p.outputs[j])[..., None, :, :]
+                curves.append(np.swapaxes(_membership(kinds, lo + (hi - lo) * unit, coef), -1, -2))
+            cons = np.stack([p.consequents[j] for p in params], axis=pax)  # (*p, S, R)
+            self.outputs.append(
+                (
+                    np.stack(curves, axis=pax),  # (*p, S, T, N) on the unit grid
+                    cons,
+                    (cons[..., None, :] == np.arange(len(kinds))[:, None]) * 1.0,  # (*p, S, T, R)
+                    np.array([s.outputs[j].universe[0] for s in systems]),
+                    np.array([np.subtract(*s.outputs[j].universe[::-1]) for s in systems]),
+                    np.array([float(s.outputs[j].default) for s in systems]),
+                )
+            )
+
+    def evaluate(self, values: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Evaluate every member; ``values`` holds arrays of one batch shape."""
+        x = np.stack([values[n] for n in self.flat_inputs], axis=-1)  # (*b, S * n_in)
+        batch = x.shape[:-1]
+        x = x.reshape(*batch, self.n_sys, self.n_in)
+        x = np.minimum(np.maximum(x, self.lo), self.hi)
+        if self.uniform:
+            mu = _membership(self.in_kinds[0], x, self.in_coef)  # (*b, S, n_in, T)
+        else:
+            mu = np.concatenate(
+                [
+                    _membership(k, x[..., i], c)
+                    for i, (k, c) in enumerate(zip(self.in_kinds, self.in_coef, strict=True))
+                ],
+                axis=-1,
+            )
+        mu = mu.reshape(*batch, -1)
+        strength = self._combine(mu, 1.0, self.and_op, _and)
+        if self.any_or:
+            strength = np.where(self.is_or, self._combine(mu, 0.0, self.or_op, _or), strength)
+        if self.weighted:
+            strength = strength * self.weight
+        out = {}
+        for j, (curves, cons, onehot, lo, span, default) in enumerate(self.outputs):
+            nd = self._aggregate(strength, curves, cons, onehot) @ self.w_centroid  # (*b, S, 2)
+            num, den = nd[..., 0], nd[..., 1]
+            fired = den > 0.0  # any rule with any strength (as scikit-fuzzy and fuzzylite)
+            crisp = np.where(fired, lo + span * (num / np.where(fired, den, 1.0)), default)
+            for k, names in enumerate(self.output_names):
+                out[names[j]] = crisp[..., k]
+        return out
+
+    def _combine(self, mu, identity, op, combine):
+        """Rule strengths (*b, S, R): combine each rule's antecedent memberships."""
+        if self.dont_care:
+            mu = np.concatenate([mu, np.full((*mu.shape[:-1], 1), identity)], axis=-1)
+        g = np.take(mu, self.gather, axis=-1).reshape(
+            *mu.shape[:-1], self.n_sys, self.n_in, self.n_rules
+        )
+        w = g[..., 0, :]
+        for i in range(1, self.n_in):
+            w = combine(op, w, g[..., i, :])
+        return w
+
+    def _aggregate(self, strength, curves, cons, onehot):
+        """The aggregated output set (*b, S, N) on the unit grid."""
         if self.aggregation == "max":
-            # max over rules commutes with min/product implication: reduce to one
-            # activation per output term, then one curve per term (exact).
-            hit = cons[..., None, :] == np.arange(n_terms)[:, None]  # (*p, T, R)
-            alpha = np.where(hit, w[..., None, :], 0.0).max(axis=-1)  # (..., T)
+            # max over rules commutes with min/product implication: one activation
+            # per output term, then one implied curve per term (exact).
+            alpha = (strength[..., None, :] * onehot).max(axis=-1)  # (*b, S, T)
             agg = None
-            for t in range(n_terms):
-                c = _implies(self.implication, alpha[..., t, None], o.curves[..., t, :])
-                agg = c if agg is None else np.maximum(agg, c)
-        else:  # probsum over rules: 1 - prod(1 - curve_r)
-            keep = None
-            for r in range(w.shape[-1]):
-                t = cons[..., r]
-                curve = np.take_along_axis(o.curves, np.maximum(t, 0)[..., None, None], -2)[
-                    ..., 0, :
-                ]
-                c = _implies(self.implication, w[..., r, None], curve) * (t >= 0)[..., None]
-                keep = 1.0 - c if keep is None else keep * (1.0 - c)
-            agg = 1.0 - keep
-        num = (agg * o.w_num).sum(axis=-1)
-        den = (agg * o.w_den).sum(axis=-1)
-        fired = den > 1e-12
-        return np.where(fired, num / np.where(fired, den, 1.0), o.default)
+            for t in range(curves.shape[-2]):
+                c = _implies(self.implication, alpha[..., t, None], curves[..., t, :])
+                agg = c if agg is None else np.maximum(agg, c, out=c)
+            return agg
+        keep = None  # probsum over rules: 1 - prod_r (1 - curve_r)
+        for r in range(self.n_rules):
+            t = cons[..., r]
+            curve = np.take_along_axis(curves, np.maximum(t, 0)[..., None, None], -2)[..., 0, :]
+            c = _implies(self.implication, strength[..., r, None], curve) * (t >= 0)[..., None]
+            keep = 1.0 - c if keep is None else keep * (1.0 - c)
+        return 1.0 - keep
 
 
 def _and(op, a, b):
@@ -211,11 +303,21 @@ def _implies(op, strength, curve):
 class FIS:
     """A compiled FIS tree. ``evaluate`` takes and returns ``{name: array}``."""
 
-    def __init__(self, model: FisModel, systems: tuple[CompiledSystem, ...] | None = None):
+    def __init__(self, model: FisModel, params: tuple[SystemParams, ...] | None = None):
         self.model = model
-        self.order = topological_order(model)
-        self.systems = systems or tuple(CompiledSystem.of(s) for s in model.systems)
-        self._by_name = {s.name: s for s in self.systems}
+        self.params = params or tuple(SystemParams.of(s) for s in model.systems)
+        self._plan = self._stacks(range(len(model.systems)), by_level=True)
+        self._single: dict[str, Stack] = {}
+
+    def _stacks(self, members, by_level: bool) -> list[Stack]:
+        """Group systems into stacks: per tree level, by signature, in order."""
+        systems = self.model.systems
+        level = _levels(self.model) if by_level else [0] * len(systems)
+        groups: dict[tuple, list[int]] = {}
+        for k in members:
+            groups.setdefault((level[k], _signature(systems[k])), []).append(k)
+        ordered = sorted(groups.items(), key=lambda kv: (kv[0][0], kv[1][0]))
+        return [Stack([systems[k] for k in ks], [self.params[k] for k in ks]) for _, ks in ordered]
 
     @property
     def input_names(self) -> tuple[str, ...]:
@@ -230,12 +332,15 @@ class FIS:
         if system is None:
             return self.input_names, self.output_names
         s = self._system(system)
-        return s.input_names, s.output_names
+        return tuple(s.flat_inputs), s.output_names[0]
 
-    def _system(self, name: str) -> CompiledSystem:
-        if name not in self._by_name:
-            raise KeyError(f"unknown system {name!r}; expected one of {sorted(self._by_name)}")
-        return self._by_name[name]
+    def _system(self, name: str) -> Stack:
+        if name not in self._single:
+            names = [s.name for s in self.model.systems]
+            if name not in names:
+                raise KeyError(f"unknown system {name!r}; expected one of {sorted(names)}")
+            self._single[name] = self._stacks([names.index(name)], by_level=False)[0]
+        return self._single[name]
 
     def evaluate(
         self, inputs: dict[str, np.ndarray], system: str | None = None
@@ -245,39 +350,36 @@ class FIS:
         ``inputs`` maps every input name to an array (or scalar); all broadcast
         to one batch shape. Returns ``{output name: array of the batch shape}``.
         """
-        in_names, _ = self.system_io(system)
+        in_names, out_names = self.system_io(system)
         missing = [n for n in in_names if n not in inputs]
         if missing:
             raise KeyError(f"missing inputs {missing}; expected {list(in_names)}")
         arrays = np.broadcast_arrays(*(np.asarray(inputs[n], dtype=float) for n in in_names))
         values = dict(zip(in_names, arrays, strict=True))
-        shared = all(s.outputs[0].curves.ndim == 2 for s in self.systems)
+        plan = [self._system(system)] if system is not None else self._plan
+        shared = self.params[0].pshape == ()
         if shared and arrays[0].ndim == 1 and arrays[0].size > _CHUNK:
             parts = [
-                self._run({k: v[i : i + _CHUNK] for k, v in values.items()}, system)
+                self._run(plan, {k: v[i : i + _CHUNK] for k, v in values.items()}, out_names)
                 for i in range(0, arrays[0].size, _CHUNK)
             ]
-            return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
-        return self._run(values, system)
+            return {k: np.concatenate([p[k] for p in parts]) for k in out_names}
+        return self._run(plan, values, out_names)
 
-    def _run(self, values: dict[str, np.ndarray], system: str | None) -> dict[str, np.ndarray]:
-        if system is not None:
-            s = self._system(system)
-            out = s.evaluate([values[n] for n in s.input_names])
-            return dict(zip(s.output_names, out, strict=True))
-        for k in self.order:
-            s = self.systems[k]
-            out = s.evaluate([values[n] for n in s.input_names])
-            values.update(zip(s.output_names, out, strict=True))
-        return {n: values[n] for n in self.output_names}
+    @staticmethod
+    def _run(plan: list[Stack], values: dict, out_names) -> dict[str, np.ndarray]:
+        for stack in plan:
+            values.update(stack.evaluate(values))
+        return {n: values[n] for n in out_names}
 
     # --- parameters as vectors (the GA's view) -------------------------------------
 
     def parameter_layout(
         self,
-    ) -> tuple[list[tuple[str, str, str, int]], list[tuple[str, str, int]]]:
-        """Where each gene goes: real genes (system, variable, term, n_params) and
-        integer genes (system, output, rule index). See docs/fis-format.md."""
+    ) -> tuple[list[tuple[str, str, str, int]], list[tuple[str, str, int, int]]]:
+        """Where each gene goes (see docs/fis-format.md): real genes are
+        (system, variable, term, n_params) in file order; integer genes are
+        (system, output, rule index, n_terms of that output)."""
         reals, ints = [], []
         for s in self.model.systems:
             for v in s.inputs + s.outputs:
@@ -286,21 +388,22 @@ class FIS:
             for v in s.outputs:
                 for r, rule in enumerate(s.rules):
                     if any(var == v.name for var, _ in rule.consequents):
-                        ints.append((s.name, v.name, r))
+                        ints.append((s.name, v.name, r, len(v.terms)))
         return reals, ints
 
     def parameter_vectors(self) -> tuple[np.ndarray, np.ndarray]:
         """This FIS as (real genes, integer genes)."""
-        reals, ints = [], []
+        reals: list[float] = []
+        ints: list[int] = []
         for s in self.model.systems:
             for v in s.inputs + s.outputs:
                 for t in v.terms:
                     reals.extend(t.params)
             for v in s.outputs:
                 for rule in s.rules:
-                    for var, term in rule.consequents:
-                        if var == v.name:
-                            ints.append(v.term_index(term))
+                    ints.extend(
+                        v.term_index(term) for var, term in rule.consequents if var == v.name
+                    )
         return np.array(reals, dtype=float), np.array(ints, dtype=np.intp)
 
     def with_parameters(self, reals: np.ndarray, ints: np.ndarray) -> FIS:
@@ -314,38 +417,48 @@ class FIS:
         ints = np.asarray(ints, dtype=np.intp)
         pshape = reals.shape[:-1]
         ri = ii = 0
-        systems = []
-        for model_sys, cs in zip(self.model.systems, self.systems, strict=True):
 
-            def take_var(v: Variable, cv: _Var):
-                nonlocal ri
-                cols = []
-                for t in v.terms:
-                    n = mf.N_PARAMS[t.kind]
-                    p = reals[..., ri : ri + n]
-                    ri += n
-                    if t.kind == "triangle":
-                        p = p[..., [0, 1, 1, 2]]
-                    cols.append(np.concatenate([p, np.zeros((*pshape, 4 - p.shape[-1]))], -1))
-                return replace(cv, params=np.stack(cols, axis=-2))
+        def take(v: Variable) -> np.ndarray:
+            nonlocal ri
+            cols = []
+            for t in v.terms:
+                n = mf.N_PARAMS[t.kind]
+                p = reals[..., ri : ri + n]
+                ri += n
+                if t.kind == "triangle":
+                    p = p[..., [0, 1, 1, 2]]
+                cols.append(np.concatenate([p, np.zeros((*pshape, 4 - p.shape[-1]))], -1))
+            return np.stack(cols, axis=-2)
 
-            new_inputs = tuple(
-                take_var(v, cv) for v, cv in zip(model_sys.inputs, cs.inputs, strict=True)
-            )
-            new_outputs = []
-            for v, o in zip(model_sys.outputs, cs.outputs, strict=True):
-                var = take_var(v, o.var)
-                new_outputs.append(replace(o, var=var, curves=var.term_curves(o.grid)))
-            for k, o in enumerate(new_outputs):
-                cons = np.broadcast_to(o.consequent, (*pshape, o.consequent.size)).copy()
-                sets = np.nonzero(o.consequent >= 0)[0]
-                cons[..., sets] = ints[..., ii : ii + sets.size]
-                ii += sets.size
-                new_outputs[k] = replace(o, consequent=cons)
-            systems.append(replace(cs, inputs=new_inputs, outputs=tuple(new_outputs)))
+        params = []
+        for s in self.model.systems:
+            inputs = tuple(take(v) for v in s.inputs)
+            outputs = tuple(take(v) for v in s.outputs)
+            cons = []
+            for v in s.outputs:
+                sets = [
+                    r
+                    for r, rule in enumerate(s.rules)
+                    if any(x == v.name for x, _ in rule.consequents)
+                ]
+                c = np.full((*pshape, len(s.rules)), -1, dtype=np.intp)
+                c[..., sets] = ints[..., ii : ii + len(sets)]
+                ii += len(sets)
+                cons.append(c)
+            params.append(SystemParams(inputs, outputs, tuple(cons)))
         if ri != reals.shape[-1] or ii != ints.shape[-1]:
             raise ValueError(
-                f"parameter vectors have {reals.shape[-1]} real and {ints.shape[-1]} integer genes; "
-                f"this FIS takes {ri} and {ii}"
+                f"parameter vectors have {reals.shape[-1]} real and {ints.shape[-1]} integer "
+                f"genes; this FIS takes {ri} and {ii}"
             )
-        return FIS(self.model, tuple(systems))
+        return FIS(self.model, tuple(params))
+
+
+def _levels(model: FisModel) -> list[int]:
+    """Depth of each system in the tree (0 = reads only tree inputs)."""
+    producer = {v.name: k for k, s in enumerate(model.systems) for v in s.outputs}
+    level = [0] * len(model.systems)
+    for k in topological_order(model):
+        deps = [producer[v.name] for v in model.systems[k].inputs if v.name in producer]
+        level[k] = 1 + max((level[d] for d in deps), default=-1)
+    return level
