@@ -39,6 +39,7 @@ def main() -> None:
     rng = np.random.default_rng(0)
 
     sim = skfuzzy_system(a2)
+    sim.cache = False  # every input is new, as in a simulation
     x = rng.uniform(-180, 180, 200), rng.uniform(0, 1200, 200)
 
     def sk_scalar():

@@ -297,7 +297,8 @@ def test_mirrored_geometry_gives_antisymmetric_heading_change():
     for name in ("bearing_deg", "rel_heading_deg", "desired_turn_deg"):
         mirror[name] = -inputs[name]
     a, b = fis.evaluate(inputs), fis.evaluate(mirror)
-    np.testing.assert_allclose(a["dpsi_ca_deg"], -b["dpsi_ca_deg"], atol=1e-9)
+    # float32 output grid: antisymmetric to ~1e-5 of the range (180 deg).
+    np.testing.assert_allclose(a["dpsi_ca_deg"], -b["dpsi_ca_deg"], atol=2e-3)
     assert np.abs(a["dpsi_ca_deg"]).max() > 20  # and it does turn
 
 

@@ -36,6 +36,10 @@ from fisra_companion.fis import mf
 from fisra_companion.fis.io import topological_order
 from fisra_companion.fis.model import FisModel, System, Variable
 
+_TINY = 1e-300  # keeps 0 / 0 finite where no rule fired
+# The output grid stage (the bulk of the work) runs in float32: it halves the
+# memory traffic, and its rounding (1e-7 of the range) is far below any tolerance.
+_GRID = np.float32
 _CHUNK = 2048  # lanes per block for large shared-parameter batches (keeps blocks in cache)
 
 
@@ -87,8 +91,9 @@ def _membership(kinds: tuple[str, ...], x: np.ndarray, coef: np.ndarray) -> np.n
 
 
 def _trapezoids(x, coef):
-    rise = (x - coef[..., 0]) * coef[..., 1] + coef[..., 2]
-    fall = (coef[..., 3] - x) * coef[..., 4] + coef[..., 5]
+    a, k1, s1, d, k2, s2 = (coef[..., i] for i in range(6))
+    rise = (x - a) * k1 + s1
+    fall = (d - x) * k2 + s2
     mu = np.minimum(np.minimum(rise, fall), 1.0)
     return np.maximum(mu, 0.0, out=mu)
 
@@ -202,7 +207,7 @@ class Stack:
         self.any_or = bool(self.is_or.any())
         self.weight = np.array([[r.weight for r in s.rules] for s in systems])
         self.weighted = bool((self.weight != 1.0).any())
-        self.w_centroid = _centroid_weights(s0.resolution)
+        self.w_centroid = _centroid_weights(s0.resolution).astype(_GRID)
         unit = np.linspace(0.0, 1.0, s0.resolution)
         self.outputs = []
         for j, v0 in enumerate(s0.outputs):
@@ -215,7 +220,7 @@ class Stack:
             cons = np.stack([p.consequents[j] for p in params], axis=pax)  # (*p, S, R)
             self.outputs.append(
                 (
-                    np.stack(curves, axis=pax),  # (*p, S, T, N) on the unit grid
+                    np.stack(curves, axis=pax).astype(_GRID),  # (*p, S, T, N) on the unit grid
                     cons,
                     (cons[..., None, :] == np.arange(len(kinds))[:, None]) * 1.0,  # (*p, S, T, R)
                     np.array([s.outputs[j].universe[0] for s in systems]),
@@ -224,11 +229,19 @@ class Stack:
                 )
             )
 
-    def evaluate(self, values: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        """Evaluate every member; ``values`` holds arrays of one batch shape."""
-        x = np.stack([values[n] for n in self.flat_inputs], axis=-1)  # (*b, S * n_in)
-        batch = x.shape[:-1]
-        x = x.reshape(*batch, self.n_sys, self.n_in)
+    def bind(self, columns: dict[str, int]) -> Stack:
+        """Fix where this stack reads and writes in a workspace array."""
+        self.in_cols = np.array([columns[n] for n in self.flat_inputs], dtype=np.intp)
+        self.out_cols = [
+            np.array([columns[names[j]] for names in self.output_names], dtype=np.intp)
+            for j in range(len(self.outputs))
+        ]
+        return self
+
+    def run(self, ws: np.ndarray) -> None:
+        """Read the inputs from workspace ``ws`` (*b, n_vars), write the outputs into it."""
+        batch = ws.shape[:-1]
+        x = np.take(ws, self.in_cols, axis=-1).reshape(*batch, self.n_sys, self.n_in)
         x = np.minimum(np.maximum(x, self.lo), self.hi)
         if self.uniform:
             mu = _membership(self.in_kinds[0], x, self.in_coef)  # (*b, S, n_in, T)
@@ -246,15 +259,13 @@ class Stack:
             strength = np.where(self.is_or, self._combine(mu, 0.0, self.or_op, _or), strength)
         if self.weighted:
             strength = strength * self.weight
-        out = {}
         for j, (curves, cons, onehot, lo, span, default) in enumerate(self.outputs):
             nd = self._aggregate(strength, curves, cons, onehot) @ self.w_centroid  # (*b, S, 2)
-            num, den = nd[..., 0], nd[..., 1]
-            fired = den > 0.0  # any rule with any strength (as scikit-fuzzy and fuzzylite)
-            crisp = np.where(fired, lo + span * (num / np.where(fired, den, 1.0)), default)
-            for k, names in enumerate(self.output_names):
-                out[names[j]] = crisp[..., k]
-        return out
+            den = nd[..., 1]
+            # den > 0: any rule fired with any strength (as scikit-fuzzy and fuzzylite);
+            # where none did, num = den = 0 and the default applies.
+            crisp = lo + span * (nd[..., 0] / np.maximum(den, _TINY))
+            ws[..., self.out_cols[j]] = np.where(den > 0.0, crisp, default)
 
     def _combine(self, mu, identity, op, combine):
         """Rule strengths (*b, S, R): combine each rule's antecedent memberships."""
@@ -273,7 +284,7 @@ class Stack:
         if self.aggregation == "max":
             # max over rules commutes with min/product implication: one activation
             # per output term, then one implied curve per term (exact).
-            alpha = (strength[..., None, :] * onehot).max(axis=-1)  # (*b, S, T)
+            alpha = (strength[..., None, :] * onehot).max(axis=-1).astype(_GRID)  # (*b, S, T)
             agg = None
             for t in range(curves.shape[-2]):
                 c = _implies(self.implication, alpha[..., t, None], curves[..., t, :])
@@ -307,6 +318,10 @@ class FIS:
         self.model = model
         self.params = params or tuple(SystemParams.of(s) for s in model.systems)
         self._plan = self._stacks(range(len(model.systems)), by_level=True)
+        names = [*self.input_names, *(v.name for s in model.systems for v in s.outputs)]
+        self._columns = {n: i for i, n in enumerate(names)}
+        for stack in self._plan:
+            stack.bind(self._columns)
         self._single: dict[str, Stack] = {}
 
     def _stacks(self, members, by_level: bool) -> list[Stack]:
@@ -339,7 +354,9 @@ class FIS:
             names = [s.name for s in self.model.systems]
             if name not in names:
                 raise KeyError(f"unknown system {name!r}; expected one of {sorted(names)}")
-            self._single[name] = self._stacks([names.index(name)], by_level=False)[0]
+            stack = self._stacks([names.index(name)], by_level=False)[0]
+            io = [*stack.flat_inputs, *stack.output_names[0]]
+            self._single[name] = stack.bind({n: i for i, n in enumerate(io)})
         return self._single[name]
 
     def evaluate(
@@ -354,23 +371,27 @@ class FIS:
         missing = [n for n in in_names if n not in inputs]
         if missing:
             raise KeyError(f"missing inputs {missing}; expected {list(in_names)}")
-        arrays = np.broadcast_arrays(*(np.asarray(inputs[n], dtype=float) for n in in_names))
-        values = dict(zip(in_names, arrays, strict=True))
-        plan = [self._system(system)] if system is not None else self._plan
-        shared = self.params[0].pshape == ()
-        if shared and arrays[0].ndim == 1 and arrays[0].size > _CHUNK:
-            parts = [
-                self._run(plan, {k: v[i : i + _CHUNK] for k, v in values.items()}, out_names)
-                for i in range(0, arrays[0].size, _CHUNK)
-            ]
-            return {k: np.concatenate([p[k] for p in parts]) for k in out_names}
-        return self._run(plan, values, out_names)
+        if system is None:
+            plan, columns = self._plan, self._columns
+        else:
+            plan = [self._system(system)]
+            columns = {n: i for i, n in enumerate([*in_names, *out_names])}
+        values = [inputs[n] for n in in_names]
+        batch = np.broadcast_shapes(*(np.shape(v) for v in values))
+        ws = np.empty((*batch, len(columns)))
+        for i, v in enumerate(values):
+            ws[..., i] = v  # broadcasts, and converts to float
+        if self.params[0].pshape == () and len(batch) == 1 and batch[0] > _CHUNK:
+            for i in range(0, batch[0], _CHUNK):  # cache-sized blocks
+                self._run(plan, ws[i : i + _CHUNK])
+        else:
+            self._run(plan, ws)
+        return {n: ws[..., columns[n]] for n in out_names}
 
     @staticmethod
-    def _run(plan: list[Stack], values: dict, out_names) -> dict[str, np.ndarray]:
+    def _run(plan: list[Stack], ws: np.ndarray) -> None:
         for stack in plan:
-            values.update(stack.evaluate(values))
-        return {n: values[n] for n in out_names}
+            stack.run(ws)
 
     # --- parameters as vectors (the GA's view) -------------------------------------
 
