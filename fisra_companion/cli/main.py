@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from fisra_companion import __version__
-from fisra_companion.cli import fis_cmd
+from fisra_companion.cli import detect_cmd, fis_cmd
 from fisra_companion.cli.common import Parser, UsageError, run_cli
 
 
@@ -51,10 +51,10 @@ def build_parser() -> Parser:
     e.set_defaults(func=_cmd_eval)
 
     fis_cmd.add_parser(sub)
+    detect_cmd.add_parser(sub)
 
     for name, text in [
         ("train", "GA training of a FIS file (eq. 30-31)"),
-        ("detect", "replay a DAIDALUS .daa encounter through detection"),
         ("paper", "reproduce the paper's three result sets"),
     ]:
         s = sub.add_parser(name, help=text)
