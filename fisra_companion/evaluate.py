@@ -3,16 +3,31 @@
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Callable
 from pathlib import Path
 
 from fisra_companion import metrics, simulate, trajectory
+from fisra_companion.avoidance import AvoidanceConfig
 from fisra_companion.cli.common import UsageError
-from fisra_companion.core.thresholds import PAPER, Thresholds
+from fisra_companion.core.detection import detector
+from fisra_companion.encounter_controller import EncounterController
+from fisra_companion.fis import FIS, load_fis
+from fisra_companion.resources import shipped_fis
 from fisra_companion.scenario import Scenario, load_scenario
+
+ControllerFactory = Callable[[simulate.Batch], simulate.Controller]
+
+
+def fis_controller(
+    fis: FIS, cfg: AvoidanceConfig = AvoidanceConfig(), seed: int = 0
+) -> ControllerFactory:
+    return lambda batch: EncounterController(batch, fis, cfg, seed)
 
 
 def run_scenarios(
-    scenarios: list[Scenario], controller_factory=None, thresholds: Thresholds = PAPER
+    scenarios: list[Scenario],
+    controller_factory: ControllerFactory | None = None,
+    thresholds: str = "paper",
 ) -> tuple[list[dict], list[simulate.Run]]:
     """Simulate scenarios (grouped by dt into lock-step batches); results keep input order."""
     groups: dict[float, list[int]] = defaultdict(list)
@@ -20,7 +35,8 @@ def run_scenarios(
         groups[sc.dt_s].append(k)
     results: list[dict | None] = [None] * len(scenarios)
     runs = []
-    volume = metrics.Volume(thresholds.collision_horizontal_m, thresholds.collision_vertical_m)
+    ra = detector(thresholds).ra
+    volume = metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m)
     for members in groups.values():
         batch = simulate.pack([scenarios[k] for k in members])
         controller = controller_factory(batch) if controller_factory else simulate.no_avoidance
@@ -49,20 +65,25 @@ def write_trajectories(run: simulate.Run, out_dir: Path) -> None:
 
 
 def evaluate_files(
-    paths: list[str], fis_path: str | None, avoidance: bool, trajectories_dir: str | None
+    paths: list[str],
+    fis_path: str | None,
+    avoidance: bool,
+    trajectories_dir: str | None,
+    seed: int = 0,
 ) -> dict:
     scenarios = [load_scenario(p) for p in paths]
     names = [s.name for s in scenarios]
     if trajectories_dir and len(set(names)) != len(names):
         dup = sorted({n for n in names if names.count(n) > 1})
         raise UsageError(f"--trajectories: scenario names must be unique, {dup} repeat")
+    factory = None
+    logic = "none"
     if avoidance:
-        raise UsageError("avoidance is not built yet in this version; use --no-avoidance")
-    results, runs = run_scenarios(scenarios)
+        path = fis_path or str(shipped_fis())
+        factory = fis_controller(load_fis(path), seed=seed)
+        logic = f"fis:{Path(path).name}"
+    results, runs = run_scenarios(scenarios, factory)
     if trajectories_dir:
         for run in runs:
             write_trajectories(run, Path(trajectories_dir))
-    return {"results": results, "logic": "none" if not avoidance else fis_path}
-
-
-__all__ = ["evaluate_files", "run_scenarios"]
+    return {"logic": logic, "results": results}

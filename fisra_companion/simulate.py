@@ -30,6 +30,9 @@ class Batch:
     targets_ned: np.ndarray  # (E, A, 3) [m]
     k_vad: np.ndarray  # (E, A) [1/s]
     avoidance: np.ndarray  # (E, A) bool: equipped with the FIS resolution
+    has_radar: np.ndarray  # (E, A) bool
+    has_adsb: np.ndarray  # (E, A) bool: an ADS-B receiver
+    adsb_out: np.ndarray  # (E, A) bool: seen by others' ADS-B
     dt_s: float
     n_steps: int
 
@@ -56,6 +59,7 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
     targets[..., 0] = state_fields["p_n"]
     k_vad = np.zeros((n_enc, n_ac))
     avoidance = np.zeros((n_enc, n_ac), bool)
+    has_radar, has_adsb, adsb_out = (np.zeros((n_enc, n_ac), bool) for _ in range(3))
     for e, sc in enumerate(scenarios):
         k = sc.n_aircraft
         active[e, :k] = True
@@ -67,6 +71,9 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
         targets[e, :k] = sc.targets_ned()
         k_vad[e, :k] = sc.speed_gains()
         avoidance[e, :k] = [a.avoidance for a in sc.aircraft]
+        has_radar[e, :k] = ["radar" in a.sensors for a in sc.aircraft]
+        has_adsb[e, :k] = ["adsb" in a.sensors for a in sc.aircraft]
+        adsb_out[e, :k] = [a.adsb_out for a in sc.aircraft]
     duration = max(s.duration_s for s in scenarios)
     return Batch(
         scenarios=scenarios,
@@ -76,6 +83,9 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
         targets_ned=targets,
         k_vad=k_vad,
         avoidance=avoidance,
+        has_radar=has_radar,
+        has_adsb=has_adsb,
+        adsb_out=adsb_out,
         dt_s=float(scenarios[0].dt_s),
         n_steps=round(duration / scenarios[0].dt_s),
     )

@@ -28,6 +28,7 @@ Inference per sub-system:
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -229,6 +230,17 @@ class Stack:
                 )
             )
 
+    def take(self, lanes: np.ndarray) -> Stack:
+        """This stack with per-lane parameters gathered at ``lanes`` (M,): lane k of the
+        result is lane ``lanes[k]`` of this one. Only for a 1-D parameter shape."""
+        out = copy.copy(self)
+        coefs = self.in_coef if self.uniform else None
+        out.in_coef = coefs[lanes] if coefs is not None else [c[lanes] for c in self.in_coef]
+        out.outputs = [
+            (c[lanes], k[lanes], o[lanes], lo, span, d) for c, k, o, lo, span, d in self.outputs
+        ]
+        return out
+
     def bind(self, columns: dict[str, int]) -> Stack:
         """Fix where this stack reads and writes in a workspace array."""
         self.in_cols = np.array([columns[n] for n in self.flat_inputs], dtype=np.intp)
@@ -348,6 +360,15 @@ class FIS:
             return self.input_names, self.output_names
         s = self._system(system)
         return tuple(s.flat_inputs), s.output_names[0]
+
+    def take_lanes(self, lanes: np.ndarray) -> FIS:
+        """For a FIS with parameter shape (L,): the FIS whose lane k is lane ``lanes[k]``."""
+        if len(self.params[0].pshape) != 1:
+            raise ValueError("take_lanes needs parameters of shape (L,)")
+        out = copy.copy(self)
+        out._plan = [stack.take(lanes) for stack in self._plan]
+        out._single = {}
+        return out
 
     def _system(self, name: str) -> Stack:
         if name not in self._single:

@@ -1,0 +1,191 @@
+"""The avoidance decision: detection -> threat handling -> FIS -> command, with
+the state that makes it a controller (when each aircraft avoids, command
+smoothing, clear-of-conflict hysteresis).
+
+One class serves the fast-time simulator (N = encounters x aircraft
+ownships, K = aircraft intruders each) and the companion service (N = 1
+ownship, K = tracked intruders). Everything inside is array code.
+
+Threat handling for several intruders (docs/avoidance.md):
+
+1. every perceived intruder is checked; those at RA level are threats;
+2. the FIS is evaluated per threat, giving one candidate command each;
+3. each candidate's straight-line CPA is predicted against *all* perceived
+   intruders; the candidate whose worst normalised miss
+   max(HMD/DMOD, VMD/ZTHR) is largest is flown.
+With one threat this is the paper's logic exactly. ``multi_threat:
+nearest`` keeps the paper's choice (the nearest threat) for comparison.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fisra_companion.core.angles import wrap_pi
+from fisra_companion.core.detection import RA, detector
+from fisra_companion.core.dynamics import Command, Gains, Limits, State
+from fisra_companion.core.geometry import relative
+from fisra_companion.core.resolution import ca_command, command_velocity, fis_inputs, predicted_miss
+from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+from fisra_companion.fis import FIS
+
+
+@dataclass(frozen=True)
+class AvoidanceConfig:
+    """Decision parameters. Times in seconds, distances in metres."""
+
+    thresholds: str = "paper"  # a name of fisra_companion.core.detection.DETECTORS
+    decision_period_s: float = 0.1  # 10 Hz decision cycle
+    clear_s: float = 3.0  # RA-free time before clear of conflict (hysteresis)
+    smoothing_s: float = 1.0  # first-order time constant of the command filter
+    min_alt_m: float = 30.0  # never command below this height
+    multi_threat: str = "best-miss"  # best-miss | nearest
+    radar: RadarConfig = field(default_factory=RadarConfig)
+    adsb: AdsbConfig = field(default_factory=AdsbConfig)
+
+
+@dataclass
+class Decision:
+    command: Command  # what to fly, (N,)
+    avoiding: np.ndarray  # (N,) bool
+    level: np.ndarray  # (N, K) alert level per intruder
+    threat: np.ndarray  # (N,) index of the threat whose command is flown, -1 none
+
+
+class Avoidance:
+    """Stateful decision logic for N ownships. ``fis`` may carry per-lane
+    parameters broadcasting against (N,) (the GA's population)."""
+
+    def __init__(
+        self, fis: FIS, n: int, cfg: AvoidanceConfig = AvoidanceConfig(), gains: Gains = Gains()
+    ):
+        self.fis = fis
+        self.cfg = cfg
+        self.gains = gains
+        self.detector = detector(cfg.thresholds)
+        self.avoiding = np.zeros(n, bool)
+        self.clear_timer = np.zeros(n)
+        self.alerted = np.zeros(n, bool)
+        self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
+        self.lane = np.arange(n)
+
+    def decide(
+        self,
+        own: State,
+        desired: Command,
+        dh_target_m: np.ndarray,
+        limits: Limits,
+        equipped: np.ndarray,
+        int_pos: np.ndarray,
+        int_vel: np.ndarray,
+        seen: np.ndarray,
+        fis_lane: np.ndarray | None = None,
+    ) -> Decision:
+        """One decision cycle. Shapes: own fields (N,), intruders (N, K, 3), seen (N, K).
+        ``fis_lane`` (N,) maps each ownship to its parameter lane when the FIS has
+        per-lane parameters of shape (L,)."""
+        own_pos = np.stack([own.p_n, own.p_e, own.p_d], -1)
+        own_vel = own.velocity_ned()
+        rel = relative(own_pos[:, None], own_vel[:, None], int_pos, int_vel)  # (N, K)
+        level = np.where(seen, self.detector.level(rel), 0)
+        ra = (level == RA) & equipped[:, None]
+        threatened = ra.any(-1)
+        self.alerted |= threatened
+
+        chosen = np.full(own.p_n.shape, -1)
+        raw = desired
+        if threatened.any():
+            raw, chosen = self._resolve(
+                own,
+                own_pos,
+                rel,
+                ra,
+                seen,
+                desired,
+                dh_target_m,
+                limits,
+                int_pos,
+                int_vel,
+                fis_lane,
+            )
+
+        onset = threatened & ~self.avoiding
+        self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.cfg.decision_period_s)
+        self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.cfg.clear_s)
+        # Smooth the command; on onset the filter starts from the follower's command.
+        a = self.cfg.decision_period_s / (self.cfg.smoothing_s + self.cfg.decision_period_s)
+        start = lambda f, d: np.where(onset, d, f)  # noqa: E731
+        f_psi, f_h, f_v = (
+            start(getattr(self.filtered, n), getattr(desired, n)) for n in ("psi_c", "h_c", "va_c")
+        )
+        active = threatened  # between threats (clearing) the last command is held
+        self.filtered = Command(
+            psi_c=np.where(active, wrap_pi(f_psi + a * wrap_pi(raw.psi_c - f_psi)), f_psi),
+            h_c=np.where(active, f_h + a * (raw.h_c - f_h), f_h),
+            va_c=np.where(active, f_v + a * (raw.va_c - f_v), f_v),
+        )
+        out = Command(
+            psi_c=np.where(self.avoiding, self.filtered.psi_c, desired.psi_c),
+            h_c=np.where(
+                self.avoiding, np.maximum(self.filtered.h_c, self.cfg.min_alt_m), desired.h_c
+            ),
+            va_c=np.clip(
+                np.where(self.avoiding, self.filtered.va_c, desired.va_c),
+                limits.v_min_mps,
+                limits.v_max_mps,
+            ),
+        )
+        return Decision(out, self.avoiding.copy(), level, chosen)
+
+    def _resolve(
+        self, own, own_pos, rel, ra, seen, desired, dh_target_m, limits, int_pos, int_vel, fis_lane
+    ):
+        n, k = ra.shape
+        rows, cols = np.nonzero(ra)
+        pick = lambda a: a[rows, cols]  # noqa: E731
+        pair_rel = type(rel)(**{f: pick(getattr(rel, f)) for f in rel.__dataclass_fields__})
+        inputs = fis_inputs(
+            pair_rel, own.psi[rows], int_vel[rows, cols], desired.psi_c[rows], dh_target_m[rows]
+        )
+        fis = self.fis if fis_lane is None else self.fis.take_lanes(fis_lane[rows])
+        out = fis.evaluate(inputs)
+        cand = ca_command(pair_rel, own.psi[rows], own.h[rows], int_vel[rows, cols], out)
+        # Candidate commands per ownship, (N, K); non-threats cannot be chosen.
+        cand_psi, cand_h, cand_v = (np.zeros((n, k)) for _ in range(3))
+        cand_psi[rows, cols], cand_h[rows, cols], cand_v[rows, cols] = (
+            cand.psi_c,
+            cand.h_c,
+            cand.va_c,
+        )
+        if self.cfg.multi_threat == "nearest":
+            slant = np.where(ra, np.hypot(rel.d_h_m, rel.d_v_m), np.inf)
+            chosen = np.argmin(slant, axis=-1)
+        else:
+            col = lambda x: np.asarray(x)[..., None]  # noqa: E731  (N,) limits against (N, K)
+            cand_cmd = Command(
+                cand_psi, cand_h, np.clip(cand_v, col(limits.v_min_mps), col(limits.v_max_mps))
+            )
+            vel = command_velocity(
+                cand_cmd, own.h[:, None], self.gains.k_h, col(limits.climb_max_mps)
+            )
+            ra_vol = self.detector.ra
+            miss = predicted_miss(
+                own_pos[:, None, None],
+                vel[:, :, None],
+                int_pos[:, None],
+                int_vel[:, None],
+                ra_vol.dmod_m,
+                ra_vol.zthr_m,
+            )
+            worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (N, K candidates)
+            chosen = np.argmax(np.where(ra, worst, -np.inf), axis=-1)
+        threatened = ra.any(-1)
+        lane = self.lane
+        raw = Command(
+            psi_c=np.where(threatened, cand_psi[lane, chosen], desired.psi_c),
+            h_c=np.where(threatened, cand_h[lane, chosen], desired.h_c),
+            va_c=np.where(threatened, cand_v[lane, chosen], desired.va_c),
+        )
+        return raw, np.where(threatened, chosen, -1)

@@ -1,0 +1,81 @@
+"""The CA controller (paper eq. 32-38, SPEC §6 erratum 4) and multi-threat
+command selection. Pure, vectorised over ownship-intruder pairs.
+
+Angles in radians, NED metres and m/s; the FIS speaks degrees at its edge.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fisra_companion.core.angles import wrap_pi
+from fisra_companion.core.dynamics import Command
+from fisra_companion.core.geometry import Relative, h_frame, relative_bearing
+
+
+def fis_inputs(
+    rel: Relative, own_psi, int_vel_ned, desired_psi, dh_target_m
+) -> dict[str, np.ndarray]:
+    """The FIS tree's inputs (configs/fis/*.yaml ``inputs``) for each pair.
+
+    ``v_x_mps`` is the horizontal closure V_x (SPEC §6 erratum 5: FIS-A uses
+    V_x, not V_z); ``v_z_mps`` is the vertical closure, positive closing.
+    """
+    int_track = np.arctan2(int_vel_ned[..., 1], int_vel_ned[..., 0])
+    return {
+        "bearing_deg": np.degrees(relative_bearing(rel, own_psi)),
+        "rel_heading_deg": np.degrees(wrap_pi(int_track - own_psi)),
+        "desired_turn_deg": np.degrees(wrap_pi(desired_psi - own_psi)),
+        "d_h_m": rel.d_h_m,
+        "v_x_mps": rel.v_x_mps,
+        "dh_target_m": dh_target_m,
+        "d_v_m": rel.d_v_m,
+        "abs_d_v_m": np.abs(rel.d_v_m),
+        "v_z_mps": rel.v_zc_mps,
+    }
+
+
+def ca_command(
+    rel: Relative, own_psi, own_h, int_vel_ned, fis_out: dict[str, np.ndarray]
+) -> Command:
+    """[psi^c h^c V_a^c] from the FIS outputs (eq. 32-38), before limits.
+
+    - psi^c = psi + W_h dpsi_ca (eq. 32), h^c = h + W_v dh_ca (eq. 33), W_v = 1 - W_h;
+    - V_x^ca = V_x + W_h dV_x,ca, V_z^ca = V_z + W_v dV_z,ca, V_y^ca = V_y (eq. 34-35);
+    - V_o/i^c = (C_NED^H)^T [V_x^ca V_y^ca V_z^ca] (eq. 36); V_o^c = V_o/i^c + V_i and
+      V_a^c = |V_o^c| (eq. 37-38 with erratum 4's superscripts).
+    The FIS's dV_z is a change of vertical *closure*; it becomes a change of the
+    down component by the sign of d_v.
+    """
+    w_h = np.clip(fis_out["w_h"], 0.0, 1.0)
+    w_v = 1.0 - w_h
+    psi_c = wrap_pi(own_psi + w_h * np.radians(fis_out["dpsi_ca_deg"]))
+    h_c = own_h + w_v * fis_out["dh_ca_m"]
+    v_x = rel.v_x_mps + w_h * fis_out["dvx_ca_mps"]
+    v_z = rel.v_z_mps + w_v * np.sign(rel.d_v_m) * fis_out["dvz_ca_mps"]
+    v_h = np.stack([v_x, rel.v_y_mps, v_z], -1)
+    v_rel_ned = np.einsum("...ji,...j->...i", h_frame(rel.bearing_rad), v_h)  # C^T v
+    v_own = v_rel_ned + int_vel_ned
+    return Command(psi_c=psi_c, h_c=h_c, va_c=np.sqrt((v_own * v_own).sum(-1)))
+
+
+def predicted_miss(own_pos, cand_vel, int_pos, int_vel, dmod_m: float, zthr_m: float) -> np.ndarray:
+    """Normalised straight-line miss of a candidate ownship velocity against an
+    intruder: max(HMD / DMOD, VMD / ZTHR) at the horizontal CPA (>= 1 is clear).
+    Broadcasts (..., 3) arrays."""
+    d = int_pos - own_pos
+    v = int_vel - cand_vel
+    speed2 = (v[..., :2] ** 2).sum(-1)
+    t = np.where(speed2 > 1e-9, -(d[..., :2] * v[..., :2]).sum(-1) / np.maximum(speed2, 1e-9), 0.0)
+    t = np.maximum(t, 0.0)[..., None]
+    at = d + v * t
+    return np.maximum(np.hypot(at[..., 0], at[..., 1]) / dmod_m, np.abs(at[..., 2]) / zthr_m)
+
+
+def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps) -> np.ndarray:
+    """The NED velocity a command asks for, for CPA prediction: airspeed along
+    psi^c and the climb rate of eq. 11 toward h^c."""
+    climb = np.clip(k_h * (cmd.h_c - own_h), -climb_max_mps, climb_max_mps)
+    climb = np.clip(climb, -cmd.va_c, cmd.va_c)
+    horizontal = np.sqrt(np.maximum(cmd.va_c**2 - climb**2, 0.0))
+    return np.stack([horizontal * np.cos(cmd.psi_c), horizontal * np.sin(cmd.psi_c), -climb], -1)

@@ -1,0 +1,72 @@
+"""What each aircraft perceives of the others: radar in body axes (paper §2.4)
+and ADS-B reports. Pure functions of arrays; the simulator and the service
+are the shells that hold report histories.
+
+Frames: NED for positions; FRD (forward-right-down) body axes from the
+3-2-1 Euler angles (psi, theta, phi). With no wind and no angle of attack in
+the point-mass model, pitch equals the flight-path angle gamma.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fisra_companion.units import DEG, NMI
+
+
+@dataclass(frozen=True)
+class RadarConfig:
+    """SPEC §5 defaults: 0.4 nmi range, +-60 deg azimuth, +-30 deg elevation."""
+
+    range_m: float = 0.4 * NMI
+    azimuth_max_rad: float = 60 * DEG
+    elevation_max_rad: float = 30 * DEG
+    noise_m: float = 0.0  # 1-sigma position noise per axis [m]
+
+
+@dataclass(frozen=True)
+class AdsbConfig:
+    period_s: float = 1.0  # one report per second per target (as ArduPlane forwards them)
+    latency_s: float = 0.0  # report age when it arrives [s]
+    noise_m: float = 0.0  # 1-sigma horizontal position noise [m]
+    dropout: float = 0.0  # probability that a report is lost
+
+
+def ned_to_frd(vec_ned: np.ndarray, psi, theta, phi) -> np.ndarray:
+    """Rotate NED vectors (..., 3) into FRD body axes (3-2-1 Euler angles, radians)."""
+    cps, sps = np.cos(psi), np.sin(psi)
+    cth, sth = np.cos(theta), np.sin(theta)
+    cph, sph = np.cos(phi), np.sin(phi)
+    n, e, d = vec_ned[..., 0], vec_ned[..., 1], vec_ned[..., 2]
+    x = cth * cps * n + cth * sps * e - sth * d
+    y = (sph * sth * cps - cph * sps) * n + (sph * sth * sps + cph * cps) * e + sph * cth * d
+    z = (cph * sth * cps + sph * sps) * n + (cph * sth * sps - sph * cps) * e + cph * cth * d
+    return np.stack([x, y, z], -1)
+
+
+def frd_to_ned(vec_frd: np.ndarray, psi, theta, phi) -> np.ndarray:
+    """The inverse of ``ned_to_frd`` (the transpose of the rotation)."""
+    cps, sps = np.cos(psi), np.sin(psi)
+    cth, sth = np.cos(theta), np.sin(theta)
+    cph, sph = np.cos(phi), np.sin(phi)
+    x, y, z = vec_frd[..., 0], vec_frd[..., 1], vec_frd[..., 2]
+    n = cth * cps * x + (sph * sth * cps - cph * sps) * y + (cph * sth * cps + sph * sps) * z
+    e = cth * sps * x + (sph * sth * sps + cph * cps) * y + (cph * sth * sps - sph * cps) * z
+    d = -sth * x + sph * cth * y + cph * cth * z
+    return np.stack([n, e, d], -1)
+
+
+def radar_sees(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig) -> np.ndarray:
+    """True where a target at ``rel_ned`` (ownship -> target, (..., 3)) is inside
+    the radar's range and field of view about the nose."""
+    b = ned_to_frd(rel_ned, psi, theta, phi)
+    rng = np.sqrt((b * b).sum(-1))
+    az = np.arctan2(b[..., 1], b[..., 0])
+    el = np.arctan2(-b[..., 2], np.hypot(b[..., 0], b[..., 1]))
+    return (
+        (rng <= cfg.range_m)
+        & (np.abs(az) <= cfg.azimuth_max_rad)
+        & (np.abs(el) <= cfg.elevation_max_rad)
+    )

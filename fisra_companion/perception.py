@@ -1,0 +1,72 @@
+"""Simulated sensing for the fast-time simulator: what each aircraft perceives
+of the others, from the truth, through the radar and ADS-B models.
+
+Radar (aircraft with ``radar`` in ``sensors``): every decision cycle, the true
+relative position of targets inside range and field of view, plus optional
+noise; velocity is the truth (the service estimates it from successive
+positions instead). ADS-B (``adsb`` receivers, ``adsb_out`` targets): one
+report per ``period_s``, ``latency_s`` late, with position noise and
+dropout, extrapolated with its reported velocity. Radar wins where both see.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+
+from fisra_companion.core.dynamics import State
+from fisra_companion.core.sensing import AdsbConfig, RadarConfig, radar_sees
+
+
+class SimulatedSensors:
+    def __init__(
+        self, has_radar, has_adsb, adsb_out, active, radar: RadarConfig, adsb: AdsbConfig, seed: int
+    ):
+        self.rng = np.random.default_rng(seed)
+        self.radar, self.adsb = radar, adsb
+        shape = active.shape  # (E, A)
+        self.has_radar = has_radar & active
+        self.has_adsb = has_adsb & active
+        self.adsb_out = adsb_out & active
+        self.not_self = ~np.eye(shape[1], dtype=bool)
+        self.queue: deque = deque()
+        self.next_report_s = 0.0
+        self.last_pos = np.zeros((*shape, 3))
+        self.last_vel = np.zeros((*shape, 3))
+        self.last_t = np.full(shape, -np.inf)
+
+    def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Perceived intruder positions and velocities (E, A, A, 3) and ``seen`` (E, A, A):
+        entry [e, i, j] is what aircraft i perceives of aircraft j."""
+        pos = np.stack([s.p_n, s.p_e, s.p_d], -1)
+        vel = s.velocity_ned()
+        a = self.adsb
+        while t_s >= self.next_report_s - 1e-9:  # ADS-B broadcasts due by now
+            noise = np.zeros_like(pos)
+            if a.noise_m > 0:
+                noise[..., :2] = self.rng.normal(0.0, a.noise_m, (*pos.shape[:-1], 2))
+            valid = self.adsb_out & (self.rng.random(self.adsb_out.shape) >= a.dropout)
+            self.queue.append((self.next_report_s, pos + noise, vel, valid))
+            self.next_report_s += a.period_s
+        while self.queue and self.queue[0][0] + a.latency_s <= t_s + 1e-9:  # ... and arrived
+            t_rep, p, v, valid = self.queue.popleft()
+            self.last_pos = np.where(valid[..., None], p, self.last_pos)
+            self.last_vel = np.where(valid[..., None], v, self.last_vel)
+            self.last_t = np.where(valid, t_rep, self.last_t)
+        age = np.where(np.isfinite(self.last_t), t_s - self.last_t, 0.0)
+        adsb_pos = self.last_pos + self.last_vel * age[..., None]
+        adsb_seen = self.has_adsb[:, :, None] & np.isfinite(self.last_t)[:, None, :]
+
+        rel = pos[:, None, :, :] - pos[:, :, None, :]  # [e, i, j] = j relative to i
+        own = lambda x: x[:, :, None]  # noqa: E731
+        radar_seen = self.has_radar[:, :, None] & radar_sees(
+            rel, own(s.psi), own(s.gamma), own(s.phi), self.radar
+        )
+        radar_pos = np.broadcast_to(pos[:, None], rel.shape)
+        if self.radar.noise_m > 0:
+            radar_pos = radar_pos + self.rng.normal(0.0, self.radar.noise_m, rel.shape)
+        seen = (radar_seen | adsb_seen) & self.not_self
+        int_pos = np.where(radar_seen[..., None], radar_pos, adsb_pos[:, None])
+        int_vel = np.where(radar_seen[..., None], vel[:, None], self.last_vel[:, None])
+        return int_pos, int_vel, seen
