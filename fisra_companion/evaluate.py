@@ -83,6 +83,9 @@ def evaluate_files(
         factory = fis_controller(load_fis(path), seed=seed)
         logic = f"fis:{Path(path).name}"
     results, runs = run_scenarios(scenarios, factory)
+    if avoidance:
+        baseline, _ = run_scenarios(scenarios)
+        metrics.add_extra_path(results, baseline)
     if trajectories_dir:
         for run in runs:
             write_trajectories(run, Path(trajectories_dir))

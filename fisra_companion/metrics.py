@@ -52,6 +52,18 @@ def path_lengths(run: Run) -> np.ndarray:
     return np.where(within[..., None], step, 0.0).sum(axis=0)
 
 
+TARGET_REACHED_M = 50.0  # horizontal distance that counts as reaching the target [m]
+
+
+def time_to_target(run: Run) -> np.ndarray:
+    """First time each aircraft is within 50 m (horizontally) of its target [s], NaN if never."""
+    s, tgt = run.states, run.batch.targets_ned
+    d = np.hypot(s.p_n - tgt[None, ..., 0], s.p_e - tgt[None, ..., 1])
+    reached = d <= TARGET_REACHED_M
+    first = np.argmax(reached, axis=0)
+    return np.where(reached.any(axis=0), run.t_s[first], np.nan)
+
+
 def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = None) -> list[dict]:
     """One result dict per scenario, with SPEC §3's fixed keys and a few more."""
     horizontal, vertical, pair_active = pair_separations(run)
@@ -66,6 +78,8 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
     nmac = ((h < NMAC.horizontal_m) & (v < NMAC.vertical_m)).any(axis=(0, 2))
     lengths = path_lengths(run)
     avoid_time = run.avoiding.sum(axis=0) * run.batch.dt_s
+    ttt = time_to_target(run)
+    cost = lengths + remaining_to_target(run)
     results = []
     for e, sc in enumerate(run.batch.scenarios):
         ids = [a.id for a in sc.aircraft]
@@ -80,17 +94,44 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
                 "collision": bool(coll[e]),
                 "nmac": bool(nmac[e]),
                 "alerted": {i: bool(a) for i, a in zip(ids, alert, strict=True)},
-                "path_length_m": {
-                    i: round(float(x), 3) for i, x in zip(ids, lengths[e, :k], strict=True)
-                },
-                "time_avoiding_s": {
-                    i: round(float(x), 3) for i, x in zip(ids, avoid_time[e, :k], strict=True)
-                },
+                "path_length_m": _per(ids, lengths[e, :k]),
+                "path_cost_m": _per(ids, cost[e, :k]),
+                "time_avoiding_s": _per(ids, avoid_time[e, :k]),
+                "time_to_target_s": _per(ids, ttt[e, :k]),
             }
         )
     return results
 
 
+def remaining_to_target(run: Run) -> np.ndarray:
+    """Straight-line 3-D distance from each aircraft to its target at the end of its scenario [m]."""
+    end = np.array([round(sc.duration_s / run.batch.dt_s) for sc in run.batch.scenarios])
+    e = np.arange(end.size)
+    s, tgt = run.states, run.batch.targets_ned
+    last = np.stack([s.p_n[end, e], s.p_e[end, e], s.p_d[end, e]], -1)  # (E, A, 3)
+    return np.linalg.norm(tgt - last, axis=-1)
+
+
+def add_extra_path(results: list[dict], baseline: list[dict]) -> None:
+    """Extra path versus the no-avoidance run of the same scenarios [m and %], on the
+    path cost: distance flown plus the straight-line distance still to go at the
+    end, so that a detour counts even when the scenario ends before the target."""
+    for r, b in zip(results, baseline, strict=True):
+        r["extra_path_m"] = {
+            i: round(r["path_cost_m"][i] - b["path_cost_m"][i], 3) for i in r["path_cost_m"]
+        }
+        r["extra_path_pct"] = {
+            i: round(100.0 * r["extra_path_m"][i] / b["path_cost_m"][i], 4)
+            if b["path_cost_m"][i] > 0
+            else 0.0
+            for i in r["path_cost_m"]
+        }
+
+
+def _per(ids: list[str], values: np.ndarray) -> dict[str, float | None]:
+    return {i: _finite(x) for i, x in zip(ids, values, strict=True)}
+
+
 def _finite(x: float) -> float | None:
-    """A separation rounded to mm, or None for a single-aircraft scenario."""
+    """A value rounded to mm (or ms), or None where it does not exist."""
     return round(float(x), 3) if np.isfinite(x) else None

@@ -20,12 +20,23 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         fis_path=None if args.no_avoidance else args.fis,
         avoidance=not args.no_avoidance,
         trajectories_dir=args.trajectories,
+        seed=args.seed,
     )
     text = json.dumps(report, indent=2, sort_keys=True)
     if args.json:
         Path(args.json).write_text(text + "\n")
     else:
         print(text)
+    return 0
+
+
+def _cmd_paper(args: argparse.Namespace) -> int:
+    from fisra_companion.paper_results import reproduce
+
+    for p in reproduce(
+        Path(args.out), args.scenario and Path(args.scenario), args.fis and Path(args.fis)
+    ):
+        print(p)
     return 0
 
 
@@ -48,14 +59,31 @@ def build_parser() -> Parser:
     g.add_argument("--no-avoidance", action="store_true", help="fly every aircraft straight")
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
+    e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
     e.set_defaults(func=_cmd_eval)
 
     fis_cmd.add_parser(sub)
     detect_cmd.add_parser(sub)
 
+    pp = sub.add_parser(
+        "paper", help="reproduce the paper's three result sets (figures 5-9, table)"
+    )
+    pp.add_argument(
+        "--out",
+        default="paper-results",
+        metavar="DIR",
+        help="output folder (default paper-results)",
+    )
+    pp.add_argument(
+        "--fis", metavar="FILE", help="the optimised FIS (default: the shipped trained FIS)"
+    )
+    pp.add_argument(
+        "--scenario", metavar="FILE", help="default: configs/scenarios/paper-head-on.yaml"
+    )
+    pp.set_defaults(func=_cmd_paper)
+
     for name, text in [
         ("train", "GA training of a FIS file (eq. 30-31)"),
-        ("paper", "reproduce the paper's three result sets"),
     ]:
         s = sub.add_parser(name, help=text)
         s.set_defaults(func=_not_built(name))

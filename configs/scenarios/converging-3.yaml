@@ -1,0 +1,47 @@
+format: fisra-scenario/1
+name: converging-3
+description: 'Three equipped UAVs converge on one point from 120 deg apart. Cooperative: radar and ADS-B.'
+duration_s: 150
+aircraft:
+- id: uav1
+  start:
+    north_m: 0.0
+    east_m: 0.0
+    alt_m: 300
+    airspeed_mps: 25
+    heading_deg: 0
+  target:
+    north_m: 4000.0
+    east_m: 0.0
+    alt_m: 300
+  sensors:
+  - radar
+  - adsb
+- id: uav2
+  start:
+    north_m: 3000.0
+    east_m: -1732.1
+    alt_m: 300
+    airspeed_mps: 25
+    heading_deg: 120
+  target:
+    north_m: 1000.0
+    east_m: 1732.1
+    alt_m: 300
+  sensors:
+  - radar
+  - adsb
+- id: uav3
+  start:
+    north_m: 3000.0
+    east_m: 1732.1
+    alt_m: 300
+    airspeed_mps: 25
+    heading_deg: 240
+  target:
+    north_m: 1000.0
+    east_m: -1732.1
+    alt_m: 300
+  sensors:
+  - radar
+  - adsb

@@ -1,0 +1,143 @@
+"""Sensing, the CA controller and the fast-time evaluator (fisra eval, fisra paper)."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+from conftest import CONFIGS, SCENARIOS, run_cli
+
+from fisra_companion.core.dynamics import State
+from fisra_companion.core.sensing import AdsbConfig, RadarConfig, frd_to_ned, ned_to_frd, radar_sees
+from fisra_companion.perception import SimulatedSensors
+from fisra_companion.trajectory import COLUMNS
+from fisra_companion.units import DEG
+
+MANUAL = CONFIGS / "fis" / "manual.yaml"
+PAPER = SCENARIOS / "paper-head-on.yaml"
+
+
+def evaluate(*args) -> list[dict]:
+    res = run_cli("fisra", "eval", *args)
+    assert res.returncode == 0, res.stderr
+    return json.loads(res.stdout)["results"]
+
+
+def test_body_frame_round_trip_and_nose():
+    rng = np.random.default_rng(0)
+    v = rng.normal(size=(50, 3))
+    psi, th, ph = rng.uniform(-3, 3, 50), rng.uniform(-0.3, 0.3, 50), rng.uniform(-0.7, 0.7, 50)
+    np.testing.assert_allclose(frd_to_ned(ned_to_frd(v, psi, th, ph), psi, th, ph), v, atol=1e-12)
+    # Heading east, wings level: a target to the east is dead ahead.
+    np.testing.assert_allclose(
+        ned_to_frd(np.array([0.0, 100, 0]), np.pi / 2, 0.0, 0.0), [100, 0, 0], atol=1e-9
+    )
+
+
+def test_radar_field_of_view_and_range():
+    cfg = RadarConfig()
+    ahead = np.array([500.0, 0, 0])
+    assert radar_sees(ahead, 0.0, 0.0, 0.0, cfg)
+    assert not radar_sees(np.array([800.0, 0, 0]), 0.0, 0.0, 0.0, cfg)  # beyond 741 m
+    az70 = np.array([np.cos(70 * DEG), np.sin(70 * DEG), 0]) * 400
+    assert not radar_sees(az70, 0.0, 0.0, 0.0, cfg)  # outside +-60 deg azimuth
+    above = np.array([300.0, 0, -300.0])  # 45 deg up
+    assert not radar_sees(above, 0.0, 0.0, 0.0, cfg)
+    # Pitched up 20 deg, the same target is 25 deg above the nose: inside +-30 deg.
+    assert radar_sees(above, 0.0, 20 * DEG, 0.0, cfg)
+
+
+def test_intruder_outside_radar_fov_is_seen_only_by_adsb():
+    # Aircraft 0 heads north; aircraft 1 sits 400 m to its east (azimuth 90 deg).
+    def state(p_e):
+        return State.from_arrays(p_n=[[0.0, 0.0]], p_e=[[0.0, p_e]], p_d=-300.0, v_a=20.0,
+                                 psi=[[0.0, np.pi]], gamma=0.0, phi=0.0, phi_dot=0.0)  # fmt: skip
+
+    active = np.ones((1, 2), bool)
+    for radar, adsb, expect in [(True, False, False), (False, True, True), (True, True, True)]:
+        sensors = SimulatedSensors(np.full((1, 2), radar), np.full((1, 2), adsb), active, active,
+                                   RadarConfig(), AdsbConfig(), seed=0)  # fmt: skip
+        _, _, seen = sensors.perceive(0.0, state(400.0))
+        assert bool(seen[0, 0, 1]) is expect, (radar, adsb)
+    # And straight ahead the radar alone sees it.
+    sensors = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0)
+    ahead = State.from_arrays(p_n=[[0.0, 400.0]], p_e=0.0, p_d=-300.0, v_a=20.0, psi=[[0.0, np.pi]],
+                              gamma=0.0, phi=0.0, phi_dot=0.0)  # fmt: skip
+    assert sensors.perceive(0.0, ahead)[2][0, 0, 1]
+
+
+def test_adsb_reports_arrive_late_and_are_extrapolated():
+    active = np.ones((1, 2), bool)
+    cfg = AdsbConfig(period_s=1.0, latency_s=0.5)
+    sensors = SimulatedSensors(~active, active, active, active, RadarConfig(), cfg, seed=0)
+    s = State.from_arrays(
+        p_n=[[0.0, 1000.0]], p_e=0.0, p_d=-300.0, v_a=20.0, psi=0.0, gamma=0.0, phi=0.0, phi_dot=0.0
+    )
+    assert not sensors.perceive(0.0, s)[2][0, 0, 1]  # the t=0 report has not arrived yet
+    pos, vel, seen = sensors.perceive(0.6, s)  # it has now, 0.6 s old: extrapolated 12 m north
+    assert seen[0, 0, 1] and pos[0, 0, 1, 0] == pytest.approx(1012.0)
+
+
+def test_paper_encounter_collides_without_avoidance_and_manual_is_no_worse():
+    none = evaluate(PAPER, "--no-avoidance")[0]
+    assert none["collision"] and none["nmac"]
+    manual = evaluate(PAPER, "--fis", MANUAL)[0]
+    assert manual["min_slant_m"] >= none["min_slant_m"]
+    assert manual["alerted"] == {"uav1": True, "uav2": True}
+    assert all(v > 0 for v in manual["time_avoiding_s"].values())
+
+
+def test_json_is_deterministic_byte_for_byte(tmp_path):
+    files = [PAPER, SCENARIOS / "converging-3.yaml", SCENARIOS / "crossing-90.yaml"]
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"r{k}.json"
+        assert run_cli("fisra", "eval", *files, "--fis", MANUAL, "--json", out).returncode == 0
+        outs.append(out.read_bytes())
+    assert outs[0] == outs[1]
+    keys = json.loads(outs[0])["results"][0].keys()
+    for k in (
+        "scenario",
+        "min_horizontal_m",
+        "min_vertical_m",
+        "collision",
+        "nmac",
+        "alerted",
+        "path_length_m",
+    ):
+        assert k in keys
+
+
+def test_trajectories_csv_columns_and_rate(tmp_path):
+    evaluate(PAPER, SCENARIOS / "converging-3.yaml", "--fis", MANUAL, "--trajectories", tmp_path)
+    with open(tmp_path / "converging-3.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert tuple(rows[0]) == COLUMNS
+    t = sorted({float(r[0]) for r in rows[1:]})
+    assert np.diff(t).max() <= 0.1 + 1e-9  # 10 Hz or faster
+    assert {r[1] for r in rows[1:]} == {"uav1", "uav2", "uav3"}
+    assert {r[-1] for r in rows[1:]} == {"0", "1"}  # somebody avoided
+
+
+def test_batched_equals_alone():
+    """Lock-step vectorisation across encounters does not change any encounter's result."""
+    files = [PAPER, SCENARIOS / "converging-4.yaml", SCENARIOS / "noncoop-radar.yaml"]
+    together = evaluate(*files, "--fis", MANUAL)
+    for f, r in zip(files, together, strict=True):
+        alone = evaluate(f, "--fis", MANUAL)[0]
+        assert alone == r
+
+
+def test_noncooperative_intruder_flies_straight():
+    r = evaluate(SCENARIOS / "noncoop-radar.yaml", "--fis", MANUAL)[0]
+    assert r["alerted"]["intruder"] is False and r["time_avoiding_s"]["intruder"] == 0
+    assert r["alerted"]["uav1"] is True
+
+
+def test_paper_command_writes_figures_and_table(tmp_path):
+    res = run_cli("fisra", "paper", "--out", tmp_path, timeout=300)
+    assert res.returncode == 0, res.stderr
+    table = (tmp_path / "results.md").read_text()
+    assert "no collision avoidance" in table and "manual FIS" in table
+    assert (tmp_path / "fig5-7-8-trajectories-none.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "fig6-9-uav2-states-manual.png").exists()
