@@ -74,7 +74,7 @@ def test_adsb_reports_arrive_late_and_are_extrapolated():
         p_n=[[0.0, 1000.0]], p_e=0.0, p_d=-300.0, v_a=20.0, psi=0.0, gamma=0.0, phi=0.0, phi_dot=0.0
     )
     assert not sensors.perceive(0.0, s)[2][0, 0, 1]  # the t=0 report has not arrived yet
-    pos, vel, seen = sensors.perceive(0.6, s)  # it has now, 0.6 s old: extrapolated 12 m north
+    pos, _vel, seen = sensors.perceive(0.6, s)  # it has now, 0.6 s old: extrapolated 12 m north
     assert seen[0, 0, 1] and pos[0, 0, 1, 0] == pytest.approx(1012.0)
 
 
