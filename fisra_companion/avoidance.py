@@ -163,24 +163,31 @@ class Avoidance:
             slant = np.where(ra, np.hypot(rel.d_h_m, rel.d_v_m), np.inf)
             chosen = np.argmin(slant, axis=-1)
         else:
-            col = lambda x: np.asarray(x)[..., None]  # noqa: E731  (N,) limits against (N, K)
-            cand_cmd = Command(
-                cand_psi, cand_h, np.clip(cand_v, col(limits.v_min_mps), col(limits.v_max_mps))
-            )
-            vel = command_velocity(
-                cand_cmd, own.h[:, None], self.gains.k_h, col(limits.climb_max_mps)
-            )
-            ra_vol = self.detector.ra
-            miss = predicted_miss(
-                own_pos[:, None, None],
-                vel[:, :, None],
-                int_pos[:, None],
-                int_vel[:, None],
-                ra_vol.dmod_m,
-                ra_vol.zthr_m,
-            )
-            worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (N, K candidates)
-            chosen = np.argmax(np.where(ra, worst, -np.inf), axis=-1)
+            # The first threat unless an ownship has several: then the candidate with the
+            # largest worst-case predicted miss against everything it sees.
+            chosen = np.argmax(ra, axis=-1)
+            multi = np.nonzero(ra.sum(-1) > 1)[0]
+            if multi.size:
+                col = lambda x: np.broadcast_to(np.asarray(x), (n,))[multi, None]  # noqa: E731
+                cand_cmd = Command(
+                    cand_psi[multi],
+                    cand_h[multi],
+                    np.clip(cand_v[multi], col(limits.v_min_mps), col(limits.v_max_mps)),
+                )
+                vel = command_velocity(
+                    cand_cmd, own.h[multi, None], self.gains.k_h, col(limits.climb_max_mps)
+                )
+                ra_vol = self.detector.ra
+                miss = predicted_miss(
+                    own_pos[multi, None, None],
+                    vel[:, :, None],
+                    int_pos[multi, None],
+                    int_vel[multi, None],
+                    ra_vol.dmod_m,
+                    ra_vol.zthr_m,
+                )
+                worst = np.where(seen[multi, None, :], miss, np.inf).min(-1)  # (M, K candidates)
+                chosen[multi] = np.argmax(np.where(ra[multi], worst, -np.inf), axis=-1)
         threatened = ra.any(-1)
         lane = self.lane
         raw = Command(

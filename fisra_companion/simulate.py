@@ -114,11 +114,22 @@ class Run:
     avoiding: np.ndarray  # (T, E, A) bool
 
 
-def run(batch: Batch, controller: Controller = no_avoidance, gains: Gains = Gains()) -> Run:
-    """Simulate the batch for its longest duration, recording every step (t = 0 included)."""
+ALL_FIELDS = tuple(f.name for f in fields(State))
+POSITIONS = ("p_n", "p_e", "p_d")  # all that the metrics need
+
+
+def run(
+    batch: Batch,
+    controller: Controller = no_avoidance,
+    gains: Gains = Gains(),
+    record_fields: tuple[str, ...] = ALL_FIELDS,
+) -> Run:
+    """Simulate the batch for its longest duration, recording every step (t = 0
+    included). Fields not in ``record_fields`` are left as NaN-free zeros of shape
+    (1, E, A) to save memory (the trainer records positions only)."""
     state = batch.state0
     n = batch.n_steps + 1
-    record = {f.name: np.empty((n, *batch.shape)) for f in fields(State)}
+    record = {name: np.empty((n, *batch.shape)) for name in record_fields}
     avoiding = np.zeros((n, *batch.shape), bool)
     for i in range(n):
         t = i * batch.dt_s
@@ -129,4 +140,6 @@ def run(batch: Batch, controller: Controller = no_avoidance, gains: Gains = Gain
         if i + 1 < n:
             state = dynamics.step(state, cmd, batch.limits, gains, batch.dt_s)
     avoiding &= batch.active
+    for name in ALL_FIELDS:
+        record.setdefault(name, np.zeros((1, *batch.shape)))
     return Run(batch, np.arange(n) * batch.dt_s, State(**record), avoiding)

@@ -8,8 +8,8 @@ import sys
 from pathlib import Path
 
 from fisra_companion import __version__
-from fisra_companion.cli import detect_cmd, fis_cmd
-from fisra_companion.cli.common import Parser, UsageError, run_cli
+from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
+from fisra_companion.cli.common import Parser, run_cli
 
 
 def _cmd_eval(args: argparse.Namespace) -> int:
@@ -38,13 +38,6 @@ def _cmd_paper(args: argparse.Namespace) -> int:
     ):
         print(p)
     return 0
-
-
-def _not_built(name: str):
-    def cmd(args: argparse.Namespace) -> int:
-        raise UsageError(f"'fisra {name}' is not built yet in this version")
-
-    return cmd
 
 
 def build_parser() -> Parser:
@@ -82,17 +75,14 @@ def build_parser() -> Parser:
     )
     pp.set_defaults(func=_cmd_paper)
 
-    for name, text in [
-        ("train", "GA training of a FIS file (eq. 30-31)"),
-    ]:
-        s = sub.add_parser(name, help=text)
-        s.set_defaults(func=_not_built(name))
+    train_cmd.add_parsers(sub)
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)
     return run_cli(args.func, args, "fisra")
 
 

@@ -37,7 +37,7 @@ from fisra_companion.fis import mf
 from fisra_companion.fis.io import topological_order
 from fisra_companion.fis.model import FisModel, System, Variable
 
-_TINY = 1e-300  # keeps 0 / 0 finite where no rule fired
+_TINY = 1e-30  # keeps 0 / 0 finite where no rule fired (representable in float32)
 # The output grid stage (the bulk of the work) runs in float32: it halves the
 # memory traffic, and its rounding (1e-7 of the range) is far below any tolerance.
 _GRID = np.float32

@@ -1,0 +1,31 @@
+format: fisra-scenario/1
+name: train-00022
+description: 'generated: head-on, radar-only, conflict'
+duration_s: 105.7
+aircraft:
+- id: uav1
+  start:
+    north_m: 623.04
+    east_m: 990.3
+    alt_m: 250.04
+    airspeed_mps: 23.273
+    heading_deg: 237.825
+  target:
+    north_m: -735.48
+    east_m: -1169.02
+    alt_m: 250.04
+  sensors:
+  - radar
+- id: uav2
+  start:
+    north_m: -610.86
+    east_m: -1131.59
+    alt_m: 258.26
+    airspeed_mps: 25.588
+    heading_deg: 56.693
+  target:
+    north_m: 1014.0
+    east_m: 1341.39
+    alt_m: 258.26
+  sensors:
+  - radar

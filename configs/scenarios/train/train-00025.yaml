@@ -1,0 +1,31 @@
+format: fisra-scenario/1
+name: train-00025
+description: 'generated: crossing, adsb-only, conflict'
+duration_s: 101.2
+aircraft:
+- id: uav1
+  start:
+    north_m: -492.0
+    east_m: 1010.96
+    alt_m: 164.6
+    airspeed_mps: 22.814
+    heading_deg: 295.95
+  target:
+    north_m: 863.87
+    east_m: -1775.09
+    alt_m: 164.6
+  sensors:
+  - adsb
+- id: uav2
+  start:
+    north_m: -815.34
+    east_m: -515.63
+    alt_m: 150.44
+    airspeed_mps: 22.212
+    heading_deg: 31.794
+  target:
+    north_m: 1071.38
+    east_m: 653.89
+    alt_m: 150.44
+  sensors:
+  - adsb

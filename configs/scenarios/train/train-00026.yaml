@@ -1,0 +1,33 @@
+format: fisra-scenario/1
+name: train-00026
+description: 'generated: overtaking, cooperative, conflict'
+duration_s: 90.2
+aircraft:
+- id: uav1
+  start:
+    north_m: 794.27
+    east_m: 255.23
+    alt_m: 278.67
+    airspeed_mps: 19.76
+    heading_deg: 197.814
+  target:
+    north_m: -1626.35
+    east_m: -522.61
+    alt_m: 278.67
+  sensors:
+  - radar
+  - adsb
+- id: uav2
+  start:
+    north_m: 1067.36
+    east_m: 323.78
+    alt_m: 297.07
+    airspeed_mps: 29.802
+    heading_deg: 201.349
+  target:
+    north_m: -1191.88
+    east_m: -559.28
+    alt_m: 297.07
+  sensors:
+  - radar
+  - adsb

@@ -1,0 +1,33 @@
+format: fisra-scenario/1
+name: train-00027
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 98.3
+aircraft:
+- id: uav1
+  start:
+    north_m: -1065.24
+    east_m: 184.2
+    alt_m: 145.26
+    airspeed_mps: 24.75
+    heading_deg: 350.189
+  target:
+    north_m: 1179.84
+    east_m: -204.02
+    alt_m: 145.26
+  sensors:
+  - radar
+  - adsb
+- id: uav2
+  start:
+    north_m: 594.6
+    east_m: 1060.05
+    alt_m: 141.28
+    airspeed_mps: 28.438
+    heading_deg: 240.176
+  target:
+    north_m: -543.45
+    east_m: -925.2
+    alt_m: 141.28
+  sensors:
+  - radar
+  - adsb

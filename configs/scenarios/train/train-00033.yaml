@@ -1,0 +1,33 @@
+format: fisra-scenario/1
+name: train-00033
+description: 'generated: head-on, cooperative, conflict'
+duration_s: 95.9
+aircraft:
+- id: uav1
+  start:
+    north_m: -406.02
+    east_m: -968.37
+    alt_m: 215.68
+    airspeed_mps: 25.283
+    heading_deg: 67.253
+  target:
+    north_m: 437.18
+    east_m: 1042.7
+    alt_m: 215.68
+  sensors:
+  - radar
+  - adsb
+- id: uav2
+  start:
+    north_m: 436.74
+    east_m: 1028.55
+    alt_m: 211.37
+    airspeed_mps: 26.743
+    heading_deg: 243.928
+  target:
+    north_m: -638.19
+    east_m: -1168.33
+    alt_m: 211.37
+  sensors:
+  - radar
+  - adsb

@@ -1,0 +1,33 @@
+format: fisra-scenario/1
+name: val-00007
+description: 'generated: head-on, cooperative, conflict'
+duration_s: 101.7
+aircraft:
+- id: uav1
+  start:
+    north_m: 1099.72
+    east_m: 378.31
+    alt_m: 264.53
+    airspeed_mps: 25.376
+    heading_deg: 198.984
+  target:
+    north_m: -1186.68
+    east_m: -408.22
+    alt_m: 264.53
+  sensors:
+  - radar
+  - adsb
+- id: uav2
+  start:
+    north_m: -837.2
+    east_m: -566.78
+    alt_m: 279.22
+    airspeed_mps: 19.033
+    heading_deg: 28.269
+  target:
+    north_m: 1461.3
+    east_m: 669.22
+    alt_m: 279.22
+  sensors:
+  - radar
+  - adsb

@@ -1,0 +1,31 @@
+format: fisra-scenario/1
+name: val-00093
+description: 'generated: crossing, radar-only, conflict'
+duration_s: 99.9
+aircraft:
+- id: uav1
+  start:
+    north_m: 90.61
+    east_m: 931.48
+    alt_m: 266.13
+    airspeed_mps: 18.37
+    heading_deg: 264.444
+  target:
+    north_m: -111.46
+    east_m: -1145.77
+    alt_m: 266.13
+  sensors:
+  - radar
+- id: uav2
+  start:
+    north_m: 1154.85
+    east_m: 539.5
+    alt_m: 279.26
+    airspeed_mps: 29.256
+    heading_deg: 205.479
+  target:
+    north_m: -1089.85
+    east_m: -530.18
+    alt_m: 279.26
+  sensors:
+  - radar

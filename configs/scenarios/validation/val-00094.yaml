@@ -1,0 +1,33 @@
+format: fisra-scenario/1
+name: val-00094
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 87.0
+aircraft:
+- id: uav1
+  start:
+    north_m: 343.4
+    east_m: -651.41
+    alt_m: 131.65
+    airspeed_mps: 18.069
+    heading_deg: 117.796
+  target:
+    north_m: -596.85
+    east_m: 1132.21
+    alt_m: 131.65
+  sensors:
+  - radar
+  - adsb
+- id: uav2
+  start:
+    north_m: -830.57
+    east_m: -417.18
+    alt_m: 150.64
+    airspeed_mps: 25.289
+    heading_deg: 26.637
+  target:
+    north_m: 988.64
+    east_m: 495.27
+    alt_m: 150.64
+  sensors:
+  - radar
+  - adsb

@@ -1,0 +1,33 @@
+format: fisra-scenario/1
+name: val-00097
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 102.0
+aircraft:
+- id: uav1
+  start:
+    north_m: 183.48
+    east_m: -1057.39
+    alt_m: 205.97
+    airspeed_mps: 21.455
+    heading_deg: 99.844
+  target:
+    north_m: -301.68
+    east_m: 1738.63
+    alt_m: 205.97
+  sensors:
+  - radar
+  - adsb
+- id: uav2
+  start:
+    north_m: 753.73
+    east_m: -630.55
+    alt_m: 184.9
+    airspeed_mps: 19.498
+    heading_deg: 140.803
+  target:
+    north_m: -955.74
+    east_m: 763.49
+    alt_m: 184.9
+  sensors:
+  - radar
+  - adsb

@@ -1,0 +1,175 @@
+"""``fisra train`` and ``fisra generate``."""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+from fisra_companion.cli.common import UsageError
+
+
+def scenario_files(items: list[str], what: str) -> list[Path]:
+    """Files and folders (every *.yaml inside) -> sorted scenario paths."""
+    paths: list[Path] = []
+    for item in items:
+        p = Path(item)
+        if p.is_dir():
+            paths += sorted(p.glob("*.yaml"))
+        elif p.is_file():
+            paths.append(p)
+        else:
+            raise UsageError(f"{what}: {item}: no such file or folder")
+    if not paths:
+        raise UsageError(f"{what}: no scenario files in {items}")
+    return paths
+
+
+def _train(args: argparse.Namespace) -> int:
+    from deap import __version__ as deap_version
+
+    from fisra_companion import training
+    from fisra_companion.fis import load_model, save_model
+    from fisra_companion.resources import config_path
+    from fisra_companion.scenario import load_scenario
+
+    if args.population < 4 or args.generations < 1:
+        raise UsageError("--population must be >= 4 and --generations >= 1")
+    start_path = Path(args.start) if args.start else config_path("fis/manual.yaml")
+    start = load_model(start_path)
+    train_paths = scenario_files(args.scenarios, "--scenarios")
+    val_paths = scenario_files(args.validation, "--validation") if args.validation else []
+    overlap = {p.resolve() for p in train_paths} & {p.resolve() for p in val_paths}
+    if overlap:
+        raise UsageError(
+            f"--validation shares {len(overlap)} files with --scenarios; keep them apart"
+        )
+    train_sc = [load_scenario(p) for p in train_paths]
+    val_sc = [load_scenario(p) for p in val_paths]
+    settings = training.GaSettings(
+        population=args.population, generations=args.generations, fitness=args.fitness
+    )
+    out = Path(args.out)
+    checkpoint = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
+    factory, client, cluster = None, None, None
+    if args.dask or args.workers:
+        from dask.distributed import Client, LocalCluster
+
+        if args.dask:
+            client = Client(args.dask)
+        else:
+            cluster = LocalCluster(
+                n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None
+            )
+            client = Client(cluster)
+        n = len(client.scheduler_info()["workers"]) or 1
+
+        def factory(*a):
+            return training.Evaluator(*a, client=client, chunks=n)
+
+    try:
+        state = training.train(start, train_sc, val_sc, settings, args.seed, checkpoint,
+                               resume=args.resume and Path(args.resume), evaluator_factory=factory,
+                               log=lambda m: print(m, file=sys.stderr))  # fmt: skip
+    finally:
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+    provenance = {
+        "kind": "trained",
+        "started_from": start_path.name,
+        "seed": args.seed,
+        "generations": settings.generations,
+        "ga": {"library": f"deap {deap_version}", **{k: v for k, v in settings.__dict__.items()}},
+        "fitness": {
+            "name": settings.fitness,
+            "start": round(state["start_fitness"], 6),
+            "best": round(state["best_fitness"], 6),
+        },
+        "training_scenarios": {
+            "count": len(train_paths),
+            "sha256": training.scenarios_hash(train_paths),
+        },
+        "validation": state["validation"][-1] if state["validation"] else None,
+        "command": "fisra train " + " ".join(shlex.quote(a) for a in args.argv),
+    }
+    save_model(training.trained_model(start, state, provenance), out)
+    report_dir = Path(args.report) if args.report else out.with_name(out.stem + "-report")
+    for p in [out, *training.write_report(state, report_dir)]:
+        print(p)
+    return 0
+
+
+def _generate(args: argparse.Namespace) -> int:
+    from fisra_companion.generate import CLASSES, EQUIPAGE, Mix, generate
+
+    mix = Mix(no_conflict=args.no_conflict)
+    if args.mix:
+        weights = dict(CLASSES_W := {c: 0.0 for c in CLASSES + EQUIPAGE})
+        for item in args.mix.split(","):
+            name, _, w = item.partition("=")
+            if name not in CLASSES_W:
+                raise UsageError(
+                    f"--mix: unknown class {name!r}; expected one of {sorted(CLASSES_W)}"
+                )
+            try:
+                weights[name] = float(w)
+            except ValueError:
+                raise UsageError(f"--mix: {name}: expected NAME=WEIGHT, got {item!r}") from None
+        cls = tuple(weights[c] for c in CLASSES)
+        eq = tuple(weights[c] for c in EQUIPAGE)
+        mix = Mix(
+            cls if any(cls) else Mix.classes, eq if any(eq) else Mix.equipage, args.no_conflict
+        )
+    paths = generate(args.count, args.seed, Path(args.out), args.prefix, mix)
+    print(f"{len(paths)} scenarios in {args.out}")
+    return 0
+
+
+def add_parsers(sub) -> None:
+    t = sub.add_parser("train", help="GA training of a FIS file (eq. 30-31)")
+    t.add_argument(
+        "--scenarios",
+        nargs="+",
+        required=True,
+        metavar="PATH",
+        help="training scenario files or folders",
+    )
+    t.add_argument(
+        "--validation", nargs="+", metavar="PATH", help="validation scenarios, never trained on"
+    )
+    t.add_argument("--out", required=True, metavar="FILE", help="the trained FIS file to write")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--generations", type=int, default=training_defaults("generations"))
+    t.add_argument("--population", type=int, default=training_defaults("population"))
+    t.add_argument("--fitness", choices=["normalised", "paper"], default="normalised")
+    t.add_argument("--start", metavar="FIS", help="initial FIS (default configs/fis/manual.yaml)")
+    t.add_argument("--resume", metavar="CHECKPOINT", help="continue a run from its checkpoint")
+    t.add_argument("--checkpoint", metavar="FILE", help="checkpoint path (default: OUT with .ckpt)")
+    t.add_argument("--report", metavar="DIR", help="training report folder (default: OUT-report)")
+    g = t.add_mutually_exclusive_group()
+    g.add_argument(
+        "--workers", type=int, metavar="N", help="fitness on a local Dask cluster of N workers"
+    )
+    g.add_argument("--dask", metavar="ADDRESS", help="fitness on a running Dask scheduler")
+    t.set_defaults(func=_train)
+
+    gen = sub.add_parser("generate", help="reproducible encounter sets (fisra-scenario/1 files)")
+    gen.add_argument("--count", type=int, required=True)
+    gen.add_argument("--seed", type=int, required=True)
+    gen.add_argument("--out", required=True, metavar="DIR")
+    gen.add_argument("--prefix", default="enc")
+    gen.add_argument(
+        "--mix", metavar="NAME=W,...", help="weights of encounter classes and equipages"
+    )
+    gen.add_argument("--no-conflict", type=float, default=0.0, metavar="FRACTION",
+                     help="fraction of encounters without a conflict (false-alert measurement)")  # fmt: skip
+    gen.set_defaults(func=_generate)
+
+
+def training_defaults(name: str):
+    from fisra_companion.training import GaSettings
+
+    return getattr(GaSettings, name)

@@ -1,0 +1,169 @@
+"""Reproducible encounter generation for small fixed-wing UAS below 1000 ft.
+
+An encounter is built backwards from its closest point of approach (CPA): each
+aircraft's heading, speed and CPA point are drawn, then its start is placed
+so that, under the target follower's speed law (eq. 18-19 with erratum 2),
+it reaches the CPA point at the drawn time. The nominal miss distances are
+therefore met to within the inner loops' lag (a few metres).
+
+Distributions (docs/generator.md):
+
+- class: head-on, crossing, overtaking, vertical, converging (3-4 aircraft), by ``mix`` weights;
+- time to CPA ~ U(45, 70) s; extra distance from CPA to target ~ U(1000, 2000) m;
+- speeds ~ U(18, 30) m/s; CPA height ~ U(120, 280) m above the origin;
+- horizontal miss at CPA ~ U(0, 120) m; vertical miss ~ U(-25, 25) m;
+- crossing angle ~ U(20, 160) deg; head-on within +-10 deg of 180;
+- overtaking: the faster at 1.3-1.8 x the slower's speed, within +-10 deg;
+- vertical: one aircraft climbs or descends through the other's level at 1-3 m/s;
+- equipage: cooperative (both avoid, radar + ADS-B), non-cooperative intruder
+  (no avoidance, no ADS-B out; the ownship has radar only), radar-only, ADS-B-only;
+- a fraction ``no_conflict`` of encounters have miss distances of 800-1500 m (false alerts).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from fisra_companion.core.dynamics import Limits
+from fisra_companion.scenario import FORMAT
+
+CLASSES = ("head-on", "crossing", "overtaking", "vertical", "converging")
+EQUIPAGE = ("cooperative", "noncooperative", "radar-only", "adsb-only")
+
+
+@dataclass(frozen=True)
+class Mix:
+    classes: tuple[float, ...] = (0.25, 0.3, 0.1, 0.15, 0.2)
+    equipage: tuple[float, ...] = (0.55, 0.2, 0.15, 0.1)
+    no_conflict: float = 0.0
+
+
+def distance_covered(v0: float, d0: float, t: float) -> float:
+    """Distance flown in ``t`` s by an aircraft starting at v0 toward a target d0 away,
+    under V = max(v0 / d0 * remaining, v_min) (the follower's speed law), in closed
+    form: exponential approach, then v_min once the law asks for less."""
+    k, v_min = v0 / d0, Limits.v_min_mps
+    if v0 <= v_min:
+        return v_min * t
+    t1 = math.log(v0 / v_min) / k  # when k * remaining falls to v_min
+    if t <= t1:
+        return d0 * (1 - math.exp(-k * t))
+    return d0 - v_min / k + v_min * (t - t1)
+
+
+def _start_for(v0: float, t_cpa: float, beyond: float) -> tuple[float, float]:
+    """(distance start->CPA, distance start->target) so the CPA point is reached at t_cpa."""
+    lo, hi = 1.0, v0 * t_cpa * 1.2 + 10
+    for _ in range(40):  # bisection on the start->CPA distance
+        mid = (lo + hi) / 2
+        if distance_covered(v0, mid + beyond, t_cpa) < mid:
+            hi = mid
+        else:
+            lo = mid
+    return lo, lo + beyond
+
+
+def _aircraft(
+    ident, cpa_ne, cpa_alt, heading, v0, t_cpa, beyond, rng, target_alt=None, climb=None, **extra
+):
+    s_cpa, d0 = _start_for(v0, t_cpa, beyond)
+    u = np.array([math.cos(heading), math.sin(heading)])
+    start = np.asarray(cpa_ne) - s_cpa * u
+    target = start + d0 * u
+    start_alt = cpa_alt if climb is None else cpa_alt - climb * t_cpa
+    a = {
+        "id": ident,
+        "start": {"north_m": round(float(start[0]), 2), "east_m": round(float(start[1]), 2),
+                  "alt_m": round(float(start_alt), 2), "airspeed_mps": round(v0, 3),
+                  "heading_deg": round(math.degrees(heading) % 360, 3)},
+        "target": {"north_m": round(float(target[0]), 2), "east_m": round(float(target[1]), 2),
+                   "alt_m": round(float(target_alt if target_alt is not None else cpa_alt), 2)},
+    }  # fmt: skip
+    if climb is not None:
+        a["climb_max_mps"] = round(abs(climb), 3)
+    a.update(extra)
+    return a
+
+
+def encounter(name: str, rng: np.random.Generator, mix: Mix = Mix()) -> dict:
+    """One scenario document (``fisra-scenario/1``)."""
+    cls = CLASSES[rng.choice(len(CLASSES), p=np.array(mix.classes) / sum(mix.classes))]
+    equip = EQUIPAGE[rng.choice(len(EQUIPAGE), p=np.array(mix.equipage) / sum(mix.equipage))]
+    conflict = rng.random() >= mix.no_conflict
+    t_cpa = rng.uniform(45, 70)
+    alt = rng.uniform(120, 280)
+    miss_h = rng.uniform(0, 120) if conflict else rng.uniform(800, 1500)
+    miss_v = rng.uniform(-25, 25)
+    psi0 = rng.uniform(-math.pi, math.pi)
+    v = lambda: float(rng.uniform(18, 30))  # noqa: E731
+    beyond = lambda: float(rng.uniform(1000, 2000))  # noqa: E731
+    side = np.array([-math.sin(psi0), math.cos(psi0)])
+    aircraft = []
+    if cls == "converging":
+        n = int(rng.integers(3, 5))
+        for k in range(n):
+            hdg = psi0 + 2 * math.pi * k / n + rng.uniform(-0.2, 0.2)
+            p = side * rng.uniform(-miss_h, miss_h) / 2
+            aircraft.append(
+                _aircraft(
+                    f"uav{k + 1}", p, alt + rng.uniform(-15, 15), hdg, v(), t_cpa, beyond(), rng
+                )
+            )
+    else:
+        if cls == "head-on":
+            rel = math.pi + rng.uniform(-0.17, 0.17)
+            v1, v2 = v(), v()
+        elif cls == "crossing":
+            rel = rng.choice([-1, 1]) * rng.uniform(math.radians(20), math.radians(160))
+            v1, v2 = v(), v()
+        elif cls == "overtaking":
+            rel = rng.uniform(-0.17, 0.17)
+            v1 = float(rng.uniform(18, 22))
+            v2 = min(v1 * rng.uniform(1.3, 1.8), 34.0)
+        else:  # vertical
+            rel = rng.uniform(-math.pi, math.pi)
+            v1, v2 = v(), v()
+        climb = float(rng.choice([-1, 1]) * rng.uniform(1, 3)) if cls == "vertical" else None
+        a1 = _aircraft("uav1", (0.0, 0.0), alt, psi0, v1, t_cpa, beyond(), rng)
+        target_alt = None if climb is None else alt + climb * 40
+        a2 = _aircraft("uav2", side * miss_h, alt + miss_v, psi0 + rel, v2, t_cpa, beyond(), rng,
+                       target_alt=target_alt, climb=climb)  # fmt: skip
+        aircraft = [a1, a2]
+    for k, a in enumerate(aircraft):
+        if equip == "cooperative":
+            a["sensors"] = ["radar", "adsb"]
+        elif equip == "radar-only":
+            a["sensors"] = ["radar"]
+        elif equip == "adsb-only":
+            a["sensors"] = ["adsb"]
+        else:  # non-cooperative: the others fly blind and unseen by ADS-B
+            a["sensors"] = ["radar"]
+            if k > 0:
+                a["avoidance"] = False
+                a["adsb_out"] = False
+    return {
+        "format": FORMAT,
+        "name": name,
+        "description": f"generated: {cls}, {equip}, {'conflict' if conflict else 'no conflict'}",
+        "duration_s": round(t_cpa + 40.0, 1),
+        "aircraft": aircraft,
+    }
+
+
+def generate(
+    count: int, seed: int, out_dir: Path, prefix: str = "enc", mix: Mix = Mix()
+) -> list[Path]:
+    rng = np.random.default_rng(seed)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for k in range(count):
+        doc = encounter(f"{prefix}-{k:05d}", rng, mix)
+        p = out_dir / f"{doc['name']}.yaml"
+        p.write_text(yaml.safe_dump(doc, sort_keys=False, width=120))
+        paths.append(p)
+    return paths

@@ -1,0 +1,445 @@
+"""GA training of a FIS file (paper §2.6.3, eq. 30-31), with DEAP.
+
+The genome (docs/training.md):
+
+- real genes: every membership-function parameter of every variable, in file
+  order (``FIS.parameter_layout``). Trapezoids and triangles are *repaired*
+  after crossover and mutation (breakpoints sorted, kept within one span of
+  the universe), so no individual is invalid;
+- integer genes: every rule consequent, as a term index.
+
+Fitness (lower is better) is the mean over the training encounters of a
+per-encounter cost, evaluated by the lock-step simulator for the whole
+population at once (each individual is a parameter lane of one FIS):
+
+- ``normalised`` (default, SPEC §6 erratum 6): sum over aircraft of the extra
+  path fraction versus no avoidance (capped at 5), + 10 per NMAC, + 10 per
+  collision, + 2 x max(0, 1 - min slant / 304.8 m). Any NMAC or collision
+  therefore costs more than any detour;
+- ``paper``: eq. 30-31 as printed, sum of path lengths [m] + 30 / d_CPA [m].
+
+Training is deterministic: DEAP draws from Python's ``random`` seeded with
+``--seed``; fitness is a pure function of the genome, so distributing it on
+Dask changes nothing.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import pickle
+import random
+import sys
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from fisra_companion import metrics, simulate
+from fisra_companion.avoidance import AvoidanceConfig
+from fisra_companion.core.detection import detector
+from fisra_companion.encounter_controller import EncounterController
+from fisra_companion.fis import FIS
+from fisra_companion.fis.model import FisModel, Rule, Term
+from fisra_companion.scenario import Scenario
+
+FITNESSES = ("normalised", "paper")
+NMAC_PENALTY = 10.0
+DETOUR_CAP = 5.0
+
+
+@dataclass(frozen=True)
+class GaSettings:
+    population: int = 32
+    generations: int = 30
+    cxpb: float = 0.6  # probability that a pair is crossed over
+    mutpb: float = 0.5  # probability that an individual is mutated
+    indpb: float = 0.08  # per-gene mutation probability
+    sigma_frac: float = 0.06  # Gaussian mutation sigma, as a fraction of the universe width
+    tournament: int = 3
+    elite: int = 2
+    fitness: str = "normalised"
+    validate_every: int = 5
+
+
+# --- genome -----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Genome:
+    """Where the genes go and how to keep them valid."""
+
+    n_real: int
+    n_int: int
+    sigma: np.ndarray  # (n_real,) mutation sigma per real gene
+    lo: np.ndarray  # (n_real,) bounds for repair
+    hi: np.ndarray
+    sort_groups: tuple[tuple[int, int], ...]  # (start, stop) of each trapezoid/triangle term
+    positive: tuple[int, ...]  # genes that must stay > 0 (Gaussian sigma, bell width)
+    n_terms: np.ndarray  # (n_int,) terms of the output each integer gene indexes
+
+    @classmethod
+    def of(cls, fis: FIS, sigma_frac: float) -> Genome:
+        reals, ints = fis.parameter_layout()
+        spans, groups, positive, i = [], [], [], 0
+        lows, highs = [], []
+        for s in fis.model.systems:
+            for v in s.inputs + s.outputs:
+                lo, hi = v.universe
+                for t in v.terms:
+                    n = len(t.params)
+                    spans += [hi - lo] * n
+                    lows += [lo - (hi - lo)] * n
+                    highs += [hi + (hi - lo)] * n
+                    if t.kind in ("trapezoid", "triangle"):
+                        groups.append((i, i + n))
+                    elif t.kind == "gaussian":
+                        positive.append(i + 1)
+                    else:
+                        positive.append(i)
+                    i += n
+        assert i == sum(n for *_, n in reals)
+        return cls(
+            n_real=i,
+            n_int=len(ints),
+            sigma=np.array(spans) * sigma_frac,
+            lo=np.array(lows),
+            hi=np.array(highs),
+            sort_groups=tuple(groups),
+            positive=tuple(positive),
+            n_terms=np.array([n for *_, n in ints]),
+        )
+
+    def split(self, genes) -> tuple[np.ndarray, np.ndarray]:
+        g = np.asarray(genes, dtype=float)
+        return g[..., : self.n_real], np.rint(g[..., self.n_real :]).astype(np.intp)
+
+    def repair(self, genes: list[float]) -> None:
+        """In place: clip, order breakpoints, keep widths positive, ints in range."""
+        g = np.asarray(genes, dtype=float)
+        r = np.clip(g[: self.n_real], self.lo, self.hi)
+        for a, b in self.sort_groups:
+            r[a:b] = np.sort(r[a:b])
+        for k in self.positive:
+            r[k] = max(abs(r[k]), 1e-6)
+        ints = np.clip(np.rint(g[self.n_real :]), 0, self.n_terms - 1)
+        genes[:] = [*r.tolist(), *ints.tolist()]
+
+
+def model_with_genes(model: FisModel, reals: np.ndarray, ints: np.ndarray) -> FisModel:
+    """The FIS model whose parameters are the given gene vectors (file order)."""
+    ri = ii = 0
+    systems = []
+    for s in model.systems:
+        new_vars = []
+        for v in s.inputs + s.outputs:
+            terms = []
+            for t in v.terms:
+                n = len(t.params)
+                terms.append(Term(t.name, t.kind, tuple(float(x) for x in reals[ri : ri + n])))
+                ri += n
+            new_vars.append(replace(v, terms=tuple(terms)))
+        inputs, outputs = tuple(new_vars[: len(s.inputs)]), tuple(new_vars[len(s.inputs) :])
+        rules = [list(r.consequents) for r in s.rules]
+        for v in outputs:
+            for r, rule in enumerate(s.rules):
+                for c, (var, _) in enumerate(rule.consequents):
+                    if var == v.name:
+                        rules[r][c] = (var, v.terms[int(ints[ii])].name)
+                        ii += 1
+        new_rules = tuple(
+            Rule(r.antecedents, tuple(c), r.connective, r.weight)
+            for r, c in zip(s.rules, rules, strict=True)
+        )
+        systems.append(replace(s, inputs=inputs, outputs=outputs, rules=new_rules))
+    return replace(model, systems=tuple(systems))
+
+
+# --- fitness ----------------------------------------------------------------------------
+
+
+def encounter_cost(result: dict, baseline: dict, fitness: str) -> float:
+    if fitness == "paper":  # eq. 30-31 as printed: path lengths [m] + rho_x / d_CPA
+        return sum(result["path_length_m"].values()) + 30.0 / max(
+            result["min_slant_m"] or 1e-3, 1e-3
+        )
+    detour = 0.0
+    for a, c in result["path_cost_m"].items():
+        b = baseline["path_cost_m"][a]
+        detour += (c - b) / b if b > 0 else 0.0
+    slant = result["min_slant_m"] if result["min_slant_m"] is not None else math.inf
+    shortfall = max(0.0, 1.0 - slant / (2 * metrics.NMAC_HORIZONTAL_M))
+    return (
+        min(max(detour, 0.0), DETOUR_CAP)
+        + NMAC_PENALTY * (result["nmac"] + result["collision"])
+        + 2.0 * shortfall
+    )
+
+
+def simulate_population(
+    model: FisModel, genes: np.ndarray, scenarios: list[Scenario], cfg: AvoidanceConfig
+) -> list[list[dict]]:
+    """Fly every individual (row of ``genes``) on every scenario in one lock-step batch;
+    returns results[individual][scenario]."""
+    base = FIS(model)
+    n_real = base.parameter_vectors()[0].size
+    fis = base.with_parameters(genes[:, :n_real], np.rint(genes[:, n_real:]).astype(np.intp))
+    n_ind, n_sc = genes.shape[0], len(scenarios)
+    batch = simulate.pack(list(scenarios) * n_ind)
+    lanes = np.repeat(np.arange(n_ind), n_sc)[:, None] * np.ones(batch.shape[1], dtype=np.intp)
+    ctrl = EncounterController(batch, fis, cfg, seed=0, fis_lane=lanes)
+    run = simulate.run(batch, ctrl, record_fields=simulate.POSITIONS)
+    ra = detector(cfg.thresholds).ra
+    res = metrics.encounter_metrics(
+        run, metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m), ctrl.alerted
+    )
+    return [res[i * n_sc : (i + 1) * n_sc] for i in range(n_ind)]
+
+
+def population_fitness(model, genes, scenarios, baseline, fitness, cfg) -> np.ndarray:
+    """Mean encounter cost per individual; a pure function (safe to distribute)."""
+    results = simulate_population(model, np.asarray(genes, dtype=float), scenarios, cfg)
+    return np.array(
+        [
+            np.mean([encounter_cost(r, b, fitness) for r, b in zip(rs, baseline, strict=True)])
+            for rs in results
+        ]
+    )
+
+
+def baseline_results(scenarios: list[Scenario]) -> list[dict]:
+    from fisra_companion.evaluate import run_scenarios
+
+    return run_scenarios(scenarios)[0]
+
+
+def summary(results: list[dict], baseline: list[dict]) -> dict:
+    """Validation figures: NMAC risk ratio, induced NMACs, collisions, median extra path."""
+    nmac = sum(r["nmac"] for r in results)
+    nmac0 = sum(b["nmac"] for b in baseline)
+    induced = sum(r["nmac"] and not b["nmac"] for r, b in zip(results, baseline, strict=True))
+    extra = [
+        100.0 * (c - b["path_cost_m"][a]) / b["path_cost_m"][a]
+        for r, b in zip(results, baseline, strict=True)
+        for a, c in r["path_cost_m"].items()
+        if r["time_avoiding_s"][a]
+    ]
+    return {
+        "encounters": len(results),
+        "nmac": nmac,
+        "nmac_without": nmac0,
+        "risk_ratio": nmac / nmac0 if nmac0 else 0.0,
+        "induced_nmac": induced,
+        "collisions": sum(r["collision"] for r in results),
+        "median_extra_path_pct": float(np.median(extra)) if extra else 0.0,
+    }
+
+
+# --- the GA -----------------------------------------------------------------------------
+
+
+class Evaluator:
+    """Fitness of a list of genomes, in process or on Dask."""
+
+    def __init__(self, model, scenarios, baseline, fitness, cfg, client=None, chunks: int = 1):
+        self.args = (model, scenarios, baseline, fitness, cfg)
+        self.client = client
+        self.chunks = chunks
+        if client is not None:
+            self.remote = client.scatter(list(self.args), broadcast=True)
+
+    def __call__(self, genes: np.ndarray) -> np.ndarray:
+        if self.client is None:
+            model, scenarios, baseline, fitness, cfg = self.args
+            return population_fitness(model, genes, scenarios, baseline, fitness, cfg)
+        parts = np.array_split(np.arange(len(genes)), min(self.chunks, len(genes)))
+        m, s, b, f, c = self.remote
+        futures = [
+            self.client.submit(population_fitness, m, genes[p], s, b, f, c, pure=False)
+            for p in parts
+            if p.size
+        ]
+        return np.concatenate(self.client.gather(futures))
+
+
+def _progress(
+    gen: int, total: int, best: float, mean: float, started: float, done_before: int
+) -> None:
+    done = gen - done_before
+    eta = (time.time() - started) / max(done, 1) * (total - gen)
+    bar = "#" * int(30 * gen / total)
+    line = f"[{bar:<30}] gen {gen}/{total} best {best:.4f} mean {mean:.4f} ETA {int(eta // 60)}m{int(eta % 60):02d}s"
+    end = "\r" if sys.stderr.isatty() and gen < total else "\n"
+    print(line, end=end, file=sys.stderr, flush=True)
+
+
+def scenarios_hash(paths: list[Path]) -> str:
+    h = hashlib.sha256()
+    for p in sorted(paths, key=lambda q: q.name):
+        h.update(p.name.encode())
+        h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def train(
+    start: FisModel,
+    train_scenarios: list[Scenario],
+    validation: list[Scenario],
+    settings: GaSettings,
+    seed: int,
+    checkpoint: Path,
+    resume: Path | None = None,
+    evaluator_factory=None,
+    log=print,
+) -> dict:
+    """Run the GA; returns the state dict (best genes, logbook, validation history)."""
+    from deap import base, creator, tools
+
+    if not hasattr(creator, "FisraFitness"):
+        creator.create("FisraFitness", base.Fitness, weights=(-1.0,))
+        creator.create("FisraIndividual", list, fitness=creator.FisraFitness)
+    fis0 = FIS(start)
+    genome = Genome.of(fis0, settings.sigma_frac)
+    cfg = AvoidanceConfig()
+    baseline = baseline_results(train_scenarios)
+    val_baseline = baseline_results(validation) if validation else []
+    evaluate = (evaluator_factory or Evaluator)(
+        start, train_scenarios, baseline, settings.fitness, cfg
+    )
+
+    toolbox = base.Toolbox()
+    toolbox.register("mate", tools.cxUniform, indpb=0.5)
+    toolbox.register("select", tools.selTournament, tournsize=settings.tournament)
+
+    def mutate(ind):
+        reals = ind[: genome.n_real]
+        tools.mutGaussian(reals, mu=0.0, sigma=genome.sigma.tolist(), indpb=settings.indpb)
+        ints = [int(x) for x in ind[genome.n_real :]]
+        ints = tools.mutUniformInt(
+            ints, low=[0] * genome.n_int, up=(genome.n_terms - 1).tolist(), indpb=settings.indpb / 2
+        )[0]
+        ind[:] = [*reals, *map(float, ints)]
+
+    def assign(pop):
+        todo = [ind for ind in pop if not ind.fitness.valid]
+        if todo:
+            for ind, f in zip(todo, evaluate(np.array(todo, dtype=float)), strict=True):
+                ind.fitness.values = (float(f),)
+
+    if resume:
+        state = pickle.loads(Path(resume).read_bytes())
+        random.setstate(state["random"])
+        pop = [creator.FisraIndividual(g) for g in state["population"]]
+        for ind, f in zip(pop, state["fitness"], strict=True):
+            ind.fitness.values = (f,)
+        first_gen = state["generation"] + 1
+    else:
+        random.seed(seed)
+        r0, i0 = fis0.parameter_vectors()
+        first = creator.FisraIndividual([*r0.tolist(), *map(float, i0.tolist())])
+        pop = [first]
+        for _ in range(settings.population - 1):
+            ind = creator.FisraIndividual(list(first))
+            mutate(ind)
+            genome.repair(ind)
+            pop.append(ind)
+        assign(pop)
+        state = {"logbook": [], "validation": [], "settings": settings.__dict__, "seed": seed}
+        first_gen = 1
+        state["logbook"].append(_log_entry(0, pop))
+
+    started = time.time()
+    for gen in range(first_gen, settings.generations + 1):
+        elite = [creator.FisraIndividual(i) for i in tools.selBest(pop, settings.elite)]
+        for e, src in zip(elite, tools.selBest(pop, settings.elite), strict=True):
+            e.fitness.values = src.fitness.values
+        offspring = [
+            creator.FisraIndividual(i) for i in toolbox.select(pop, len(pop) - settings.elite)
+        ]
+        for a, b in zip(offspring[::2], offspring[1::2], strict=False):
+            if random.random() < settings.cxpb:
+                toolbox.mate(a, b)
+        for ind in offspring:
+            if random.random() < settings.mutpb:
+                mutate(ind)
+            genome.repair(ind)
+        assign(offspring)
+        pop = elite + offspring
+        entry = _log_entry(gen, pop)
+        state["logbook"].append(entry)
+        if validation and (gen % settings.validate_every == 0 or gen == settings.generations):
+            best = tools.selBest(pop, 1)[0]
+            res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
+            v = {"generation": gen, **summary(res, val_baseline)}
+            state["validation"].append(v)
+            log(f"validation gen {gen}: NMAC {v['nmac']}/{v['nmac_without']} (risk ratio {v['risk_ratio']:.3f}), "
+                f"collisions {v['collisions']}, median extra path {v['median_extra_path_pct']:.2f} %")  # fmt: skip
+        state.update(
+            generation=gen,
+            population=[list(i) for i in pop],
+            fitness=[i.fitness.values[0] for i in pop],
+            random=random.getstate(),
+        )
+        tmp = checkpoint.with_suffix(checkpoint.suffix + ".tmp")
+        tmp.write_bytes(pickle.dumps(state))
+        tmp.replace(checkpoint)
+        _progress(gen, settings.generations, entry["best"], entry["mean"], started, first_gen - 1)
+    best = tools.selBest(pop, 1)[0]
+    state["best_genes"] = list(best)
+    state["best_fitness"] = best.fitness.values[0]
+    state["start_fitness"] = state["logbook"][0]["start"]
+    state["genome"] = genome
+    return state
+
+
+def _log_entry(gen: int, pop) -> dict:
+    f = [i.fitness.values[0] for i in pop]
+    return {
+        "generation": gen,
+        "best": float(min(f)),
+        "mean": float(np.mean(f)),
+        "start": float(pop[0].fitness.values[0]),
+    }
+
+
+def trained_model(start: FisModel, state: dict, provenance: dict) -> FisModel:
+    genome: Genome = state["genome"]
+    reals, ints = genome.split(state["best_genes"])
+    model = model_with_genes(start, reals, ints)
+    return replace(model, name=f"{start.name}-trained", provenance=provenance)
+
+
+def write_report(state: dict, out_dir: Path) -> list[Path]:
+    """Fitness curve PNG and a validation table (Markdown)."""
+    from fisra_companion.fis.plot import _pyplot
+
+    plt = _pyplot()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    gens = [e["generation"] for e in state["logbook"]]
+    fig, ax = plt.subplots(figsize=(6, 3.5), dpi=110)
+    ax.plot(gens, [e["best"] for e in state["logbook"]], label="best")
+    ax.plot(gens, [e["mean"] for e in state["logbook"]], label="mean", alpha=0.7)
+    ax.set(
+        xlabel="generation",
+        ylabel=f"fitness ({state['settings']['fitness']}, lower is better)",
+        yscale="log",
+    )
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    curve = out_dir / "fitness.png"
+    fig.savefig(curve)
+    plt.close(fig)
+    lines = ["| generation | NMAC | NMAC without | risk ratio | induced NMAC | collisions | median extra path [%] |",
+             "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for v in state["validation"]:
+        lines.append(f"| {v['generation']} | {v['nmac']} | {v['nmac_without']} | {v['risk_ratio']:.3f} | "
+                     f"{v['induced_nmac']} | {v['collisions']} | {v['median_extra_path_pct']:.2f} |")  # fmt: skip
+    table = out_dir / "validation.md"
+    table.write_text("\n".join(lines) + "\n")
+    (out_dir / "logbook.json").write_text(
+        json.dumps({"logbook": state["logbook"], "validation": state["validation"]}, indent=1)
+    )
+    return [curve, table, out_dir / "logbook.json"]
