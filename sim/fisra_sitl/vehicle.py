@@ -1,0 +1,150 @@
+"""One simulated autopilot's MAVLink side: modes, GUIDED targets, stream rates,
+commands and their ACKs, with ArduPlane's rules (SPEC §4).
+
+The vehicle's physics is not here: the SITL steps every aircraft together
+with the shared dynamics core and asks each vehicle for its command.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from pymavlink.dialects.v20 import ardupilotmega as mav
+
+# ArduPlane custom modes (PLANE_MODE).
+MANUAL, CIRCLE, FBWA, AUTO, RTL, LOITER, GUIDED = 0, 1, 5, 10, 11, 12, 15
+MODE_NAMES = {0: "MANUAL", 1: "CIRCLE", 2: "STABILIZE", 5: "FBWA", 6: "FBWB", 7: "CRUISE", 10: "AUTO",
+              11: "RTL", 12: "LOITER", 15: "GUIDED"}  # fmt: skip
+
+# Streams and their REQUEST_DATA_STREAM groups; a fresh link gets 1 Hz of each.
+STREAMS = {
+    "HEARTBEAT": None,
+    "SYS_STATUS": mav.MAV_DATA_STREAM_EXTENDED_STATUS,
+    "GLOBAL_POSITION_INT": mav.MAV_DATA_STREAM_POSITION,
+    "ATTITUDE": mav.MAV_DATA_STREAM_EXTRA1,
+    "VFR_HUD": mav.MAV_DATA_STREAM_EXTRA2,
+    "NAV_CONTROLLER_OUTPUT": mav.MAV_DATA_STREAM_EXTENDED_STATUS,
+    "ADSB_VEHICLE": mav.MAV_DATA_STREAM_EXTRA3,
+    "OBSTACLE_DISTANCE_3D": None,  # the radar's own rate
+}
+MSG_IDS = {
+    "HEARTBEAT": 0, "SYS_STATUS": 1, "GLOBAL_POSITION_INT": 33, "ATTITUDE": 30, "VFR_HUD": 74,
+    "NAV_CONTROLLER_OUTPUT": 62, "ADSB_VEHICLE": 246, "OBSTACLE_DISTANCE_3D": 11037,
+}  # fmt: skip
+DEFAULT_INTERVAL_S = {name: 1.0 for name in STREAMS} | {"OBSTACLE_DISTANCE_3D": 0.1}
+GUIDED_ONLY = (
+    mav.MAV_CMD_GUIDED_CHANGE_SPEED,
+    mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE,
+    mav.MAV_CMD_GUIDED_CHANGE_HEADING,
+)
+
+
+@dataclass
+class Guided:
+    """GUIDED targets: what the plane holds. None = not commanded (loiter)."""
+
+    heading_rad: float | None = None
+    alt_m: float | None = None  # above the origin
+    airspeed_mps: float | None = None
+    position_ne: tuple[float, float] | None = None  # DO_REPOSITION / position targets
+
+
+@dataclass
+class Vehicle:
+    index: int
+    sysid: int
+    v_min_mps: float
+    v_max_mps: float
+    mode: int = AUTO
+    guided: Guided = field(default_factory=Guided)
+    loiter_centre: tuple[float, float] = (0.0, 0.0)
+    interval_s: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_INTERVAL_S))
+    next_due_s: dict[str, float] = field(default_factory=lambda: {n: 0.0 for n in STREAMS})
+    counts: dict[str, int] = field(default_factory=dict)
+
+    def count(self, key: str) -> None:
+        self.counts[key] = self.counts.get(key, 0) + 1
+
+    # --- modes -----------------------------------------------------------------------
+
+    def set_mode(self, mode: int, here_ne: tuple[float, float]) -> bool:
+        if mode not in MODE_NAMES:
+            return False
+        if mode != self.mode and mode in (GUIDED, LOITER, CIRCLE):
+            self.loiter_centre = here_ne
+        if mode == GUIDED and self.mode != GUIDED:
+            self.guided = Guided()  # entering GUIDED: loiter until told otherwise
+        self.mode = mode
+        return True
+
+    # --- commands --------------------------------------------------------------------
+
+    def command(self, cmd: int, p: list[float], here_ne, to_ne, frame: int | None = None) -> int:
+        """Apply a COMMAND_LONG/INT; returns the MAV_RESULT ArduPlane would give.
+        ``p`` are params 1-7 (for COMMAND_INT, 5-7 are x, y, z already scaled)."""
+        if cmd in GUIDED_ONLY and self.mode != GUIDED:
+            return mav.MAV_RESULT_FAILED
+        if cmd == mav.MAV_CMD_GUIDED_CHANGE_HEADING:
+            if not (0.0 <= p[1] < 360.0) or not math.isfinite(p[1]):
+                return mav.MAV_RESULT_DENIED
+            self.guided.heading_rad = math.radians(p[1])
+            self.guided.position_ne = None
+            return mav.MAV_RESULT_ACCEPTED
+        if cmd == mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE:
+            if not math.isfinite(p[6]):
+                return mav.MAV_RESULT_DENIED
+            self.guided.alt_m = p[6]
+            return mav.MAV_RESULT_ACCEPTED
+        if cmd == mav.MAV_CMD_GUIDED_CHANGE_SPEED:
+            if not (self.v_min_mps <= p[1] <= self.v_max_mps):
+                return mav.MAV_RESULT_DENIED
+            self.guided.airspeed_mps = p[1]
+            return mav.MAV_RESULT_ACCEPTED
+        if cmd == mav.MAV_CMD_DO_SET_MODE:
+            return (
+                mav.MAV_RESULT_ACCEPTED
+                if self.set_mode(int(p[1]), here_ne)
+                else mav.MAV_RESULT_DENIED
+            )
+        if cmd == mav.MAV_CMD_DO_REPOSITION:
+            if not (math.isfinite(p[4]) and math.isfinite(p[5])):
+                return mav.MAV_RESULT_DENIED
+            self.set_mode(GUIDED, here_ne)
+            self.guided.position_ne = to_ne(p[4], p[5])
+            self.guided.heading_rad = None
+            if math.isfinite(p[6]):
+                self.guided.alt_m = p[6]
+            return mav.MAV_RESULT_ACCEPTED
+        if cmd == mav.MAV_CMD_SET_MESSAGE_INTERVAL:
+            name = next((n for n, i in MSG_IDS.items() if i == int(p[0])), None)
+            if name is None:
+                return mav.MAV_RESULT_DENIED
+            us = p[1]
+            self.interval_s[name] = (
+                DEFAULT_INTERVAL_S[name] if us == 0 else (math.inf if us < 0 else us / 1e6)
+            )
+            self.next_due_s[name] = 0.0
+            return mav.MAV_RESULT_ACCEPTED
+        if cmd == mav.MAV_CMD_REQUEST_MESSAGE:
+            name = next((n for n, i in MSG_IDS.items() if i == int(p[0])), None)
+            if name is None:
+                return mav.MAV_RESULT_UNSUPPORTED
+            self.next_due_s[name] = 0.0  # send it now
+            return mav.MAV_RESULT_ACCEPTED
+        if cmd in (mav.MAV_CMD_COMPONENT_ARM_DISARM, mav.MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES):
+            return mav.MAV_RESULT_ACCEPTED
+        return mav.MAV_RESULT_UNSUPPORTED
+
+    def request_data_stream(self, stream_id: int, rate_hz: int, start: int) -> None:
+        for name, group in STREAMS.items():
+            if group is not None and (stream_id == mav.MAV_DATA_STREAM_ALL or stream_id == group):
+                self.interval_s[name] = 1.0 / rate_hz if (start and rate_hz > 0) else math.inf
+                self.next_due_s[name] = 0.0
+
+    def due(self, name: str, t_s: float) -> bool:
+        """True (once per interval) when stream ``name`` is due at sim time ``t_s``."""
+        if t_s + 1e-9 < self.next_due_s[name]:
+            return False
+        self.next_due_s[name] = t_s + self.interval_s[name]  # inf: off (after a one-shot request)
+        return True

@@ -1,0 +1,173 @@
+"""The bundled SITL over real UDP sockets: ArduPlane's rules, streams, truth, faults, signing, MAVSDK."""
+
+from __future__ import annotations
+
+import asyncio
+import math
+
+import numpy as np
+import pytest
+from conftest import SCENARIOS, run_cli
+from mav import Gcs, free_base_port, mav, start
+
+from fisra_companion import trajectory
+
+PAPER = SCENARIOS / "paper-head-on.yaml"
+
+
+@pytest.fixture
+def sitl():
+    procs = []
+
+    def launch(*args, scenario=PAPER, speedup=10):
+        port = free_base_port()
+        gcs = Gcs(port)
+        p = start("fisra-sitl", scenario, "--port", port, "--speedup", speedup, *args)
+        procs.append((p, gcs))
+        return p, gcs, port
+
+    yield launch
+    for p, gcs in procs:
+        if p.poll() is None:
+            p.kill()
+        p.wait(10)
+        gcs.close()
+
+
+def test_guided_rules_like_arduplane(sitl):
+    p, gcs, _ = sitl(speedup=10)
+    hb = gcs.connect()
+    assert hb.type == mav.MAV_TYPE_FIXED_WING and hb.autopilot == mav.MAV_AUTOPILOT_ARDUPILOTMEGA
+    assert hb.custom_mode == 10 and hb.base_mode & mav.MAV_MODE_FLAG_SAFETY_ARMED  # AUTO, armed
+    gcs.request_streams(10)
+    heading = mav.MAV_CMD_GUIDED_CHANGE_HEADING
+    gcs.command_int(heading, 1, 90.0)
+    assert gcs.ack(heading) == mav.MAV_RESULT_FAILED  # not in GUIDED
+    assert gcs.set_mode(15) == mav.MAV_RESULT_ACCEPTED
+    assert gcs.wait("HEARTBEAT", cond=lambda m: m.custom_mode == 15) is not None
+    gcs.command_int(heading, 1, 400.0)
+    assert gcs.ack(heading) == mav.MAV_RESULT_DENIED  # outside [0, 360)
+    gcs.command_int(heading, 1, 90.0)
+    assert gcs.ack(heading) == mav.MAV_RESULT_ACCEPTED
+    gcs.command_int(mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE, z=340.0)
+    assert gcs.ack(mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE) == mav.MAV_RESULT_ACCEPTED
+    gcs.command_int(mav.MAV_CMD_GUIDED_CHANGE_SPEED, 0, 80.0)
+    assert gcs.ack(mav.MAV_CMD_GUIDED_CHANGE_SPEED) == mav.MAV_RESULT_DENIED  # beyond v_max
+    gcs.command_int(mav.MAV_CMD_GUIDED_CHANGE_SPEED, 0, 20.0)
+    assert gcs.ack(mav.MAV_CMD_GUIDED_CHANGE_SPEED) == mav.MAV_RESULT_ACCEPTED
+    gcs.command_long(31999)
+    assert gcs.ack(31999) == mav.MAV_RESULT_UNSUPPORTED
+    # Settle: 30 s of vehicle time (3 s of wall time at speedup 10).
+    first = gcs.wait("GLOBAL_POSITION_INT").time_boot_ms
+    pos = gcs.wait("GLOBAL_POSITION_INT", 20, cond=lambda m: m.time_boot_ms > first + 30000)
+    hud = gcs.wait("VFR_HUD", 5)
+    assert abs(pos.hdg / 100 - 90) <= 5
+    assert abs(pos.relative_alt / 1000 - 340) <= 5
+    assert abs(hud.airspeed - 20) <= 1
+
+
+def test_fresh_link_streams_at_1hz_until_asked(sitl):
+    p, gcs, _ = sitl(speedup=5)
+    gcs.connect()
+
+    def rate(seconds=4.0):  # messages per second of *vehicle* time
+        msgs = []
+        m0 = gcs.wait("GLOBAL_POSITION_INT")
+        while True:
+            m = gcs.wait("GLOBAL_POSITION_INT")
+            msgs.append(m)
+            if m.time_boot_ms - m0.time_boot_ms >= seconds * 1000:
+                return len(msgs) / ((m.time_boot_ms - m0.time_boot_ms) / 1000)
+
+    assert rate() == pytest.approx(1.0, abs=0.3)
+    gcs.command_long(mav.MAV_CMD_SET_MESSAGE_INTERVAL, 33, 100000)
+    assert gcs.ack(mav.MAV_CMD_SET_MESSAGE_INTERVAL) == mav.MAV_RESULT_ACCEPTED
+    assert rate() == pytest.approx(10.0, abs=1.5)
+
+
+def test_truth_matches_fast_time_evaluator(sitl, tmp_path):
+    truth = tmp_path / "truth.csv"
+    p, gcs, _ = sitl("--truth", truth, speedup=50)
+    assert p.wait(60) == 0, p.stderr.read()
+    assert (
+        run_cli(
+            "fisra", "eval", PAPER, "--no-avoidance", "--trajectories", tmp_path / "eval"
+        ).returncode
+        == 0
+    )
+    a, b = trajectory.read(truth), trajectory.read(tmp_path / "eval" / "paper-head-on.csv")
+    for ident in ("uav1", "uav2"):
+        ta, tb = a[ident]["t_s"], b[ident]["t_s"]
+        assert np.diff(ta).max() <= 0.1 + 1e-6  # 10 Hz
+        common, ia, ib = np.intersect1d(np.round(ta, 3), np.round(tb, 3), return_indices=True)
+        assert common.size > 1400
+        for col in ("north_m", "east_m", "alt_m"):
+            assert np.abs(a[ident][col][ia] - b[ident][col][ib]).max() < 1.0
+        assert a[ident]["avoiding"].max() == 0
+
+
+def test_packet_loss_degrades_but_nothing_crashes(sitl):
+    p, gcs, _ = sitl("--loss", "0.2", "--duration", "40", speedup=10)
+    gcs.connect()
+    gcs.request_streams(10)
+    got = 0
+    first = gcs.wait("GLOBAL_POSITION_INT")
+    last = first
+    while last is not None and last.time_boot_ms - first.time_boot_ms < 20000:
+        last = gcs.wait("GLOBAL_POSITION_INT", 5)
+        got += 1
+    assert last is not None
+    assert 100 < got < 200  # 10 Hz for 20 s, less about 20 % lost
+    assert p.wait(30) == 0
+
+
+def test_signing_ignores_unsigned_commands(sitl, tmp_path):
+    key = bytes(range(32))
+    kf = tmp_path / "key"
+    kf.write_bytes(key)
+    p, unsigned, port = sitl("--signing-key", kf, speedup=5)
+    unsigned.connect()
+    unsigned.set_mode(15)
+    hb = unsigned.wait("HEARTBEAT", 3)
+    assert hb.custom_mode == 10  # still AUTO: the unsigned SET_MODE was ignored
+    assert hb.get_header().incompat_flags & mav.MAVLINK_IFLAG_SIGNED  # and the vehicle signs
+    unsigned.close()
+    signed = Gcs(port, key=key)
+    signed.connect()
+    assert signed.set_mode(15) == mav.MAV_RESULT_ACCEPTED
+    assert signed.wait("HEARTBEAT", 3, cond=lambda m: m.custom_mode == 15) is not None
+    signed.close()
+
+
+def test_mavsdk_reads_the_vehicle(sitl):
+    pytest.importorskip("mavsdk")
+    from mavsdk import System
+
+    port = free_base_port()
+    p = start("fisra-sitl", PAPER, "--port", port, "--speedup", 2)
+
+    async def read():
+        drone = System(port=50000 + port % 10000)
+        await drone.connect(system_address=f"udpin://0.0.0.0:{port}")
+        async for state in drone.core.connection_state():
+            if state.is_connected:
+                break
+        async for pos in drone.telemetry.position():
+            break
+        async for hdg in drone.telemetry.heading():
+            break
+        async for att in drone.telemetry.attitude_euler():
+            break
+        return pos, hdg, att
+
+    try:
+        pos, hdg, att = asyncio.run(asyncio.wait_for(read(), 60))
+    finally:
+        p.kill()
+        p.wait(10)
+    # uav1 starts at the scenario origin, 300 m up, heading north.
+    assert pos.latitude_deg == pytest.approx(-35.363262, abs=0.002)
+    assert pos.longitude_deg == pytest.approx(149.165237, abs=0.002)
+    assert pos.relative_altitude_m == pytest.approx(300, abs=5)
+    assert min(hdg.heading_deg, 360 - hdg.heading_deg) < 5
+    assert abs(att.roll_deg) < 5 and math.isfinite(att.pitch_deg)
