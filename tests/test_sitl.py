@@ -35,7 +35,7 @@ def sitl():
 
 
 def test_guided_rules_like_arduplane(sitl):
-    p, gcs, _ = sitl(speedup=10)
+    _p, gcs, _ = sitl(speedup=10)
     hb = gcs.connect()
     assert hb.type == mav.MAV_TYPE_FIXED_WING and hb.autopilot == mav.MAV_AUTOPILOT_ARDUPILOTMEGA
     assert hb.custom_mode == 10 and hb.base_mode & mav.MAV_MODE_FLAG_SAFETY_ARMED  # AUTO, armed
@@ -67,7 +67,7 @@ def test_guided_rules_like_arduplane(sitl):
 
 
 def test_fresh_link_streams_at_1hz_until_asked(sitl):
-    p, gcs, _ = sitl(speedup=5)
+    _p, gcs, _ = sitl(speedup=5)
     gcs.connect()
 
     def rate(seconds=4.0):  # messages per second of *vehicle* time
@@ -87,7 +87,7 @@ def test_fresh_link_streams_at_1hz_until_asked(sitl):
 
 def test_truth_matches_fast_time_evaluator(sitl, tmp_path):
     truth = tmp_path / "truth.csv"
-    p, gcs, _ = sitl("--truth", truth, speedup=50)
+    p, _gcs, _ = sitl("--truth", truth, speedup=50)
     assert p.wait(60) == 0, p.stderr.read()
     assert (
         run_cli(
@@ -125,7 +125,7 @@ def test_signing_ignores_unsigned_commands(sitl, tmp_path):
     key = bytes(range(32))
     kf = tmp_path / "key"
     kf.write_bytes(key)
-    p, unsigned, port = sitl("--signing-key", kf, speedup=5)
+    _p, unsigned, port = sitl("--signing-key", kf, speedup=5)
     unsigned.connect()
     unsigned.set_mode(15)
     hb = unsigned.wait("HEARTBEAT", 3)
@@ -152,12 +152,9 @@ def test_mavsdk_reads_the_vehicle(sitl):
         async for state in drone.core.connection_state():
             if state.is_connected:
                 break
-        async for pos in drone.telemetry.position():
-            break
-        async for hdg in drone.telemetry.heading():
-            break
-        async for att in drone.telemetry.attitude_euler():
-            break
+        pos = await anext(aiter(drone.telemetry.position()))
+        hdg = await anext(aiter(drone.telemetry.heading()))
+        att = await anext(aiter(drone.telemetry.attitude_euler()))
         return pos, hdg, att
 
     try:
