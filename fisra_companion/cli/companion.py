@@ -1,8 +1,13 @@
-"""``fisra-companion``: the avoidance service (SPEC §2, §4)."""
+"""``fisra-companion --udp PORT [--fis FILE] [--config FILE]``: the avoidance service (SPEC §2, §4)."""
 
 from __future__ import annotations
 
+import asyncio
+import logging
+import signal
+import stat
 import sys
+from pathlib import Path
 
 from fisra_companion import __version__
 from fisra_companion.cli.common import Parser, UsageError, run_cli
@@ -15,14 +20,78 @@ def build_parser() -> Parser:
     link.add_argument(
         "--udp", type=int, metavar="PORT", help="listen on 0.0.0.0:PORT, answer the sender"
     )
-    link.add_argument("--connect", metavar="URL", help="any pymavlink connection string")
+    link.add_argument(
+        "--connect", metavar="URL", help="any pymavlink connection string (serial, tcp, udpout)"
+    )
     p.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
-    p.add_argument("--config", metavar="FILE", help="YAML service configuration")
+    p.add_argument("--config", metavar="FILE", help="YAML service configuration (docs/config.md)")
+    p.add_argument("--advisory", action="store_true", help="alert, but send no commands")
+    p.add_argument("--log", metavar="FILE", help="append events as JSON lines")
+    p.add_argument(
+        "--tlog", metavar="FILE", help="record the MAVLink traffic (MAVExplorer, Mission Planner)"
+    )
+    p.add_argument(
+        "--signing-key", metavar="FILE", help="MAVLink 2 signing key (32 bytes; mode 600)"
+    )
+    p.add_argument("--quiet", action="store_true", help="log warnings only")
     return p
 
 
+def read_signing_key(path: str) -> bytes:
+    p = Path(path)
+    try:
+        mode = p.stat().st_mode
+        data = p.read_bytes()
+    except OSError as exc:
+        raise UsageError(f"--signing-key: {path}: {exc.strerror}") from None
+    if mode & (stat.S_IRWXG | stat.S_IRWXO):
+        raise UsageError(
+            f"--signing-key: {path}: readable by others (mode {stat.filemode(mode)}); expected chmod 600"
+        )
+    text = data.strip()
+    if len(text) == 64:
+        try:
+            return bytes.fromhex(text.decode())
+        except ValueError:
+            pass
+    if len(data) != 32:
+        raise UsageError(
+            f"--signing-key: {path}: expected 32 bytes or 64 hex digits, got {len(data)} bytes"
+        )
+    return data
+
+
 def _serve(args) -> int:
-    raise UsageError("the service is not built yet in this version")
+    from fisra_companion.fis import load_fis
+    from fisra_companion.resources import config_path, shipped_fis
+    from fisra_companion.service.app import Service
+    from fisra_companion.service.config import load_config
+
+    logging.basicConfig(level=logging.WARNING if args.quiet else logging.INFO, stream=sys.stderr,
+                        format="%(asctime)s fisra-companion %(levelname)s %(message)s")  # fmt: skip
+    cfg = load_config(args.config)
+    fis_path = Path(args.fis) if args.fis else shipped_fis()
+    if not args.fis and fis_path == config_path("fis/manual.yaml"):
+        logging.getLogger("fisra_companion.service").warning(
+            "no trained FIS shipped: using the manual FIS"
+        )
+    fis = load_fis(fis_path)
+    key = read_signing_key(args.signing_key) if args.signing_key else None
+    url = f"udpin:0.0.0.0:{args.udp}" if args.udp is not None else args.connect
+    try:
+        service = Service(url, fis, cfg, advisory=args.advisory, log_path=args.log and Path(args.log),
+                          tlog_path=args.tlog and Path(args.tlog), signing_key=key, fis_name=fis_path.name)  # fmt: skip
+    except OSError as exc:
+        raise UsageError(f"cannot open {url}: {exc.strerror or exc}") from None
+
+    async def main() -> int:
+        stop = asyncio.Event()
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            loop.add_signal_handler(sig, stop.set)
+        return await service.run(stop)
+
+    return asyncio.run(main())
 
 
 def main(argv: list[str] | None = None) -> int:

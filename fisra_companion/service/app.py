@@ -1,0 +1,378 @@
+"""The service's asyncio shell: one pymavlink link, the message handlers, the
+decision cycle driven by vehicle time, and the periodic tasks (heartbeat,
+watchdogs). Shutdown is injectable: ``run(stop)`` returns when ``stop`` is set.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import json
+import logging
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+os.environ.setdefault("MAVLINK20", "1")
+
+import numpy as np
+from pymavlink import mavutil
+from pymavlink.dialects.v20 import ardupilotmega as mav
+
+from fisra_companion.avoidance import Avoidance, AvoidanceConfig
+from fisra_companion.core.detection import RA, TA
+from fisra_companion.core.dynamics import Command, Limits
+from fisra_companion.core.geometry import relative
+from fisra_companion.fis import FIS
+from fisra_companion.service.config import ServiceConfig
+from fisra_companion.service.ownship import Ownship
+from fisra_companion.service.profiles import ArduPlaneProfile, Px4Profile, Resolution
+from fisra_companion.service.traffic import TrafficTable
+
+log = logging.getLogger("fisra_companion.service")
+log.addHandler(logging.NullHandler())
+
+_AUTOPILOT_TYPES = {mav.MAV_TYPE_FIXED_WING, mav.MAV_TYPE_GENERIC, mav.MAV_TYPE_QUADROTOR}
+_STREAMS_US = {"GLOBAL_POSITION_INT": 100_000, "ATTITUDE": 100_000, "VFR_HUD": 250_000,
+               "NAV_CONTROLLER_OUTPUT": 250_000, "ADSB_VEHICLE": 500_000, "OBSTACLE_DISTANCE_3D": 100_000}  # fmt: skip
+_MSG_IDS = {"GLOBAL_POSITION_INT": 33, "ATTITUDE": 30, "VFR_HUD": 74, "NAV_CONTROLLER_OUTPUT": 62,
+            "ADSB_VEHICLE": 246, "OBSTACLE_DISTANCE_3D": 11037}  # fmt: skip
+
+
+@dataclass
+class Counters:
+    received: int = 0
+    bad_data: int = 0
+    ignored_source: int = 0
+    decisions: int = 0
+    rejected: dict = field(default_factory=dict)
+
+    def reject(self, why: str) -> None:
+        self.rejected[why] = self.rejected.get(why, 0) + 1
+
+
+class Service:
+    def __init__(self, url: str, fis: FIS, cfg: ServiceConfig = ServiceConfig(), advisory: bool = False,
+                 log_path: Path | None = None, tlog_path: Path | None = None, signing_key: bytes | None = None,
+                 fis_name: str = ""):  # fmt: skip
+        self.cfg = cfg
+        self.advisory = advisory
+        self.fis_name = fis_name
+        self.conn = mavutil.mavlink_connection(url, source_system=1, source_component=cfg.component_id,
+                                               dialect="ardupilotmega", autoreconnect=True)  # fmt: skip
+        if tlog_path:
+            self.conn.setup_logfile(str(tlog_path))
+        if signing_key is not None:
+            self.conn.setup_signing(signing_key, sign_outgoing=True, allow_unsigned_callback=None)
+        self.events = open(log_path, "a", buffering=1) if log_path else None  # noqa: SIM115
+        self.own = Ownship()
+        self.home_amsl_m: float | None = None
+        self.traffic = TrafficTable(cfg)
+        self.counters = Counters()
+        self.target: tuple[int, int] | None = (
+            (cfg.target_system, cfg.target_component or 1) if cfg.target_system else None
+        )
+        acfg = AvoidanceConfig(thresholds=cfg.thresholds, decision_period_s=1.0 / cfg.decision_rate_hz,
+                               clear_s=cfg.clear_s, smoothing_s=cfg.smoothing_s, min_alt_m=cfg.min_alt_m)  # fmt: skip
+        self.avoidance = Avoidance(fis, 1, acfg)
+        self.limits = Limits(
+            v_min_mps=cfg.v_min_mps, v_max_mps=cfg.v_max_mps, climb_max_mps=cfg.climb_max_mps
+        )
+        profile_cls = Px4Profile if cfg.profile == "px4" else ArduPlaneProfile
+        kw = (
+            {"origin": lambda: (self.own.origin, self.own.north_m, self.own.east_m)}
+            if cfg.profile == "px4"
+            else {}
+        )
+        self.profile = profile_cls(cfg, self.send, lambda: self.target or (1, 1), self.report, **kw)
+        self.next_decision_s = -math.inf
+        self.avoiding = False
+        self.telemetry_lost = False
+        self.streams_requested_at: float | None = None
+        self.stream_seen: dict[str, float] = {}
+        self.stream_warned: set[str] = set()
+        self.interval_acked = False
+        self.fallback_sent = False
+        self.last_collision_report: dict = {}
+        self.last_levels: dict = {}
+
+    # --- output ---------------------------------------------------------------------------
+
+    def send(self, msg) -> None:
+        try:
+            self.conn.mav.send(msg)
+        except OSError as exc:  # no peer yet (udpin before the first datagram)
+            log.debug("send failed: %s", exc)
+
+    def report(self, event: str, text: str, severity: int = mav.MAV_SEVERITY_WARNING) -> None:
+        """A state change: one log line, one JSON line, one STATUSTEXT."""
+        log.warning("%s", text)
+        if self.events:
+            self.events.write(json.dumps({"t_wall": round(time.time(), 3), "t_vehicle": round(self.own.vehicle_time_s, 3),
+                                          "event": event, "text": text}) + "\n")  # fmt: skip
+        self.send(mav.MAVLink_statustext_message(severity, f"FISRA: {text}"[:50].encode(), 0, 0))
+
+    # --- input ----------------------------------------------------------------------------
+
+    def handle(self, m, now: float) -> None:
+        kind = m.get_type()
+        self.counters.received += 1
+        if kind == "BAD_DATA":
+            self.counters.bad_data += 1
+            return
+        src = (m.get_srcSystem(), m.get_srcComponent())
+        if kind == "HEARTBEAT":
+            self._heartbeat(m, src, now)
+            return
+        if self.target is None or src[0] != self.target[0]:
+            self.counters.ignored_source += 1
+            return
+        self.stream_seen[kind] = now
+        handler = getattr(self, f"_on_{kind.lower()}", None)
+        if handler is not None:
+            try:
+                handler(m, now)
+            except (
+                ValueError,
+                OverflowError,
+                ZeroDivisionError,
+            ) as exc:  # absurd values: count, never crash
+                self.counters.reject(f"{kind}: {exc}")
+
+    def _heartbeat(self, m, src, now: float) -> None:
+        if (
+            m.type in (mav.MAV_TYPE_GCS, mav.MAV_TYPE_ONBOARD_CONTROLLER)
+            or m.autopilot == mav.MAV_AUTOPILOT_INVALID
+        ):
+            return
+        if self.target is None and m.type in _AUTOPILOT_TYPES:
+            self.target = src
+            self.conn.mav.srcSystem = src[0]  # a companion shares its autopilot's system id
+            log.warning("autopilot found: system %d component %d", *src)
+        if self.target is None or src != self.target:
+            self.counters.ignored_source += 1
+            return
+        mode_changed = self.own.mode is not None and m.custom_mode != self.own.mode
+        self.own.mode = m.custom_mode
+        self.own.armed = bool(m.base_mode & mav.MAV_MODE_FLAG_SAFETY_ARMED)
+        if self.streams_requested_at is None:
+            self._request_streams(now)
+        if mode_changed:
+            log.info("mode %d", m.custom_mode)
+
+    def _on_global_position_int(self, m, now: float) -> None:
+        t = m.time_boot_ms / 1000.0
+        vel = (m.vx / 100.0, m.vy / 100.0, m.vz / 100.0)
+        why = self.own.accept_fix(
+            m.lat / 1e7, m.lon / 1e7, m.relative_alt / 1000.0, vel, t, now, self.cfg.v_max_mps
+        )
+        if why:
+            self.counters.reject(f"GLOBAL_POSITION_INT: {why}")
+            return
+        self.home_amsl_m = (m.alt - m.relative_alt) / 1000.0
+        if self.telemetry_lost:
+            self.telemetry_lost = False
+            self.report("telemetry", "ownship telemetry back", mav.MAV_SEVERITY_NOTICE)
+        if t >= self.next_decision_s - 1e-6:
+            self.next_decision_s = max(self.next_decision_s + 1.0 / self.cfg.decision_rate_hz, t)
+            self.decide(now)
+
+    def _on_attitude(self, m, now: float) -> None:
+        if not all(math.isfinite(x) for x in (m.roll, m.pitch, m.yaw, m.rollspeed)):
+            raise ValueError("non-finite attitude")
+        self.own.roll_rad, self.own.pitch_rad, self.own.yaw_rad, self.own.roll_rate = (
+            m.roll,
+            m.pitch,
+            m.yaw,
+            m.rollspeed,
+        )
+
+    def _on_vfr_hud(self, m, now: float) -> None:
+        if math.isfinite(m.airspeed) and 0 < m.airspeed < 200:
+            self.own.airspeed_mps = m.airspeed
+
+    def _on_nav_controller_output(self, m, now: float) -> None:
+        # The mission's waypoint, remembered while the autopilot flies it (not our GUIDED targets).
+        if (
+            self.own.mode != self.cfg.guided_mode
+            and not self.profile.commanding
+            and math.isfinite(m.alt_error)
+        ):
+            self.own.remember_target(m.target_bearing, m.wp_dist, m.alt_error)
+
+    def _on_command_ack(self, m, now: float) -> None:
+        if m.command == mav.MAV_CMD_SET_MESSAGE_INTERVAL:
+            self.interval_acked = m.result == mav.MAV_RESULT_ACCEPTED
+            if not self.interval_acked:
+                self._fallback_streams()
+        self.profile.on_ack(m, now)
+
+    def _on_adsb_vehicle(self, m, now: float) -> None:
+        why = self.traffic.adsb(m, self.own, self.home_amsl_m)
+        if why:
+            self.counters.reject(why)
+
+    def _on_obstacle_distance_3d(self, m, now: float) -> None:
+        why = self.traffic.radar(m, self.own)
+        if why:
+            self.counters.reject(why)
+
+    # --- streams ----------------------------------------------------------------------------
+
+    def _request_streams(self, now: float) -> None:
+        self.streams_requested_at = now
+        for name, us in _STREAMS_US.items():
+            self.send(mav.MAVLink_command_long_message(*self.target, mav.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
+                                                       _MSG_IDS[name], us, 0, 0, 0, 0, 0))  # fmt: skip
+
+    def _fallback_streams(self) -> None:
+        if not self.fallback_sent:
+            self.fallback_sent = True
+            log.warning("SET_MESSAGE_INTERVAL not accepted: falling back to REQUEST_DATA_STREAM")
+            self.send(
+                mav.MAVLink_request_data_stream_message(
+                    *self.target, mav.MAV_DATA_STREAM_ALL, 10, 1
+                )
+            )
+
+    # --- the decision ------------------------------------------------------------------------
+
+    def decide(self, now: float) -> None:
+        own, t = self.own, self.own.vehicle_time_s
+        self.counters.decisions += 1
+        self.traffic.expire(t)
+        keys, pos, vel = self.traffic.arrays(t)
+        state = own.state()
+        h = own.alt_m
+        if own.target_ne is not None:
+            psi_d = math.atan2(own.target_ne[1] - own.east_m, own.target_ne[0] - own.north_m)
+        else:
+            psi_d = own.yaw_rad
+        h_d = own.target_alt_m if own.target_alt_m is not None else h
+        va_d = own.airspeed_mps or float(state.v_a[0])
+        desired = Command(np.array([psi_d]), np.array([h_d]), np.array([va_d]))
+        seen = np.ones((1, len(keys)), bool)
+        d = self.avoidance.decide(
+            state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen
+        )
+        avoiding = bool(d.avoiding[0])
+        if avoiding != self.avoiding:
+            n = int((d.level[0] == RA).sum())
+            if avoiding:
+                self.report("ra", f"RA: resolving {n} threat(s)", mav.MAV_SEVERITY_ALERT)
+            else:
+                self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE)
+            self.avoiding = avoiding
+        self._report_threats(keys, pos, vel, d.level[0], now)
+        res = Resolution(
+            float(d.command.psi_c[0]), float(d.command.h_c[0]), float(d.command.va_c[0])
+        )
+        if not self.advisory and not self.telemetry_lost:
+            self.profile.update(avoiding, res, own.mode, now)
+
+    def _report_threats(self, keys, pos, vel, levels, now: float) -> None:
+        if not keys:
+            return
+        own_pos, own_vel = self.own.position_ned(), np.array(self.own.vel_ned)
+        rel = None
+        for k, key in enumerate(keys):
+            level = int(levels[k])
+            prev = self.last_levels.get(key, 0)
+            self.last_levels[key] = level
+            if level < TA:
+                continue
+            if level > prev:
+                log.warning("%s %s: %s", "RA" if level == RA else "TA", *key)
+            if now - self.last_collision_report.get(key, -math.inf) < 1.0:
+                continue
+            self.last_collision_report[key] = now
+            if rel is None:
+                rel = relative(own_pos[None], own_vel[None], pos[0], vel[0])
+            src = (
+                mav.MAV_COLLISION_SRC_ADSB
+                if key[0] == "adsb"
+                else mav.MAV_COLLISION_SRC_MAVLINK_GPS_GLOBAL_INT
+            )
+            action = (
+                mav.MAV_COLLISION_ACTION_MOVE_HORIZONTALLY
+                if level == RA and not self.advisory
+                else mav.MAV_COLLISION_ACTION_REPORT
+            )
+            threat = (
+                mav.MAV_COLLISION_THREAT_LEVEL_HIGH
+                if level == RA
+                else mav.MAV_COLLISION_THREAT_LEVEL_LOW
+            )
+            self.send(mav.MAVLink_collision_message(
+                src, int(key[1]) & 0xFFFFFFFF, action, threat, float(max(rel.tcpa_s[k], 0.0)),
+                float(abs(rel.d_v_m[k])), float(rel.dcpa_m[k])))  # fmt: skip
+
+    # --- periodic -----------------------------------------------------------------------------
+
+    def tick(self, now: float) -> None:
+        """1 Hz housekeeping: heartbeat, watchdogs."""
+        self.send(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID,
+                                                0, 0, mav.MAV_STATE_ACTIVE, 3))  # fmt: skip
+        self.profile.check_timeouts(now)
+        fix = self.own.fix_wall_s
+        if fix is not None and now - fix > self.cfg.telemetry_timeout_s and not self.telemetry_lost:
+            self.telemetry_lost = True
+            self.report("telemetry", f"ownship telemetry silent for {now - fix:.1f} s: not commanding",
+                        mav.MAV_SEVERITY_CRITICAL)  # fmt: skip
+        if self.streams_requested_at is not None:
+            if not self.interval_acked and now - self.streams_requested_at > 2.0:
+                self._fallback_streams()
+            for name in ("GLOBAL_POSITION_INT", "ATTITUDE", "VFR_HUD", "NAV_CONTROLLER_OUTPUT"):
+                silent = now - self.stream_seen.get(name, self.streams_requested_at)
+                if silent > self.cfg.stream_silent_s and name not in self.stream_warned:
+                    self.stream_warned.add(name)
+                    log.warning("stream %s silent for %.0f s after it was requested", name, silent)
+
+    async def run(self, stop: asyncio.Event) -> int:
+        loop = asyncio.get_running_loop()
+        ready = asyncio.Event()
+        sock = getattr(self.conn, "port", None)
+        fd = sock.fileno() if sock is not None and hasattr(sock, "fileno") else None
+        if fd is not None:
+            loop.add_reader(fd, ready.set)
+        log.warning("fisra-companion running (FIS %s, %s profile%s)", self.fis_name, self.cfg.profile,
+                    ", advisory only" if self.advisory else "")  # fmt: skip
+        next_tick = 0.0
+        try:
+            while not stop.is_set():
+                now = time.monotonic()
+                self._drain(now)
+                if now >= next_tick:
+                    next_tick = now + 1.0
+                    self.tick(now)
+                ready.clear()
+                waiter = (
+                    asyncio.ensure_future(ready.wait()) if fd is not None else asyncio.sleep(0.005)
+                )
+                stopper = asyncio.ensure_future(stop.wait())
+                await asyncio.wait([asyncio.ensure_future(waiter), stopper], timeout=0.05,
+                                   return_when=asyncio.FIRST_COMPLETED)  # fmt: skip
+                stopper.cancel()
+        finally:
+            if fd is not None:
+                loop.remove_reader(fd)
+            self.profile.release()
+            with contextlib.suppress(OSError):
+                self.conn.close()
+            if self.events:
+                self.events.close()
+        return 0
+
+    def _drain(self, now: float) -> None:
+        for _ in range(1000):  # bounded: never starve the housekeeping
+            try:
+                m = self.conn.recv_msg()
+            except Exception as exc:  # a malformed datagram must never stop the service
+                self.counters.bad_data += 1
+                log.debug("receive error: %s", exc)
+                continue
+            if m is None:
+                return
+            self.handle(m, now)

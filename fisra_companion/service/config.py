@@ -1,0 +1,76 @@
+"""Service configuration (``--config FILE``, YAML). Every key is optional; see
+docs/config.md for the reference. Unknown keys are errors."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+from fisra_companion.core.detection import DETECTORS
+from fisra_companion.schema import Node, load_yaml
+
+
+@dataclass(frozen=True)
+class ServiceConfig:
+    thresholds: str = "paper"  # detection thresholds (fisra_companion.core.detection)
+    decision_rate_hz: float = 10.0  # decision cycle, in vehicle time
+    profile: str = "arduplane"  # arduplane | px4
+    command_rate_hz: float = 5.0  # most commands per second per kind
+    resend_s: float = 1.0  # resend an unchanged command this often (keep-alive)
+    min_heading_change_deg: float = 2.0  # send a new heading only when it changed this much
+    min_altitude_change_m: float = 3.0
+    min_speed_change_mps: float = 0.5
+    command_retries: int = 3  # consecutive refusals before reporting and backing off
+    ack_timeout_s: float = 1.5
+    clear_s: float = 3.0  # RA-free time before clear of conflict
+    smoothing_s: float = 1.0
+    min_alt_m: float = 30.0  # never command below this height above home
+    v_min_mps: float = 15.0  # the aircraft's limits (commands are clamped inside)
+    v_max_mps: float = 35.0
+    climb_max_mps: float = 8.0
+    track_timeout_s: float = 5.0  # a track not updated for this long is dropped
+    max_tracks: int = 500
+    adsb_max_age_s: float = 10.0  # ADS-B reports older than this (tslc) are ignored
+    radar_alpha: float = 0.5  # alpha-beta filter of radar tracks
+    radar_beta: float = 0.2
+    telemetry_timeout_s: float = 2.0  # ownship silent this long (wall): stop commanding
+    stream_silent_s: float = 5.0  # warn when a requested stream stays silent this long
+    target_system: int = 0  # 0: the first autopilot heard
+    target_component: int = 0
+    component_id: int = 196  # MAV_COMP_ID_OBSTACLE_AVOIDANCE
+    own_icao: int = -1  # ADS-B reports with this address are the ownship's (ignored)
+    retake_after_override: bool = (
+        False  # re-take control in the same conflict after the pilot took it
+    )
+    guided_mode: int = 15  # ArduPlane GUIDED
+    px4_offboard_mode: int = 6 << 16  # PX4 custom mode: main mode OFFBOARD
+
+
+_CHOICES = {"thresholds": sorted(DETECTORS), "profile": ["arduplane", "px4"]}
+
+
+def load_config(path: str | Path | None) -> ServiceConfig:
+    if path is None:
+        return ServiceConfig()
+    root = load_yaml(path)
+    if root.value is None:
+        return ServiceConfig()
+    names = {f.name: f for f in fields(ServiceConfig)}
+    root.mapping(set(names))
+    values = {}
+    for key, node in root.items():
+        default = names[key].default
+        values[key] = _value(node, key, default)
+    return ServiceConfig(**values)
+
+
+def _value(node: Node, key: str, default):
+    if key in _CHOICES:
+        return node.string(_CHOICES[key])
+    if isinstance(default, bool):
+        return node.boolean()
+    if isinstance(default, int):
+        return node.integer(minimum=-1 if key == "own_icao" else 0)
+    if isinstance(default, float):
+        return node.number(minimum=0.0)
+    return node.string()

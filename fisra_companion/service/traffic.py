@@ -1,0 +1,162 @@
+"""The traffic table: ADS-B reports and radar tracks, in the ownship's local NED
+frame, with validity checks, velocity estimation and expiry.
+
+Radar (OBSTACLE_DISTANCE_3D, sensor RADAR, frame BODY_FRD): positions are
+rotated to NED with the ownship's attitude; velocity comes from an alpha-beta
+filter on successive positions (the paper: "determined based on the change of
+its position"). ADS-B: position, altitude and velocity as reported when their
+``flags`` say valid, extrapolated by ``tslc``; without valid velocity the
+same filter estimates it; without valid altitude the intruder is taken as
+co-altitude (the conservative choice).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from pymavlink.dialects.v20 import ardupilotmega as mav
+
+from fisra_companion.core.sensing import frd_to_ned
+from fisra_companion.geo import geodetic_to_ned
+from fisra_companion.service.config import ServiceConfig
+from fisra_companion.service.ownship import Ownship
+
+_MAX_SPEED_MPS = 150.0  # no small-UAS encounter involves faster traffic
+
+
+@dataclass
+class Track:
+    key: tuple[str, int]  # ("adsb", ICAO) or ("radar", obstacle_id)
+    pos: np.ndarray  # NED [m] at time t
+    vel: np.ndarray  # NED [m/s]
+    t_s: float  # vehicle time of the position
+    updates: int = 1
+    velocity_reported: bool = False
+
+    def at(self, t_s: float) -> np.ndarray:
+        return self.pos + self.vel * (t_s - self.t_s)
+
+
+@dataclass
+class TrafficTable:
+    cfg: ServiceConfig
+    tracks: dict[tuple[str, int], Track] = field(default_factory=dict)
+    rejected: dict[str, int] = field(default_factory=dict)
+
+    def _reject(self, why: str) -> str:
+        self.rejected[why] = self.rejected.get(why, 0) + 1
+        return why
+
+    def _filter(self, key, z: np.ndarray, t_s: float, reported_vel: np.ndarray | None) -> Track:
+        tr = self.tracks.get(key)
+        if tr is None or t_s - tr.t_s > self.cfg.track_timeout_s or t_s <= tr.t_s - 1.0:
+            tr = Track(key, z, reported_vel if reported_vel is not None else np.zeros(3), t_s)
+            tr.velocity_reported = reported_vel is not None
+            self.tracks[key] = tr
+            return tr
+        dt = t_s - tr.t_s
+        if dt <= 1e-3:  # the same instant again: take the newer position
+            tr.pos = z
+            return tr
+        if reported_vel is not None:
+            tr.pos, tr.vel, tr.velocity_reported = z, reported_vel, True
+        else:
+            pred = tr.pos + tr.vel * dt
+            r = z - pred
+            if tr.updates == 1:  # two points: a plain difference
+                tr.vel = (z - tr.pos) / dt
+                tr.pos = z
+            else:
+                tr.pos = pred + self.cfg.radar_alpha * r
+                tr.vel = tr.vel + (self.cfg.radar_beta / dt) * r
+            speed = float(np.linalg.norm(tr.vel))
+            if speed > _MAX_SPEED_MPS:  # a teleport: restart the track here
+                tr.vel = np.zeros(3)
+                tr.pos, tr.updates = z, 0
+                self._reject("track jump")
+        tr.t_s = t_s
+        tr.updates += 1
+        return tr
+
+    def radar(self, m, own: Ownship) -> str | None:
+        """OBSTACLE_DISTANCE_3D; returns why it was rejected, or None."""
+        if m.sensor_type != mav.MAV_DISTANCE_SENSOR_RADAR or m.frame != mav.MAV_FRAME_BODY_FRD:
+            return self._reject("radar: not a RADAR track in BODY_FRD")
+        xyz = np.array([m.x, m.y, m.z], dtype=float)
+        if not np.isfinite(xyz).all() or np.abs(xyz).max() > 20000:
+            return self._reject("radar: position not finite or beyond 20 km")
+        if own.origin is None:
+            return self._reject("radar: no ownship fix yet")
+        rel = frd_to_ned(xyz, own.yaw_rad, own.pitch_rad, own.roll_rad)
+        t = m.time_boot_ms / 1000.0
+        self._filter(("radar", int(m.obstacle_id)), own.position_ned() + rel, t, None)
+        self._bound(own)
+        return None
+
+    def adsb(self, m, own: Ownship, home_amsl_m: float | None) -> str | None:
+        """ADSB_VEHICLE; returns why it was rejected, or None."""
+        flags = m.flags
+        if not flags & mav.ADSB_FLAGS_VALID_COORDS:
+            return self._reject("adsb: coordinates flagged invalid")
+        lat, lon = m.lat / 1e7, m.lon / 1e7
+        if not (-90 <= lat <= 90 and -180 <= lon <= 180) or (lat == 0 and lon == 0):
+            return self._reject("adsb: lat/lon out of range")
+        if m.tslc > self.cfg.adsb_max_age_s:
+            return self._reject("adsb: report too old (tslc)")
+        if own.origin is None:
+            return self._reject("adsb: no ownship fix yet")
+        if m.ICAO_address == self.cfg.own_icao:
+            return self._reject("adsb: ownship's own report")
+        n, e, _ = geodetic_to_ned(own.origin, lat, lon, 0.0)
+        alt_ok = (
+            flags & mav.ADSB_FLAGS_VALID_ALTITUDE
+            and home_amsl_m is not None
+            and abs(m.altitude) < 2**31 - 1
+        )
+        alt = (m.altitude / 1000.0 - home_amsl_m) if alt_ok else own.alt_m
+        if alt_ok and abs(alt) > 20000:
+            return self._reject("adsb: altitude not plausible")
+        vel = None
+        if (
+            flags & mav.ADSB_FLAGS_VALID_VELOCITY
+            and flags & mav.ADSB_FLAGS_VALID_HEADING
+            and m.hor_velocity < 65535
+        ):
+            spd, hdg = m.hor_velocity / 100.0, math.radians(m.heading / 100.0)
+            if spd <= _MAX_SPEED_MPS and abs(m.ver_velocity) < 32767:
+                vel = np.array([spd * math.cos(hdg), spd * math.sin(hdg), -m.ver_velocity / 100.0])
+        pos = np.array([float(n), float(e), -alt])
+        if vel is not None:
+            pos = pos + vel * m.tslc  # the report is tslc seconds old
+        rel = pos - own.position_ned()
+        if (
+            math.hypot(rel[0], rel[1]) < 20
+            and abs(rel[2]) < 10
+            and (vel is None or np.linalg.norm(vel - np.array(own.vel_ned)) < 3)
+        ):
+            return self._reject("adsb: a report of the ownship itself")
+        self._filter(("adsb", int(m.ICAO_address)), pos, own.vehicle_time_s, vel)
+        self._bound(own)
+        return None
+
+    def _bound(self, own: Ownship) -> None:
+        while len(self.tracks) > self.cfg.max_tracks:
+            here = own.position_ned()
+            far = max(self.tracks.values(), key=lambda tr: float(np.linalg.norm(tr.pos - here)))
+            del self.tracks[far.key]
+            self._reject("table full: dropped the farthest")
+
+    def expire(self, t_s: float) -> None:
+        for key in [k for k, tr in self.tracks.items() if t_s - tr.t_s > self.cfg.track_timeout_s]:
+            del self.tracks[key]
+
+    def arrays(self, t_s: float) -> tuple[list, np.ndarray, np.ndarray]:
+        """(keys, positions (1, K, 3) at t_s, velocities (1, K, 3))."""
+        keys = list(self.tracks)
+        if not keys:
+            return keys, np.zeros((1, 0, 3)), np.zeros((1, 0, 3))
+        pos = np.array([self.tracks[k].at(t_s) for k in keys])[None]
+        vel = np.array([self.tracks[k].vel for k in keys])[None]
+        return keys, pos, vel
