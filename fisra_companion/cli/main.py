@@ -9,7 +9,7 @@ from pathlib import Path
 
 from fisra_companion import __version__
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
-from fisra_companion.cli.common import Parser, run_cli
+from fisra_companion.cli.common import Parser, UsageError, run_cli
 
 
 def _cmd_eval(args: argparse.Namespace) -> int:
@@ -28,6 +28,16 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     else:
         print(text)
     return 0
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from fisra_companion.demo import run
+
+    if args.speedup <= 0:
+        raise UsageError(f"--speedup: expected > 0, got {args.speedup}")
+    return run(
+        Path(args.out), args.speedup, args.port, args.fis, args.scenario and Path(args.scenario)
+    )
 
 
 def _cmd_paper(args: argparse.Namespace) -> int:
@@ -76,6 +86,27 @@ def build_parser() -> Parser:
     pp.set_defaults(func=_cmd_paper)
 
     train_cmd.add_parsers(sub)
+
+    dm = sub.add_parser(
+        "demo", help="fly the paper's head-on in the SITL with and without fisra-companion"
+    )
+    dm.add_argument(
+        "--out",
+        default="demo-output",
+        metavar="DIR",
+        help="truth CSVs, logs and the plot (default demo-output)",
+    )
+    dm.add_argument("--speedup", type=float, default=10.0, metavar="X")
+    dm.add_argument("--port", type=int, default=14550, metavar="BASE")
+    dm.add_argument(
+        "--fis",
+        metavar="FILE",
+        help="FIS file for the companions (default: the shipped trained FIS)",
+    )
+    dm.add_argument(
+        "--scenario", metavar="FILE", help="default: configs/scenarios/paper-head-on.yaml"
+    )
+    dm.set_defaults(func=_cmd_demo)
     return p
 
 

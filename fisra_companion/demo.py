@@ -1,0 +1,140 @@
+"""``fisra demo``: the main job end to end, on this machine.
+
+Flies the paper's head-on encounter twice in the bundled SITL (real
+processes, real UDP): once with nobody avoiding, once with one
+``fisra-companion`` per aircraft. Prints the minimum separation of each
+run and writes a trajectory plot.
+"""
+
+from __future__ import annotations
+
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from fisra_companion import metrics, trajectory
+from fisra_companion.resources import config_path
+
+
+def _exe(name: str) -> str:
+    here = Path(sys.executable).parent / name
+    return str(here) if here.exists() else (shutil.which(name) or name)
+
+
+def free_port_block(base: int, count: int) -> int:
+    """``base`` if base..base+count-1 are free UDP ports, else another free block."""
+    for candidate in [base, *range(24550, 60000, 97)]:
+        socks = []
+        try:
+            for k in range(count):
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                s.bind(("0.0.0.0", candidate + k))
+                socks.append(s)
+            return candidate
+        except OSError:
+            continue
+        finally:
+            for s in socks:
+                s.close()
+    raise RuntimeError("no free UDP ports")
+
+
+def separation(truth: Path) -> tuple[float, float, bool]:
+    """(min horizontal, vertical at that moment, NMAC) over the run, for the first two aircraft."""
+    t = trajectory.read(truth)
+    a, b = list(t.values())[:2]
+    n = min(a["t_s"].size, b["t_s"].size)
+    h = np.hypot(a["north_m"][:n] - b["north_m"][:n], a["east_m"][:n] - b["east_m"][:n])
+    v = np.abs(a["alt_m"][:n] - b["alt_m"][:n])
+    k = int(np.argmin(np.hypot(h, v)))
+    nmac = bool(((h < metrics.NMAC_HORIZONTAL_M) & (v < metrics.NMAC_VERTICAL_M)).any())
+    return float(h[k]), float(v[k]), nmac
+
+
+def run(out_dir: Path, speedup: float, port: int, fis: str | None, scenario: Path | None) -> int:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    scenario = scenario or config_path("scenarios/paper-head-on.yaml")
+    from fisra_companion.scenario import load_scenario
+
+    sc = load_scenario(scenario)
+    equipped = [k for k, a in enumerate(sc.aircraft) if a.avoidance]
+    base = free_port_block(port, sc.n_aircraft)
+    sitl = [_exe("fisra-sitl"), str(scenario), "--port", str(base), "--speedup", str(speedup)]
+    print(
+        f"demo: {sc.name}, {sc.n_aircraft} aircraft, SITL at {speedup:g}x, UDP {base}..{base + sc.n_aircraft - 1}"
+    )
+
+    without = out_dir / "truth-without-avoidance.csv"
+    subprocess.run([*sitl, "--truth", str(without)], check=True)
+
+    with_ca = out_dir / "truth-with-companions.csv"
+    companions = []
+    for k in equipped:
+        cmd = [
+            _exe("fisra-companion"),
+            "--udp",
+            str(base + k),
+            "--quiet",
+            "--log",
+            str(out_dir / f"companion-{k + 1}.jsonl"),
+        ]
+        if fis:
+            cmd += ["--fis", fis]
+        companions.append(subprocess.Popen(cmd))
+    try:
+        time.sleep(1.5)  # let every companion bind its port
+        subprocess.run([*sitl, "--truth", str(with_ca)], check=True)
+    finally:
+        for p in companions:
+            p.send_signal(signal.SIGTERM)
+        for p in companions:
+            try:
+                p.wait(5)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+    rows = []
+    for label, path in (("without avoidance", without), ("with fisra-companion", with_ca)):
+        h, v, nmac = separation(path)
+        rows.append((label, h, v, nmac))
+        print(f"  {label:22s} minimum separation {np.hypot(h, v):7.1f} m (horizontal {h:6.1f} m, vertical {v:5.1f} m)"
+              f"{'  NMAC' if nmac else ''}")  # fmt: skip
+    plot = _plot(without, with_ca, out_dir / "demo-trajectories.png", sc.name)
+    if plot:
+        print(f"  trajectory plot: {plot}")
+    return 0
+
+
+def _plot(without: Path, with_ca: Path, path: Path, name: str) -> Path | None:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("  (no plot: pip install 'fisra-companion[plots]')")
+        return None
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5), dpi=110, sharex=True, sharey=True)
+    for ax, (label, truth) in zip(
+        axes, (("without avoidance", without), ("with fisra-companion", with_ca)), strict=True
+    ):
+        for ident, c in trajectory.read(truth).items():
+            line = ax.plot(c["east_m"], c["north_m"], label=ident)[0]
+            avoid = c["avoiding"] > 0
+            ax.scatter(
+                c["east_m"][avoid], c["north_m"][avoid], s=4, color=line.get_color(), alpha=0.5
+            )
+        ax.set(title=f"{name}: {label}", xlabel="east [m]", ylabel="north [m]")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path

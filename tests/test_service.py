@@ -1,0 +1,188 @@
+"""fisra-companion against fisra-sitl: real processes, real UDP, at speedup.
+
+Separation is measured from the SITL's truth CSV."""
+
+from __future__ import annotations
+
+import json
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+from conftest import DATA, SCENARIOS
+from mav import free_base_port, mav, mavutil, start
+
+from fisra_companion import metrics, trajectory
+from fisra_companion.scenario import load_scenario
+
+SHORT = DATA / "scenarios" / "short-head-on.yaml"
+
+
+def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=None, sitl_args=()):
+    """Run the SITL with one companion per equipped aircraft; returns (truth, events per aircraft)."""
+    sc = load_scenario(scenario)
+    base = free_base_port(2 * sc.n_aircraft)
+    procs, logs = [], {}
+    proxy = None
+    for k, a in enumerate(sc.aircraft):
+        if companions and a.avoidance:
+            port = base + k
+            if proxy_for == k:  # the companion sits behind a proxy the test can inject into
+                proxy = Proxy(base + k, base + sc.n_aircraft + k)
+                port = base + sc.n_aircraft + k
+            logs[a.id] = tmp_path / f"{a.id}.jsonl"
+            procs.append(start("fisra-companion", "--udp", port, "--log", logs[a.id], *extra))
+    time.sleep(1.5)
+    truth = tmp_path / "truth.csv"
+    sitl = start(
+        "fisra-sitl", scenario, "--port", base, "--speedup", speedup, "--truth", truth, *sitl_args
+    )
+    try:
+        if proxy:
+            proxy.run_until(sitl)
+        assert sitl.wait(400) == 0, sitl.stderr.read()
+    finally:
+        for p in procs:
+            p.send_signal(signal.SIGTERM)
+        for p in procs:
+            assert p.wait(10) == 0, p.stderr.read()
+        if proxy:
+            proxy.close()
+    events = {
+        i: [json.loads(line) for line in f.read_text().splitlines()]
+        for i, f in logs.items()
+        if f.exists()
+    }
+    return trajectory.read(truth), events
+
+
+def min_separation(truth) -> tuple[float, bool]:
+    ids = list(truth)
+    best, nmac = np.inf, False
+    for i in range(len(ids)):
+        for j in range(i + 1, len(ids)):
+            a, b = truth[ids[i]], truth[ids[j]]
+            n = min(a["t_s"].size, b["t_s"].size)
+            h = np.hypot(a["north_m"][:n] - b["north_m"][:n], a["east_m"][:n] - b["east_m"][:n])
+            v = np.abs(a["alt_m"][:n] - b["alt_m"][:n])
+            best = min(best, float(np.hypot(h, v).min()))
+            nmac |= bool(((h < metrics.NMAC_HORIZONTAL_M) & (v < metrics.NMAC_VERTICAL_M)).any())
+    return best, nmac
+
+
+class Proxy(threading.Thread):
+    """SITL <-> companion relay; ``pilot(mode)`` injects a mode change as a pilot would."""
+
+    def __init__(self, sitl_port: int, companion_port: int):
+        super().__init__(daemon=True)
+        self.up = mavutil.mavlink_connection(
+            f"udpin:127.0.0.1:{sitl_port}", source_system=255, source_component=190
+        )
+        self.down = mavutil.mavlink_connection(
+            f"udpout:127.0.0.1:{companion_port}", source_system=255, source_component=190
+        )
+        self.guided_seen_at = None
+        self.override_done = False
+        self.running = True
+
+    def run_until(self, sitl):
+        self.sitl = sitl
+        self.start()
+
+    def run(self):
+        while self.running and self.sitl.poll() is None:
+            m = self.up.recv_msg()
+            if m is not None and m.get_type() != "BAD_DATA":
+                self.down.write(m.get_msgbuf())
+                if (
+                    m.get_type() == "HEARTBEAT"
+                    and m.custom_mode == 15
+                    and self.guided_seen_at is None
+                ):
+                    self.guided_seen_at = time.monotonic()
+            r = self.down.recv_msg()
+            if r is not None and r.get_type() != "BAD_DATA":
+                self.up.write(r.get_msgbuf())
+            if (
+                self.guided_seen_at
+                and not self.override_done
+                and time.monotonic() - self.guided_seen_at > 0.3
+            ):
+                # The pilot selects LOITER mid-resolution.
+                self.up.mav.command_long_send(
+                    1,
+                    1,
+                    mav.MAV_CMD_DO_SET_MODE,
+                    0,
+                    mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED,
+                    12,
+                    0,
+                    0,
+                    0,
+                    0,
+                    0,
+                )
+                self.override_done = True
+            if m is None and r is None:
+                time.sleep(0.001)
+
+    def close(self):
+        self.running = False
+        self.up.close()
+        self.down.close()
+
+
+def test_both_equipped_head_on_no_collision_and_without_it_collides(tmp_path):
+    truth, events = fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "with")
+    sep, nmac = min_separation(truth)
+    assert not nmac and sep > metrics.NMAC_HORIZONTAL_M
+    assert all(any(e["event"] == "ra" for e in ev) for ev in events.values())
+    bare, _ = fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "without", companions=False)
+    sep0, nmac0 = min_separation(bare)
+    assert nmac0 and sep0 < 0.3 * 593
+
+
+def test_restore_auto_and_reach_target(tmp_path):
+    truth, events = fly(DATA / "scenarios" / "reach-target.yaml", tmp_path, speedup=20)
+    assert not min_separation(truth)[1]
+    sc = load_scenario(DATA / "scenarios" / "reach-target.yaml")
+    for a in sc.aircraft:
+        tr = truth[a.id]
+        assert tr["avoiding"].max() == 1  # it did avoid ...
+        assert tr["avoiding"][-200:].max() == 0  # ... and was back in AUTO for the last 20 s
+        d = np.hypot(tr["north_m"] - a.target_ned[0], tr["east_m"] - a.target_ned[1])
+        assert d.min() < 50.0, f"{a.id} never reached its target ({d.min():.0f} m)"
+        kinds = [e["event"] for e in events[a.id]]
+        assert "ra" in kinds and "clear" in kinds and "restored" in kinds
+
+
+def test_pilot_override_stops_the_companion(tmp_path):
+    truth, events = fly(SHORT, tmp_path, speedup=5, proxy_for=0)
+    ev = [e["event"] for e in events["uav1"]]
+    assert "override" in ev, ev
+    tr = truth["uav1"]
+    first_guided = int(np.argmax(tr["avoiding"] > 0))
+    after = tr["avoiding"][first_guided:]
+    back = int(np.argmax(after == 0))
+    assert back > 0 and after[back:].max() == 0  # never GUIDED again after the pilot's LOITER
+    assert "take" not in ev[ev.index("override") :]
+
+
+def test_results_do_not_depend_on_speedup(tmp_path):
+    """Vehicle time drives the service: 1x and 10x fly the same encounter alike."""
+    fast, _ = fly(SHORT, tmp_path / "x10", speedup=10)
+    slow, _ = fly(SHORT, tmp_path / "x1", speedup=1)
+    s_fast, s_slow = min_separation(fast)[0], min_separation(slow)[0]
+    assert not min_separation(fast)[1] and not min_separation(slow)[1]
+    # Tolerance: the decision cycle samples 10 Hz vehicle time at slightly different
+    # instants; documented in docs/service.md.
+    assert abs(s_fast - s_slow) <= max(40.0, 0.2 * s_slow), (s_fast, s_slow)
+
+
+@pytest.mark.parametrize("scenario", ["noncoop-radar", "converging-3"])
+def test_hard_encounters_no_nmac(tmp_path, scenario):
+    truth, _ = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=10)
+    sep, nmac = min_separation(truth)
+    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
