@@ -23,6 +23,7 @@ SHORT = DATA / "scenarios" / "short-head-on.yaml"
 def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=None, sitl_args=()):
     """Run the SITL with one companion per equipped aircraft; returns (truth, events per aircraft)."""
     sc = load_scenario(scenario)
+    tmp_path.mkdir(parents=True, exist_ok=True)
     base = free_base_port(2 * sc.n_aircraft)
     procs, logs = [], {}
     proxy = None

@@ -78,6 +78,9 @@ def _serve(args) -> int:
     fis = load_fis(fis_path)
     key = read_signing_key(args.signing_key) if args.signing_key else None
     url = f"udpin:0.0.0.0:{args.udp}" if args.udp is not None else args.connect
+    for opt, path in (("--log", args.log), ("--tlog", args.tlog)):
+        if path and not Path(path).resolve().parent.is_dir():
+            raise UsageError(f"{opt}: {path}: the folder does not exist")
     try:
         service = Service(url, fis, cfg, advisory=args.advisory, log_path=args.log and Path(args.log),
                           tlog_path=args.tlog and Path(args.tlog), signing_key=key, fis_name=fis_path.name)  # fmt: skip

@@ -68,8 +68,12 @@ class ArduPlaneProfile:
     def update(self, avoiding: bool, res: Resolution, mode: int | None, now: float) -> None:
         guided = self.cfg.guided_mode
         if self.state == "overridden":
-            if not avoiding:
+            # Hands off until the pilot gives the aircraft back to its mission mode.
+            if not avoiding and mode == self.remembered_mode:
                 self.state = "idle"
+                self.report(
+                    "handback", f"mode {mode} again: the companion may act on the next conflict"
+                )
             return
         if self.state == "idle":
             if avoiding and mode is not None:
@@ -212,7 +216,7 @@ class Px4Profile(ArduPlaneProfile):
         elif self.state == "restoring" and mode == self.remembered_mode:
             self.state = "idle"
             self.report("restored", f"clear of conflict: mode {mode} restored")
-        elif self.state == "overridden" and not avoiding:
+        elif self.state == "overridden" and not avoiding and mode == self.remembered_mode:
             self.state = "idle"
 
     def _setpoint(self, res: Resolution) -> None:
