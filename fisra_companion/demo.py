@@ -71,7 +71,7 @@ def run(out_dir: Path, speedup: float, port: int, fis: str | None, scenario: Pat
     )
 
     without = out_dir / "truth-without-avoidance.csv"
-    subprocess.run([*sitl, "--truth", str(without)], check=True)
+    subprocess.run([*sitl, "--truth", str(without)], check=True, stderr=subprocess.DEVNULL)
 
     with_ca = out_dir / "truth-with-companions.csv"
     companions = []
@@ -86,10 +86,11 @@ def run(out_dir: Path, speedup: float, port: int, fis: str | None, scenario: Pat
         ]
         if fis:
             cmd += ["--fis", fis]
-        companions.append(subprocess.Popen(cmd))
+        err = open(out_dir / f"companion-{k + 1}.log", "w")  # noqa: SIM115 (closed with the process)
+        companions.append(subprocess.Popen(cmd, stderr=err))
     try:
         time.sleep(1.5)  # let every companion bind its port
-        subprocess.run([*sitl, "--truth", str(with_ca)], check=True)
+        subprocess.run([*sitl, "--truth", str(with_ca)], check=True, stderr=subprocess.DEVNULL)
     finally:
         for p in companions:
             p.send_signal(signal.SIGTERM)
@@ -120,7 +121,7 @@ def _plot(without: Path, with_ca: Path, path: Path, name: str) -> Path | None:
     except ImportError:
         print("  (no plot: pip install 'fisra-companion[plots]')")
         return None
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5), dpi=110, sharex=True, sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5), dpi=110)
     for ax, (label, truth) in zip(
         axes, (("without avoidance", without), ("with fisra-companion", with_ca)), strict=True
     ):

@@ -18,9 +18,10 @@ population at once (each individual is a parameter lane of one FIS):
   therefore costs more than any detour;
 - ``paper``: eq. 30-31 as printed, sum of path lengths [m] + 30 / d_CPA [m].
 
-Training is deterministic: DEAP draws from Python's ``random`` seeded with
-``--seed``; fitness is a pure function of the genome, so distributing it on
-Dask changes nothing.
+Training is deterministic: DEAP draws from a ``random.Random(seed)`` of its
+own; fitness is a pure function of the genome (a lane's result does not
+depend on the other lanes in its batch), so distributing it on Dask changes
+nothing.
 """
 
 from __future__ import annotations
@@ -295,6 +296,46 @@ def train(
     log=print,
 ) -> dict:
     """Run the GA; returns the state dict (best genes, logbook, validation history)."""
+    from deap import tools
+
+    # DEAP's operators draw from the module-level ``random``; so may any library
+    # running threads beside us (Dask's client does). Give DEAP a generator of its
+    # own so that the same seed gives the same file however fitness is computed.
+    rng = random.Random(seed)
+    deap_modules = [tools.selection, tools.crossover, tools.mutation]
+    saved = [m.random for m in deap_modules]
+    for m in deap_modules:
+        m.random = rng
+    try:
+        return _train(
+            start,
+            train_scenarios,
+            validation,
+            settings,
+            seed,
+            checkpoint,
+            resume,
+            evaluator_factory,
+            log,
+            rng,
+        )
+    finally:
+        for m, r in zip(deap_modules, saved, strict=True):
+            m.random = r
+
+
+def _train(
+    start,
+    train_scenarios,
+    validation,
+    settings,
+    seed,
+    checkpoint,
+    resume,
+    evaluator_factory,
+    log,
+    rng,
+):
     from deap import base, creator, tools
 
     if not hasattr(creator, "FisraFitness"):
@@ -330,13 +371,12 @@ def train(
 
     if resume:
         state = pickle.loads(Path(resume).read_bytes())
-        random.setstate(state["random"])
+        rng.setstate(state["random"])
         pop = [creator.FisraIndividual(g) for g in state["population"]]
         for ind, f in zip(pop, state["fitness"], strict=True):
             ind.fitness.values = (f,)
         first_gen = state["generation"] + 1
     else:
-        random.seed(seed)
         r0, i0 = fis0.parameter_vectors()
         first = creator.FisraIndividual([*r0.tolist(), *map(float, i0.tolist())])
         pop = [first]
@@ -359,10 +399,10 @@ def train(
             creator.FisraIndividual(i) for i in toolbox.select(pop, len(pop) - settings.elite)
         ]
         for a, b in zip(offspring[::2], offspring[1::2], strict=False):
-            if random.random() < settings.cxpb:
+            if rng.random() < settings.cxpb:
                 toolbox.mate(a, b)
         for ind in offspring:
-            if random.random() < settings.mutpb:
+            if rng.random() < settings.mutpb:
                 mutate(ind)
             genome.repair(ind)
         assign(offspring)
@@ -380,7 +420,7 @@ def train(
             generation=gen,
             population=[list(i) for i in pop],
             fitness=[i.fitness.values[0] for i in pop],
-            random=random.getstate(),
+            random=rng.getstate(),
         )
         tmp = checkpoint.with_suffix(checkpoint.suffix + ".tmp")
         tmp.write_bytes(pickle.dumps(state))

@@ -272,11 +272,14 @@ class Stack:
         if self.weighted:
             strength = strength * self.weight
         for j, (curves, cons, onehot, lo, span, default) in enumerate(self.outputs):
-            nd = self._aggregate(strength, curves, cons, onehot) @ self.w_centroid  # (*b, S, 2)
-            den = nd[..., 1]
+            agg = self._aggregate(strength, curves, cons, onehot)  # (*b, S, N)
+            # Row-wise sums, not a matmul: BLAS may block rows differently with the batch
+            # size, and a lane's result must not depend on which other lanes it rides with.
+            num = (agg * self.w_centroid[:, 0]).sum(-1)
+            den = (agg * self.w_centroid[:, 1]).sum(-1)
             # den > 0: any rule fired with any strength (as scikit-fuzzy and fuzzylite);
             # where none did, num = den = 0 and the default applies.
-            crisp = lo + span * (nd[..., 0] / np.maximum(den, _TINY))
+            crisp = lo + span * (num / np.maximum(den, _TINY))
             ws[..., self.out_cols[j]] = np.where(den > 0.0, crisp, default)
 
     def _combine(self, mu, identity, op, combine):
