@@ -48,9 +48,19 @@ class Counters:
     ignored_source: int = 0
     decisions: int = 0
     rejected: dict = field(default_factory=dict)
+    _logged: dict = field(default_factory=dict)
 
     def reject(self, why: str) -> None:
+        """Count a rejected input; log each reason at most once per 10 s."""
         self.rejected[why] = self.rejected.get(why, 0) + 1
+        now = time.monotonic()
+        if now - self._logged.get(why, -math.inf) >= 10.0:
+            self._logged[why] = now
+            log.warning("rejected input: %s (%d so far)", why, self.rejected[why])
+
+    def as_dict(self) -> dict:
+        return {"received": self.received, "bad_data": self.bad_data, "ignored_source": self.ignored_source,
+                "decisions": self.decisions, "rejected": dict(self.rejected)}  # fmt: skip
 
 
 class Service:
@@ -97,6 +107,8 @@ class Service:
         self.fallback_sent = False
         self.last_collision_report: dict = {}
         self.last_levels: dict = {}
+        self.candidates: dict = {}
+        self.target_addrs: set = set()
 
     # --- output ---------------------------------------------------------------------------
 
@@ -147,7 +159,18 @@ class Service:
             or m.autopilot == mav.MAV_AUTOPILOT_INVALID
         ):
             return
-        if self.target is None and m.type in _AUTOPILOT_TYPES:
+        if (
+            self.target is None
+            and m.type in _AUTOPILOT_TYPES
+            and src[1] == mav.MAV_COMP_ID_AUTOPILOT1
+        ):
+            # Two heartbeats from the same source within 5 s: one stray or forged frame
+            # must not decide whom we command.
+            count, first = self.candidates.get(src, (0, now))
+            count = count + 1 if now - first <= 5.0 else 1
+            self.candidates[src] = (count, first if count > 1 else now)
+            if count < 2:
+                return
             self.target = src
             self.conn.mav.srcSystem = src[0]  # a companion shares its autopilot's system id
             log.warning("autopilot found: system %d component %d", *src)
@@ -212,12 +235,15 @@ class Service:
     def _on_adsb_vehicle(self, m, now: float) -> None:
         why = self.traffic.adsb(m, self.own, self.home_amsl_m)
         if why:
-            self.counters.reject(why)
+            self.counters.reject(f"ADSB_VEHICLE: {why}")
+        for note in self.traffic.notes:
+            self.counters.reject(f"ADSB_VEHICLE: {note}")
+        self.traffic.notes.clear()
 
     def _on_obstacle_distance_3d(self, m, now: float) -> None:
         why = self.traffic.radar(m, self.own)
         if why:
-            self.counters.reject(why)
+            self.counters.reject(f"OBSTACLE_DISTANCE_3D: {why}")
 
     # --- streams ----------------------------------------------------------------------------
 
@@ -359,6 +385,10 @@ class Service:
             if fd is not None:
                 loop.remove_reader(fd)
             self.profile.release()
+            if self.events:
+                self.events.write(json.dumps({"t_wall": round(time.time(), 3), "event": "stats",
+                                              "counters": self.counters.as_dict(),
+                                              "commands_sent": self.profile.sent}) + "\n")  # fmt: skip
             with contextlib.suppress(OSError):
                 self.conn.close()
             if self.events:
@@ -366,13 +396,62 @@ class Service:
         return 0
 
     def _drain(self, now: float) -> None:
+        if isinstance(self.conn, mavutil.mavudp) and self.conn.udp_server:
+            self._drain_udp(now)
+            return
         for _ in range(1000):  # bounded: never starve the housekeeping
             try:
                 m = self.conn.recv_msg()
-            except Exception as exc:  # a malformed datagram must never stop the service
+            except Exception as exc:  # a malformed input must never stop the service
                 self.counters.bad_data += 1
                 log.debug("receive error: %s", exc)
                 continue
             if m is None:
                 return
             self.handle(m, now)
+
+    def _drain_udp(self, now: float) -> None:
+        """Datagrams one by one. A MAVLink frame never spans UDP datagrams, so the
+        parser starts clean on each: a truncated or hostile datagram cannot swallow
+        the next one. Replies go only to addresses that the autopilot spoke from."""
+        sock, parser = self.conn.port, self.conn.mav
+        for _ in range(1000):
+            try:
+                data, addr = sock.recvfrom(65535)
+            except (BlockingIOError, InterruptedError):
+                return
+            except OSError as exc:
+                log.debug("recvfrom: %s", exc)
+                return
+            parser.buf, parser.buf_index = bytearray(), 0
+            parser.expected_length = mav.HEADER_LEN_V1 + 2
+            try:
+                msgs = parser.parse_buffer(data) or []
+            except Exception as exc:  # pymavlink raises on some malformed input
+                self.counters.bad_data += 1
+                log.debug("parse error: %s", exc)
+                continue
+            for m in msgs:
+                self.conn.post_message(m)
+                self._reply_to(m, addr)
+                self.handle(m, now)
+
+    def _reply_to(self, m, addr) -> None:
+        """Replies go to the autopilot's address(es) only; until it is known, to
+        whoever sends an autopilot HEARTBEAT (we only send our heartbeat then)."""
+        if m.get_type() == "BAD_DATA":
+            return
+        src = (m.get_srcSystem(), m.get_srcComponent())
+        if self.target is None:
+            ok = m.get_type() == "HEARTBEAT" and src[1] == mav.MAV_COMP_ID_AUTOPILOT1
+        else:
+            ok = src[0] == self.target[0]
+            stale = [a for a in self.conn.clients if a not in self.target_addrs]
+            for a in stale:  # the autopilot is known now: forget everybody else
+                self.conn.clients.discard(a)
+                self.conn.clients_last_alive.pop(a, None)
+        if ok:
+            if self.target is not None:
+                self.target_addrs.add(addr)
+            self.conn.clients.add(addr)
+            self.conn.clients_last_alive[addr] = time.time()

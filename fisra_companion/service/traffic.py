@@ -43,11 +43,9 @@ class Track:
 class TrafficTable:
     cfg: ServiceConfig
     tracks: dict[tuple[str, int], Track] = field(default_factory=dict)
-    rejected: dict[str, int] = field(default_factory=dict)
-
-    def _reject(self, why: str) -> str:
-        self.rejected[why] = self.rejected.get(why, 0) + 1
-        return why
+    notes: list = field(default_factory=list)  # field-level rejections; the service counts them
+    jumps: int = 0  # tracks restarted because their estimated speed was impossible
+    dropped: int = 0  # tracks dropped because the table was full
 
     def _filter(self, key, z: np.ndarray, t_s: float, reported_vel: np.ndarray | None) -> Track:
         tr = self.tracks.get(key)
@@ -75,7 +73,7 @@ class TrafficTable:
             if speed > _MAX_SPEED_MPS:  # a teleport: restart the track here
                 tr.vel = np.zeros(3)
                 tr.pos, tr.updates = z, 0
-                self._reject("track jump")
+                self.jumps += 1
         tr.t_s = t_s
         tr.updates += 1
         return tr
@@ -83,12 +81,12 @@ class TrafficTable:
     def radar(self, m, own: Ownship) -> str | None:
         """OBSTACLE_DISTANCE_3D; returns why it was rejected, or None."""
         if m.sensor_type != mav.MAV_DISTANCE_SENSOR_RADAR or m.frame != mav.MAV_FRAME_BODY_FRD:
-            return self._reject("radar: not a RADAR track in BODY_FRD")
+            return "not a RADAR track in BODY_FRD"
         xyz = np.array([m.x, m.y, m.z], dtype=float)
         if not np.isfinite(xyz).all() or np.abs(xyz).max() > 20000:
-            return self._reject("radar: position not finite or beyond 20 km")
+            return "position not finite or beyond 20 km"
         if own.origin is None:
-            return self._reject("radar: no ownship fix yet")
+            return "no ownship fix yet"
         rel = frd_to_ned(xyz, own.yaw_rad, own.pitch_rad, own.roll_rad)
         t = m.time_boot_ms / 1000.0
         self._filter(("radar", int(m.obstacle_id)), own.position_ned() + rel, t, None)
@@ -99,34 +97,29 @@ class TrafficTable:
         """ADSB_VEHICLE; returns why it was rejected, or None."""
         flags = m.flags
         if not flags & mav.ADSB_FLAGS_VALID_COORDS:
-            return self._reject("adsb: coordinates flagged invalid")
+            return "coordinates flagged invalid"
         lat, lon = m.lat / 1e7, m.lon / 1e7
         if not (-90 <= lat <= 90 and -180 <= lon <= 180) or (lat == 0 and lon == 0):
-            return self._reject("adsb: lat/lon out of range")
+            return "lat/lon out of range"
         if m.tslc > self.cfg.adsb_max_age_s:
-            return self._reject("adsb: report too old (tslc)")
+            return "report too old (tslc)"
         if own.origin is None:
-            return self._reject("adsb: no ownship fix yet")
+            return "no ownship fix yet"
         if m.ICAO_address == self.cfg.own_icao:
-            return self._reject("adsb: ownship's own report")
+            return "the ownship's own ICAO address"
         n, e, _ = geodetic_to_ned(own.origin, lat, lon, 0.0)
-        alt_ok = (
-            flags & mav.ADSB_FLAGS_VALID_ALTITUDE
-            and home_amsl_m is not None
-            and abs(m.altitude) < 2**31 - 1
-        )
+        alt_ok = bool(flags & mav.ADSB_FLAGS_VALID_ALTITUDE) and home_amsl_m is not None
         alt = (m.altitude / 1000.0 - home_amsl_m) if alt_ok else own.alt_m
-        if alt_ok and abs(alt) > 20000:
-            return self._reject("adsb: altitude not plausible")
+        if alt_ok and (abs(m.altitude) >= 2**31 - 1 or abs(alt) > 20000):
+            self.notes.append("altitude not plausible: taken as co-altitude")
+            alt = own.alt_m  # unknown height: the conservative assumption
         vel = None
-        if (
-            flags & mav.ADSB_FLAGS_VALID_VELOCITY
-            and flags & mav.ADSB_FLAGS_VALID_HEADING
-            and m.hor_velocity < 65535
-        ):
+        if flags & mav.ADSB_FLAGS_VALID_VELOCITY and flags & mav.ADSB_FLAGS_VALID_HEADING:
             spd, hdg = m.hor_velocity / 100.0, math.radians(m.heading / 100.0)
-            if spd <= _MAX_SPEED_MPS and abs(m.ver_velocity) < 32767:
+            if spd <= _MAX_SPEED_MPS and abs(m.ver_velocity) < 32767 and m.heading < 36000:
                 vel = np.array([spd * math.cos(hdg), spd * math.sin(hdg), -m.ver_velocity / 100.0])
+            else:
+                self.notes.append("velocity not plausible: estimated from positions")
         pos = np.array([float(n), float(e), -alt])
         if vel is not None:
             pos = pos + vel * m.tslc  # the report is tslc seconds old
@@ -136,7 +129,7 @@ class TrafficTable:
             and abs(rel[2]) < 10
             and (vel is None or np.linalg.norm(vel - np.array(own.vel_ned)) < 3)
         ):
-            return self._reject("adsb: a report of the ownship itself")
+            return "a report of the ownship itself"
         self._filter(("adsb", int(m.ICAO_address)), pos, own.vehicle_time_s, vel)
         self._bound(own)
         return None
@@ -146,7 +139,7 @@ class TrafficTable:
             here = own.position_ned()
             far = max(self.tracks.values(), key=lambda tr: float(np.linalg.norm(tr.pos - here)))
             del self.tracks[far.key]
-            self._reject("table full: dropped the farthest")
+            self.dropped += 1
 
     def expire(self, t_s: float) -> None:
         for key in [k for k, tr in self.tracks.items() if t_s - tr.t_s > self.cfg.track_timeout_s]:
