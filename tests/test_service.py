@@ -187,3 +187,13 @@ def test_hard_encounters_no_nmac(tmp_path, scenario):
     truth, _ = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=10)
     sep, nmac = min_separation(truth)
     assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
+
+
+@pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])
+def test_faulted_link_still_no_nmac(tmp_path, scenario):
+    """20 % loss each way, 300 ms latency, 30 % ADS-B dropout."""
+    truth, events = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=5,
+                        sitl_args=("--loss", "0.2", "--latency", "300", "--adsb-dropout", "0.3"))  # fmt: skip
+    sep, nmac = min_separation(truth)
+    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
+    assert all(any(e["event"] == "ra" for e in ev) for ev in events.values())
