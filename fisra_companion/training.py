@@ -26,6 +26,7 @@ nothing.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import math
@@ -296,18 +297,9 @@ def train(
     log=print,
 ) -> dict:
     """Run the GA; returns the state dict (best genes, logbook, validation history)."""
-    from deap import tools
-
-    # DEAP's operators draw from the module-level ``random``; so may any library
-    # running threads beside us (Dask's client does). Give DEAP a generator of its
-    # own so that the same seed gives the same file however fitness is computed.
     rng = random.Random(seed)
-    deap_modules = [tools.selection, tools.crossover, tools.mutation]
-    saved = [m.random for m in deap_modules]
-    for m in deap_modules:
-        m.random = rng
-    try:
-        return _train(
+    with _deap_random(rng):
+        return _run(
             start,
             train_scenarios,
             validation,
@@ -319,12 +311,27 @@ def train(
             log,
             rng,
         )
+
+
+@contextlib.contextmanager
+def _deap_random(rng: random.Random):
+    """DEAP's operators draw from the module-level ``random``; so may any library
+    running threads beside us (Dask's client does). Give DEAP a generator of its
+    own so that the same seed gives the same file however fitness is computed."""
+    from deap import tools
+
+    modules = [tools.selection, tools.crossover, tools.mutation]
+    saved = [m.random for m in modules]
+    for m in modules:
+        m.random = rng
+    try:
+        yield
     finally:
-        for m, r in zip(deap_modules, saved, strict=True):
+        for m, r in zip(modules, saved, strict=True):
             m.random = r
 
 
-def _train(
+def _run(
     start,
     train_scenarios,
     validation,

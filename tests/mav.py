@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import os
 import random
-import socket
 import subprocess
 import time
 
@@ -14,24 +13,12 @@ from conftest import script
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
+from fisra_companion.demo import free_port_block
+
 
 def free_base_port(count: int = 4) -> int:
-    """A base port with ``count`` consecutive free UDP ports."""
-    for _ in range(100):
-        base = random.randint(20000, 50000)
-        socks = []
-        try:
-            for k in range(count):
-                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-                s.bind(("127.0.0.1", base + k))
-                socks.append(s)
-            return base
-        except OSError:
-            continue
-        finally:
-            for s in socks:
-                s.close()
-    raise RuntimeError("no free UDP ports")
+    """A base port with ``count`` consecutive free UDP ports (a random place to start)."""
+    return free_port_block(random.randint(20000, 50000), count)
 
 
 def start(name: str, *args, **kw) -> subprocess.Popen:

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import stat
 import sys
 from collections.abc import Callable
+from pathlib import Path
 
 from fisra_companion.schema import FileFormatError
 
@@ -37,3 +39,29 @@ def run_cli(func: Callable[[argparse.Namespace], int], args: argparse.Namespace,
 
 class UsageError(Exception):
     """A bad argument found after parsing (a file that does not exist, ...)."""
+
+
+def read_signing_key(path: str, private: bool) -> bytes:
+    """A MAVLink 2 signing key file: 32 raw bytes or 64 hex digits. With
+    ``private``, a file that group or others may read is refused."""
+    p = Path(path)
+    try:
+        mode = p.stat().st_mode
+        data = p.read_bytes()
+    except OSError as exc:
+        raise UsageError(f"--signing-key: {path}: {exc.strerror}") from None
+    if private and mode & (stat.S_IRWXG | stat.S_IRWXO):
+        raise UsageError(
+            f"--signing-key: {path}: readable by others (mode {stat.filemode(mode)}); expected chmod 600"
+        )
+    text = data.strip()
+    if len(text) == 64:
+        try:
+            return bytes.fromhex(text.decode())
+        except ValueError:
+            pass
+    if len(data) != 32:
+        raise UsageError(
+            f"--signing-key: {path}: expected 32 bytes or 64 hex digits, got {len(data)} bytes"
+        )
+    return data

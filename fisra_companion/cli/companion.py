@@ -5,12 +5,11 @@ from __future__ import annotations
 import asyncio
 import logging
 import signal
-import stat
 import sys
 from pathlib import Path
 
 from fisra_companion import __version__
-from fisra_companion.cli.common import Parser, UsageError, run_cli
+from fisra_companion.cli.common import Parser, UsageError, read_signing_key, run_cli
 
 
 def build_parser() -> Parser:
@@ -37,30 +36,6 @@ def build_parser() -> Parser:
     return p
 
 
-def read_signing_key(path: str) -> bytes:
-    p = Path(path)
-    try:
-        mode = p.stat().st_mode
-        data = p.read_bytes()
-    except OSError as exc:
-        raise UsageError(f"--signing-key: {path}: {exc.strerror}") from None
-    if mode & (stat.S_IRWXG | stat.S_IRWXO):
-        raise UsageError(
-            f"--signing-key: {path}: readable by others (mode {stat.filemode(mode)}); expected chmod 600"
-        )
-    text = data.strip()
-    if len(text) == 64:
-        try:
-            return bytes.fromhex(text.decode())
-        except ValueError:
-            pass
-    if len(data) != 32:
-        raise UsageError(
-            f"--signing-key: {path}: expected 32 bytes or 64 hex digits, got {len(data)} bytes"
-        )
-    return data
-
-
 def _serve(args) -> int:
     from fisra_companion.fis import load_fis
     from fisra_companion.resources import config_path, shipped_fis
@@ -76,7 +51,7 @@ def _serve(args) -> int:
             "no trained FIS shipped: using the manual FIS"
         )
     fis = load_fis(fis_path)
-    key = read_signing_key(args.signing_key) if args.signing_key else None
+    key = read_signing_key(args.signing_key, private=True) if args.signing_key else None
     url = f"udpin:0.0.0.0:{args.udp}" if args.udp is not None else args.connect
     for opt, path in (("--log", args.log), ("--tlog", args.tlog)):
         if path and not Path(path).resolve().parent.is_dir():

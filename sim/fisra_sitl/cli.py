@@ -5,26 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from fisra_companion.cli.common import Parser, UsageError, run_cli
-
-
-def read_key(path: str) -> bytes:
-    """A MAVLink 2 signing key: 32 raw bytes, or 64 hex digits."""
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise UsageError(f"--signing-key: {path}: {exc.strerror}") from None
-    text = data.strip()
-    if len(text) == 64:
-        try:
-            return bytes.fromhex(text.decode())
-        except ValueError:
-            pass
-    if len(data) == 32:
-        return data
-    raise UsageError(
-        f"--signing-key: {path}: expected 32 bytes or 64 hex digits, got {len(data)} bytes"
-    )
+from fisra_companion.cli.common import Parser, UsageError, read_signing_key, run_cli
 
 
 def build_parser() -> Parser:
@@ -85,7 +66,7 @@ def _run(args) -> int:
         )
     scenario = load_scenario(args.scenario)
     faults = Faults(args.loss, args.latency / 1000.0, args.adsb_dropout, args.gps_noise)
-    key = read_key(args.signing_key) if args.signing_key else None
+    key = read_signing_key(args.signing_key, private=False) if args.signing_key else None
     sitl = Sitl(scenario, speedup=args.speedup, base_port=args.port, truth=args.truth and Path(args.truth),
                 out_url=args.out, duration_s=args.duration, seed=args.seed, faults=faults, signing_key=key,
                 log=lambda m: print(m, file=sys.stderr))  # fmt: skip
