@@ -93,7 +93,7 @@ def _train(args: argparse.Namespace) -> int:
             "sha256": training.scenarios_hash(train_paths),
         },
         "validation": state["validation"][-1] if state["validation"] else None,
-        "command": "fisra train " + " ".join(shlex.quote(a) for a in args.argv),
+        "command": "fisra " + " ".join(shlex.quote(a) for a in args.argv),
     }
     save_model(training.trained_model(start, state, provenance), out)
     report_dir = Path(args.report) if args.report else out.with_name(out.stem + "-report")
