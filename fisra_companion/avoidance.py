@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fisra_companion.core import baselines
 from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.detection import RA, detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
@@ -42,6 +43,9 @@ class AvoidanceConfig:
     smoothing_s: float = 1.0  # first-order time constant of the command filter
     min_alt_m: float = 30.0  # never command below this height
     multi_threat: str = "best-miss"  # best-miss | nearest
+    logic: str = (
+        "fis"  # fis | vertical | perpendicular | geometric (fisra_companion.core.baselines)
+    )
     radar: RadarConfig = field(default_factory=RadarConfig)
     adsb: AdsbConfig = field(default_factory=AdsbConfig)
 
@@ -139,19 +143,60 @@ class Avoidance:
         )
         return Decision(out, self.avoiding.copy(), level, chosen)
 
+    def _candidates(
+        self,
+        own,
+        own_pos,
+        rel,
+        rows,
+        cols,
+        desired,
+        dh_target_m,
+        limits,
+        int_pos,
+        int_vel,
+        fis_lane,
+    ) -> Command:
+        """One candidate command per RA pair (rows, cols), from the FIS or a baseline."""
+        if self.cfg.logic == "fis":
+            pair_rel = type(rel)(
+                **{f: getattr(rel, f)[rows, cols] for f in rel.__dataclass_fields__}
+            )
+            inputs = fis_inputs(
+                pair_rel, own.psi[rows], int_vel[rows, cols], desired.psi_c[rows], dh_target_m[rows]
+            )
+            fis = self.fis if fis_lane is None else self.fis.take_lanes(fis_lane[rows])
+            return ca_command(
+                pair_rel, own.psi[rows], own.h[rows], int_vel[rows, cols], fis.evaluate(inputs)
+            )
+        logic = getattr(baselines, self.cfg.logic)
+        climb = np.broadcast_to(np.asarray(limits.climb_max_mps), own.p_n.shape)[rows]
+        wanted = Command(desired.psi_c[rows], desired.h_c[rows], desired.va_c[rows])
+        vol = self.detector.ra
+        return logic(own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], int_pos[rows, cols], int_vel[rows, cols],
+                     climb, wanted, self.gains.k_h, vol.dmod_m, vol.zthr_m)  # fmt: skip
+
+    def _geometric(self, own, own_pos, ra, seen, desired, limits, int_pos, int_vel):
+        threatened = ra.any(-1)
+        rows = np.nonzero(threatened)[0]
+        climb = np.broadcast_to(np.asarray(limits.climb_max_mps), own.p_n.shape)[rows]
+        vol = self.detector.ra
+        cmd = baselines.geometric(own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], int_pos[rows],
+                                  int_vel[rows], seen[rows], climb, self.gains.k_h, vol.dmod_m, vol.zthr_m)  # fmt: skip
+        out = Command(desired.psi_c.copy(), desired.h_c.copy(), desired.va_c.copy())
+        out.psi_c[rows], out.h_c[rows], out.va_c[rows] = cmd.psi_c, cmd.h_c, cmd.va_c
+        return out, np.where(threatened, np.argmax(ra, axis=-1), -1)
+
     def _resolve(
         self, own, own_pos, rel, ra, seen, desired, dh_target_m, limits, int_pos, int_vel, fis_lane
     ):
         n, k = ra.shape
+        if self.cfg.logic == "geometric":
+            return self._geometric(own, own_pos, ra, seen, desired, limits, int_pos, int_vel)
         rows, cols = np.nonzero(ra)
-        pick = lambda a: a[rows, cols]  # noqa: E731
-        pair_rel = type(rel)(**{f: pick(getattr(rel, f)) for f in rel.__dataclass_fields__})
-        inputs = fis_inputs(
-            pair_rel, own.psi[rows], int_vel[rows, cols], desired.psi_c[rows], dh_target_m[rows]
+        cand = self._candidates(
+            own, own_pos, rel, rows, cols, desired, dh_target_m, limits, int_pos, int_vel, fis_lane
         )
-        fis = self.fis if fis_lane is None else self.fis.take_lanes(fis_lane[rows])
-        out = fis.evaluate(inputs)
-        cand = ca_command(pair_rel, own.psi[rows], own.h[rows], int_vel[rows, cols], out)
         # Candidate commands per ownship, (N, K); non-threats cannot be chosen.
         cand_psi, cand_h, cand_v = (np.zeros((n, k)) for _ in range(3))
         cand_psi[rows, cols], cand_h[rows, cols], cand_v[rows, cols] = (

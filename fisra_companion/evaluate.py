@@ -19,8 +19,9 @@ ControllerFactory = Callable[[simulate.Batch], simulate.Controller]
 
 
 def fis_controller(
-    fis: FIS, cfg: AvoidanceConfig = AvoidanceConfig(), seed: int = 0
+    fis: FIS | None, cfg: AvoidanceConfig = AvoidanceConfig(), seed: int = 0
 ) -> ControllerFactory:
+    """A controller factory for ``run_scenarios``; ``fis`` may be None for the baselines."""
     return lambda batch: EncounterController(batch, fis, cfg, seed)
 
 
@@ -70,6 +71,7 @@ def evaluate_files(
     avoidance: bool,
     trajectories_dir: str | None,
     seed: int = 0,
+    logic: str = "fis",
 ) -> dict:
     scenarios = [load_scenario(p) for p in paths]
     names = [s.name for s in scenarios]
@@ -77,11 +79,14 @@ def evaluate_files(
         dup = sorted({n for n in names if names.count(n) > 1})
         raise UsageError(f"--trajectories: scenario names must be unique, {dup} repeat")
     factory = None
-    logic = "none"
-    if avoidance:
+    if not avoidance:
+        logic = "none"
+    elif logic == "fis":
         path = fis_path or str(shipped_fis())
         factory = fis_controller(load_fis(path), seed=seed)
         logic = f"fis:{Path(path).name}"
+    else:
+        factory = fis_controller(None, AvoidanceConfig(logic=logic), seed=seed)
     results, runs = run_scenarios(scenarios, factory)
     if avoidance:
         baseline, _ = run_scenarios(scenarios)

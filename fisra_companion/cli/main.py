@@ -15,10 +15,12 @@ from fisra_companion.cli.common import Parser, UsageError, run_cli
 def _cmd_eval(args: argparse.Namespace) -> int:
     from fisra_companion import evaluate
 
+    logic = "none" if args.no_avoidance else (args.logic or "fis")
     report = evaluate.evaluate_files(
         args.scenarios,
-        fis_path=None if args.no_avoidance else args.fis,
-        avoidance=not args.no_avoidance,
+        fis_path=args.fis,
+        avoidance=logic != "none",
+        logic=logic,
         trajectories_dir=args.trajectories,
         seed=args.seed,
     )
@@ -59,7 +61,11 @@ def build_parser() -> Parser:
     e.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="fisra-scenario/1 files")
     g = e.add_mutually_exclusive_group()
     g.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
-    g.add_argument("--no-avoidance", action="store_true", help="fly every aircraft straight")
+    g.add_argument(
+        "--no-avoidance", action="store_true", help="fly every aircraft straight (= --logic none)"
+    )
+    g.add_argument("--logic", choices=["none", "fis", "vertical", "perpendicular", "geometric"],
+                   help="resolution logic (default fis); the baselines need no FIS file")  # fmt: skip
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")

@@ -1,0 +1,107 @@
+"""Baseline resolution logics, to judge the FIS against (issue 9). Pure, per
+ownship-intruder pair like the FIS's candidates, and run through the same
+sensing, detection, threat selection and dynamics.
+
+- ``vertical``: a TCAS-like vertical-only RA: climb or descend, whichever sense
+  gives the larger predicted vertical separation at the CPA;
+- ``perpendicular``: like ArduPilot AP_Avoidance's horizontal action, turn to
+  fly perpendicular to the line of sight, on the side that gives the larger
+  predicted miss;
+- ``geometric``: brute force over candidate headings and heights with
+  straight-line CPA prediction against every perceived intruder: an upper
+  bound on what a reactive logic could do.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fisra_companion.core.angles import wrap_pi
+from fisra_companion.core.dynamics import Command
+from fisra_companion.core.resolution import command_velocity, predicted_miss
+
+LOGICS = ("fis", "vertical", "perpendicular", "geometric")
+VERTICAL_STEP_M = 150.0  # height change a vertical RA asks for
+
+
+def vertical(
+    own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr
+) -> Command:
+    """Per pair (P,): climb or descend by VERTICAL_STEP_M, on the desired heading and speed.
+
+    Where neither sense predicts a clearly larger miss (a symmetric encounter), the
+    senses are coordinated as TCAS does, without a data link here: the higher
+    aircraft climbs, and at equal heights the one further north (then east) does."""
+    misses, cmds = [], []
+    for sense in (1.0, -1.0):
+        cmd = Command(desired.psi_c, own_h + sense * VERTICAL_STEP_M, desired.va_c)
+        vel = command_velocity(cmd, own_h, k_h, climb_max)
+        misses.append(predicted_miss(own_pos, vel, int_pos, int_vel, dmod, zthr))
+        cmds.append(cmd)
+    d = int_pos - own_pos
+    above = np.where(
+        d[..., 2] != 0, d[..., 2] > 0, np.where(d[..., 0] != 0, d[..., 0] < 0, d[..., 1] < 0)
+    )
+    tie = np.abs(misses[0] - misses[1]) < 0.1  # within 10 % of ZTHR: no clear winner, coordinate
+    climb = np.where(tie, above, misses[0] >= misses[1])
+    return Command(
+        *(
+            np.where(climb, getattr(cmds[0], f), getattr(cmds[1], f))
+            for f in ("psi_c", "h_c", "va_c")
+        )
+    )
+
+
+def perpendicular(
+    own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr
+) -> Command:
+    """Per pair (P,): the line of sight's bearing +-90 deg, at the current height and speed."""
+    los = np.arctan2(int_pos[..., 1] - own_pos[..., 1], int_pos[..., 0] - own_pos[..., 0])
+    best = None
+    for side in (1.0, -1.0):
+        cmd = Command(wrap_pi(los + side * np.pi / 2), own_h + 0.0 * los, own_v + 0.0 * los)
+        miss = predicted_miss(
+            own_pos, command_velocity(cmd, own_h, k_h, climb_max), int_pos, int_vel, dmod, zthr
+        )
+        best = (miss, cmd) if best is None else _better(best, (miss, cmd))
+    return best[1]
+
+
+def _better(a, b):
+    """Elementwise: the candidate with the larger predicted miss (a on ties)."""
+    take_b = b[0] > a[0]
+    cmd = Command(
+        *(np.where(take_b, getattr(b[1], f), getattr(a[1], f)) for f in ("psi_c", "h_c", "va_c"))
+    )
+    return np.maximum(a[0], b[0]), cmd
+
+
+HEADINGS_DEG = np.arange(-120, 121, 15)
+HEIGHTS_M = np.array([-100.0, -50.0, 0.0, 50.0, 100.0])
+
+
+def geometric(
+    own_pos, own_psi, own_h, own_v, int_pos, int_vel, seen, climb_max, k_h, dmod, zthr
+) -> Command:
+    """Per ownship (M,): the heading and height change, from a grid, that maximises the
+    worst normalised miss against all its (M, K) perceived intruders; ties go to the
+    smallest change."""
+    dpsi = np.radians(HEADINGS_DEG)
+    dpsi, dh = np.meshgrid(dpsi, HEIGHTS_M, indexing="ij")
+    dpsi, dh = dpsi.ravel(), dh.ravel()  # (C,)
+    psi = wrap_pi(own_psi[:, None] + dpsi)  # (M, C)
+    h = own_h[:, None] + dh
+    v = np.broadcast_to(own_v[:, None], psi.shape)
+    vel = command_velocity(
+        Command(psi, h, v), own_h[:, None], k_h, np.asarray(climb_max)[..., None]
+    )  # (M, C, 3)
+    miss = predicted_miss(
+        own_pos[:, None, None], vel[:, :, None], int_pos[:, None], int_vel[:, None], dmod, zthr
+    )
+    worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (M, C)
+    score = np.minimum(worst, 1.5) - 1e-3 * (
+        np.abs(dpsi) / np.pi + np.abs(dh) / 100.0
+    )  # beyond 1.5x is "clear"
+    best = np.argmax(score, axis=-1)
+    rows = np.arange(psi.shape[0])
+    return Command(psi[rows, best], h[rows, best], v[rows, best])

@@ -1,0 +1,47 @@
+"""Baseline logics (vertical, perpendicular, geometric) through the same sensing,
+detection and dynamics: each resolves its canonical case."""
+
+import json
+
+import pytest
+
+from conftest import SCENARIOS, run_cli
+
+
+def evaluate(*args) -> list[dict]:
+    res = run_cli("fisra", "eval", *args)
+    assert res.returncode == 0, res.stderr
+    return json.loads(res.stdout)
+
+
+@pytest.mark.parametrize(
+    ("logic", "scenario"),
+    [("vertical", "paper-head-on"), ("perpendicular", "paper-head-on"), ("geometric", "crossing-90")],
+)
+def test_each_baseline_resolves_its_canonical_case(logic, scenario):
+    none = evaluate(SCENARIOS / f"{scenario}.yaml", "--logic", "none")["results"][0]
+    out = evaluate(SCENARIOS / f"{scenario}.yaml", "--logic", logic)
+    r = out["results"][0]
+    assert out["logic"] == logic
+    assert none["nmac"] and not r["nmac"], (logic, r["min_slant_m"])
+    assert all(r["alerted"].values())
+
+
+def test_vertical_moves_only_vertically_and_perpendicular_only_horizontally(tmp_path):
+    for logic in ("vertical", "perpendicular"):
+        evaluate(SCENARIOS / "paper-head-on.yaml", "--logic", logic, "--trajectories", tmp_path / logic)
+    from fisra_companion import trajectory
+
+    v = trajectory.read(tmp_path / "vertical" / "paper-head-on.csv")
+    p = trajectory.read(tmp_path / "perpendicular" / "paper-head-on.csv")
+    for ident in ("uav1", "uav2"):
+        assert abs(v[ident]["east_m"]).max() < 1.0 and abs(v[ident]["alt_m"] - 300).max() > 30
+        assert abs(p[ident]["alt_m"] - 300).max() < 1.0 and abs(p[ident]["east_m"]).max() > 100
+    # The two aircraft took opposite vertical senses (coordination).
+    assert (v["uav1"]["alt_m"].max() - 300) * (v["uav2"]["alt_m"].max() - 300) < 100
+
+
+def test_logic_none_equals_no_avoidance():
+    a = evaluate(SCENARIOS / "crossing-45.yaml", "--logic", "none")
+    b = evaluate(SCENARIOS / "crossing-45.yaml", "--no-avoidance")
+    assert a == b
