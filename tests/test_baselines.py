@@ -4,7 +4,6 @@ detection and dynamics: each resolves its canonical case."""
 import json
 
 import pytest
-
 from conftest import SCENARIOS, run_cli
 
 
@@ -16,7 +15,11 @@ def evaluate(*args) -> list[dict]:
 
 @pytest.mark.parametrize(
     ("logic", "scenario"),
-    [("vertical", "paper-head-on"), ("perpendicular", "paper-head-on"), ("geometric", "crossing-90")],
+    [
+        ("vertical", "paper-head-on"),
+        ("perpendicular", "paper-head-on"),
+        ("geometric", "crossing-90"),
+    ],
 )
 def test_each_baseline_resolves_its_canonical_case(logic, scenario):
     none = evaluate(SCENARIOS / f"{scenario}.yaml", "--logic", "none")["results"][0]
@@ -29,7 +32,9 @@ def test_each_baseline_resolves_its_canonical_case(logic, scenario):
 
 def test_vertical_moves_only_vertically_and_perpendicular_only_horizontally(tmp_path):
     for logic in ("vertical", "perpendicular"):
-        evaluate(SCENARIOS / "paper-head-on.yaml", "--logic", logic, "--trajectories", tmp_path / logic)
+        evaluate(
+            SCENARIOS / "paper-head-on.yaml", "--logic", logic, "--trajectories", tmp_path / logic
+        )
     from fisra_companion import trajectory
 
     v = trajectory.read(tmp_path / "vertical" / "paper-head-on.csv")
