@@ -269,3 +269,65 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
     p.send_signal(signal.SIGTERM)
     assert p.wait(10) == 0
     assert stats(log)["counters"]["bad_data"] >= 1
+
+
+def test_ownship_telemetry_silence_stops_commanding_and_recovers(tmp_path):
+    port = free_base_port(1)
+    log = tmp_path / "c.jsonl"
+    p = companion(port, log, "--quiet")
+    time.sleep(1.0)
+    ap = Autopilot(port)
+    ok = (
+        mav.ADSB_FLAGS_VALID_COORDS
+        | mav.ADSB_FLAGS_VALID_ALTITUDE
+        | mav.ADSB_FLAGS_VALID_HEADING
+        | mav.ADSB_FLAGS_VALID_VELOCITY
+    )
+    threat_lat = int((-35.363262 + 400 / 111_320) * 1e7)
+    mode, t = 10, 1000
+    commands = {"before": 0, "silent": 0, "after": 0}
+
+    def phase(name, seconds, positions=True):
+        nonlocal mode, t
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            ap.heartbeat(mode)
+            if positions:
+                for _ in range(10):
+                    t += 100
+                    ap.position(t)
+                    ap.conn.mav.adsb_vehicle_send(
+                        7,
+                        threat_lat,
+                        int(149.165237e7),
+                        1,
+                        884000,
+                        18000,
+                        2500,
+                        0,
+                        b"T",
+                        14,
+                        0,
+                        ok,
+                        0,
+                    )
+                    for m in ap.messages(0.1):
+                        if m.get_type() == "COMMAND_LONG" and m.command == mav.MAV_CMD_DO_SET_MODE:
+                            mode = int(m.param2)
+                        if m.get_type() == "COMMAND_INT":
+                            commands[name] += 1
+            else:
+                for m in ap.messages(1.0):
+                    if m.get_type() == "COMMAND_INT":
+                        commands[name] += 1
+
+    phase("before", 3)
+    phase("silent", 4, positions=False)
+    phase("after", 3)
+    rc, _ = stop(p)
+    assert rc == 0
+    events = [json.loads(x) for x in log.read_text().splitlines()]
+    texts = [e["text"] for e in events if e["event"] == "telemetry"]
+    assert any("silent" in x for x in texts) and any("back" in x for x in texts), texts
+    assert commands["before"] > 0 and commands["after"] > 0
+    assert commands["silent"] <= 3  # at most what was in flight when the fix went stale
