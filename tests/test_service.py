@@ -212,3 +212,20 @@ def test_px4_profile_against_the_sitls_generic_guided_support(tmp_path):
         kinds = [e["event"] for e in ev]
         assert "take" in kinds and "restored" in kinds, (ident, kinds)
         assert truth[ident]["avoiding"].max() == 1
+
+
+def test_refused_commands_are_retried_boundedly_and_reported(tmp_path):
+    """A companion configured for a faster aircraft (v_min 29 m/s) than the autopilot
+    allows (v_max 28): every speed command is DENIED. It reports and backs off; the
+    heading and altitude still resolve the conflict."""
+    cfg = tmp_path / "fast.yaml"
+    cfg.write_text("v_min_mps: 29\nv_max_mps: 35\n")
+    truth, events = fly(
+        DATA / "scenarios" / "slow-limits.yaml", tmp_path, speedup=5, extra=("--config", cfg)
+    )
+    ev = events["uav1"]
+    refused = [e for e in ev if e["event"] == "refused"]
+    assert refused and "speed" in refused[0]["text"]
+    avoiding_s = truth["uav1"]["avoiding"].sum() * 0.1
+    assert len(refused) <= avoiding_s / 5 + 2  # one report per 5 s back-off at most
+    assert not min_separation(truth)[1]
