@@ -27,7 +27,7 @@ from fisra_companion.core import baselines
 from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.detection import RA, detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
-from fisra_companion.core.geometry import relative
+from fisra_companion.core.geometry import Relative, relative
 from fisra_companion.core.resolution import ca_command, command_velocity, fis_inputs, predicted_miss
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.fis import FIS
@@ -56,6 +56,29 @@ class Decision:
     avoiding: np.ndarray  # (N,) bool
     level: np.ndarray  # (N, K) alert level per intruder
     threat: np.ndarray  # (N,) index of the threat whose command is flown, -1 none
+
+
+@dataclass(frozen=True)
+class _Situation:
+    """What one decision cycle knows, for the resolution helpers. Shapes: (N,) per
+    ownship, (N, K) per ownship-intruder pair, (..., 3) NED vectors."""
+
+    own: State
+    own_pos: np.ndarray
+    rel: Relative
+    ra: np.ndarray
+    seen: np.ndarray
+    desired: Command
+    dh_target_m: np.ndarray
+    limits: Limits
+    int_pos: np.ndarray
+    int_vel: np.ndarray
+    fis_lane: np.ndarray | None
+
+    @property
+    def climb_max(self) -> np.ndarray:
+        """(N,) climb-rate limit [m/s]."""
+        return np.broadcast_to(np.asarray(self.limits.climb_max_mps), self.own.p_n.shape)
 
 
 class Avoidance:
@@ -101,7 +124,7 @@ class Avoidance:
         chosen = np.full(own.p_n.shape, -1)
         raw = desired
         if threatened.any():
-            raw, chosen = self._resolve(
+            sit = _Situation(
                 own,
                 own_pos,
                 rel,
@@ -114,6 +137,7 @@ class Avoidance:
                 int_vel,
                 fis_lane,
             )
+            raw, chosen = self._resolve(sit)
 
         onset = threatened & ~self.avoiding
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.cfg.decision_period_s)
@@ -143,60 +167,50 @@ class Avoidance:
         )
         return Decision(out, self.avoiding.copy(), level, chosen)
 
-    def _candidates(
-        self,
-        own,
-        own_pos,
-        rel,
-        rows,
-        cols,
-        desired,
-        dh_target_m,
-        limits,
-        int_pos,
-        int_vel,
-        fis_lane,
-    ) -> Command:
+    def _candidates(self, sit: _Situation, rows, cols) -> Command:
         """One candidate command per RA pair (rows, cols), from the FIS or a baseline."""
+        own = sit.own
         if self.cfg.logic == "fis":
+            rel = sit.rel
             pair_rel = type(rel)(
                 **{f: getattr(rel, f)[rows, cols] for f in rel.__dataclass_fields__}
             )
+            int_vel = sit.int_vel[rows, cols]
             inputs = fis_inputs(
-                pair_rel, own.psi[rows], int_vel[rows, cols], desired.psi_c[rows], dh_target_m[rows]
+                pair_rel, own.psi[rows], int_vel, sit.desired.psi_c[rows], sit.dh_target_m[rows]
             )
-            fis = self.fis if fis_lane is None else self.fis.take_lanes(fis_lane[rows])
-            return ca_command(
-                pair_rel, own.psi[rows], own.h[rows], int_vel[rows, cols], fis.evaluate(inputs)
-            )
+            fis = self.fis if sit.fis_lane is None else self.fis.take_lanes(sit.fis_lane[rows])
+            return ca_command(pair_rel, own.psi[rows], own.h[rows], int_vel, fis.evaluate(inputs))
         logic = getattr(baselines, self.cfg.logic)
-        climb = np.broadcast_to(np.asarray(limits.climb_max_mps), own.p_n.shape)[rows]
-        wanted = Command(desired.psi_c[rows], desired.h_c[rows], desired.va_c[rows])
+        d = sit.desired
+        wanted = Command(d.psi_c[rows], d.h_c[rows], d.va_c[rows])
         vol = self.detector.ra
-        return logic(own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], int_pos[rows, cols], int_vel[rows, cols],
-                     climb, wanted, self.gains.k_h, vol.dmod_m, vol.zthr_m)  # fmt: skip
+        return logic(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows, cols],
+                     sit.int_vel[rows, cols], sit.climb_max[rows], wanted, self.gains.k_h, vol.dmod_m, vol.zthr_m)  # fmt: skip
 
-    def _geometric(self, own, own_pos, ra, seen, desired, limits, int_pos, int_vel):
+    def _geometric(self, sit: _Situation):
+        own, ra = sit.own, sit.ra
         threatened = ra.any(-1)
         rows = np.nonzero(threatened)[0]
-        climb = np.broadcast_to(np.asarray(limits.climb_max_mps), own.p_n.shape)[rows]
         vol = self.detector.ra
-        cmd = baselines.geometric(own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], int_pos[rows],
-                                  int_vel[rows], seen[rows], climb, self.gains.k_h, vol.dmod_m, vol.zthr_m)  # fmt: skip
-        out = Command(desired.psi_c.copy(), desired.h_c.copy(), desired.va_c.copy())
+        cmd = baselines.geometric(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows],
+                                  sit.int_vel[rows], sit.seen[rows], sit.climb_max[rows], self.gains.k_h,
+                                  vol.dmod_m, vol.zthr_m)  # fmt: skip
+        d = sit.desired
+        out = Command(d.psi_c.copy(), d.h_c.copy(), d.va_c.copy())
         out.psi_c[rows], out.h_c[rows], out.va_c[rows] = cmd.psi_c, cmd.h_c, cmd.va_c
         return out, np.where(threatened, np.argmax(ra, axis=-1), -1)
 
-    def _resolve(
-        self, own, own_pos, rel, ra, seen, desired, dh_target_m, limits, int_pos, int_vel, fis_lane
-    ):
-        n, k = ra.shape
+    def _resolve(self, sit: _Situation):
         if self.cfg.logic == "geometric":
-            return self._geometric(own, own_pos, ra, seen, desired, limits, int_pos, int_vel)
+            return self._geometric(sit)
+        own, own_pos, rel, ra, seen, desired, limits = (
+            sit.own, sit.own_pos, sit.rel, sit.ra, sit.seen, sit.desired, sit.limits,
+        )  # fmt: skip
+        int_pos, int_vel = sit.int_pos, sit.int_vel
+        n, k = ra.shape
         rows, cols = np.nonzero(ra)
-        cand = self._candidates(
-            own, own_pos, rel, rows, cols, desired, dh_target_m, limits, int_pos, int_vel, fis_lane
-        )
+        cand = self._candidates(sit, rows, cols)
         # Candidate commands per ownship, (N, K); non-threats cannot be chosen.
         cand_psi, cand_h, cand_v = (np.zeros((n, k)) for _ in range(3))
         cand_psi[rows, cols], cand_h[rows, cols], cand_v[rows, cols] = (

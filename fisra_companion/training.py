@@ -285,34 +285,6 @@ def scenarios_hash(paths: list[Path]) -> str:
     return h.hexdigest()
 
 
-def train(
-    start: FisModel,
-    train_scenarios: list[Scenario],
-    validation: list[Scenario],
-    settings: GaSettings,
-    seed: int,
-    checkpoint: Path,
-    resume: Path | None = None,
-    evaluator_factory=None,
-    log=print,
-) -> dict:
-    """Run the GA; returns the state dict (best genes, logbook, validation history)."""
-    rng = random.Random(seed)
-    with _deap_random(rng):
-        return _run(
-            start,
-            train_scenarios,
-            validation,
-            settings,
-            seed,
-            checkpoint,
-            resume,
-            evaluator_factory,
-            log,
-            rng,
-        )
-
-
 @contextlib.contextmanager
 def _deap_random(rng: random.Random):
     """DEAP's operators draw from the module-level ``random``; so may any library
@@ -331,114 +303,121 @@ def _deap_random(rng: random.Random):
             m.random = r
 
 
-def _run(
-    start,
-    train_scenarios,
-    validation,
-    settings,
-    seed,
-    checkpoint,
-    resume,
-    evaluator_factory,
-    log,
-    rng,
-):
-    from deap import base, creator, tools
+def train(
+    start: FisModel,
+    train_scenarios: list[Scenario],
+    validation: list[Scenario],
+    settings: GaSettings,
+    seed: int,
+    checkpoint: Path,
+    resume: Path | None = None,
+    evaluator_factory=None,
+    log=print,
+) -> dict:
+    """Run the GA; returns the state dict (best genes, logbook, validation history)."""
+    rng = random.Random(seed)
+    with _deap_random(rng):
+        from deap import base, creator, tools
 
-    if not hasattr(creator, "FisraFitness"):
-        creator.create("FisraFitness", base.Fitness, weights=(-1.0,))
-        creator.create("FisraIndividual", list, fitness=creator.FisraFitness)
-    fis0 = FIS(start)
-    genome = Genome.of(fis0, settings.sigma_frac)
-    cfg = AvoidanceConfig()
-    baseline = baseline_results(train_scenarios)
-    val_baseline = baseline_results(validation) if validation else []
-    evaluate = (evaluator_factory or Evaluator)(
-        start, train_scenarios, baseline, settings.fitness, cfg
-    )
-
-    toolbox = base.Toolbox()
-    toolbox.register("mate", tools.cxUniform, indpb=0.5)
-    toolbox.register("select", tools.selTournament, tournsize=settings.tournament)
-
-    def mutate(ind):
-        reals = ind[: genome.n_real]
-        tools.mutGaussian(reals, mu=0.0, sigma=genome.sigma.tolist(), indpb=settings.indpb)
-        ints = [int(x) for x in ind[genome.n_real :]]
-        ints = tools.mutUniformInt(
-            ints, low=[0] * genome.n_int, up=(genome.n_terms - 1).tolist(), indpb=settings.indpb / 2
-        )[0]
-        ind[:] = [*reals, *map(float, ints)]
-
-    def assign(pop):
-        todo = [ind for ind in pop if not ind.fitness.valid]
-        if todo:
-            for ind, f in zip(todo, evaluate(np.array(todo, dtype=float)), strict=True):
-                ind.fitness.values = (float(f),)
-
-    if resume:
-        state = pickle.loads(Path(resume).read_bytes())
-        rng.setstate(state["random"])
-        pop = [creator.FisraIndividual(g) for g in state["population"]]
-        for ind, f in zip(pop, state["fitness"], strict=True):
-            ind.fitness.values = (f,)
-        first_gen = state["generation"] + 1
-    else:
-        r0, i0 = fis0.parameter_vectors()
-        first = creator.FisraIndividual([*r0.tolist(), *map(float, i0.tolist())])
-        pop = [first]
-        for _ in range(settings.population - 1):
-            ind = creator.FisraIndividual(list(first))
-            mutate(ind)
-            genome.repair(ind)
-            pop.append(ind)
-        assign(pop)
-        state = {"logbook": [], "validation": [], "settings": settings.__dict__, "seed": seed}
-        first_gen = 1
-        state["logbook"].append(_log_entry(0, pop))
-
-    started = time.time()
-    for gen in range(first_gen, settings.generations + 1):
-        elite = [creator.FisraIndividual(i) for i in tools.selBest(pop, settings.elite)]
-        for e, src in zip(elite, tools.selBest(pop, settings.elite), strict=True):
-            e.fitness.values = src.fitness.values
-        offspring = [
-            creator.FisraIndividual(i) for i in toolbox.select(pop, len(pop) - settings.elite)
-        ]
-        for a, b in zip(offspring[::2], offspring[1::2], strict=False):
-            if rng.random() < settings.cxpb:
-                toolbox.mate(a, b)
-        for ind in offspring:
-            if rng.random() < settings.mutpb:
-                mutate(ind)
-            genome.repair(ind)
-        assign(offspring)
-        pop = elite + offspring
-        entry = _log_entry(gen, pop)
-        state["logbook"].append(entry)
-        if validation and (gen % settings.validate_every == 0 or gen == settings.generations):
-            best = tools.selBest(pop, 1)[0]
-            res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
-            v = {"generation": gen, **summary(res, val_baseline)}
-            state["validation"].append(v)
-            log(f"validation gen {gen}: NMAC {v['nmac']}/{v['nmac_without']} (risk ratio {v['risk_ratio']:.3f}), "
-                f"collisions {v['collisions']}, median extra path {v['median_extra_path_pct']:.2f} %")  # fmt: skip
-        state.update(
-            generation=gen,
-            population=[list(i) for i in pop],
-            fitness=[i.fitness.values[0] for i in pop],
-            random=rng.getstate(),
+        if not hasattr(creator, "FisraFitness"):
+            creator.create("FisraFitness", base.Fitness, weights=(-1.0,))
+            creator.create("FisraIndividual", list, fitness=creator.FisraFitness)
+        fis0 = FIS(start)
+        genome = Genome.of(fis0, settings.sigma_frac)
+        cfg = AvoidanceConfig()
+        baseline = baseline_results(train_scenarios)
+        val_baseline = baseline_results(validation) if validation else []
+        evaluate = (evaluator_factory or Evaluator)(
+            start, train_scenarios, baseline, settings.fitness, cfg
         )
-        tmp = checkpoint.with_suffix(checkpoint.suffix + ".tmp")
-        tmp.write_bytes(pickle.dumps(state))
-        tmp.replace(checkpoint)
-        _progress(gen, settings.generations, entry["best"], entry["mean"], started, first_gen - 1)
-    best = tools.selBest(pop, 1)[0]
-    state["best_genes"] = list(best)
-    state["best_fitness"] = best.fitness.values[0]
-    state["start_fitness"] = state["logbook"][0]["start"]
-    state["genome"] = genome
-    return state
+
+        toolbox = base.Toolbox()
+        toolbox.register("mate", tools.cxUniform, indpb=0.5)
+        toolbox.register("select", tools.selTournament, tournsize=settings.tournament)
+
+        def mutate(ind):
+            reals = ind[: genome.n_real]
+            tools.mutGaussian(reals, mu=0.0, sigma=genome.sigma.tolist(), indpb=settings.indpb)
+            ints = [int(x) for x in ind[genome.n_real :]]
+            ints = tools.mutUniformInt(
+                ints,
+                low=[0] * genome.n_int,
+                up=(genome.n_terms - 1).tolist(),
+                indpb=settings.indpb / 2,
+            )[0]
+            ind[:] = [*reals, *map(float, ints)]
+
+        def assign(pop):
+            todo = [ind for ind in pop if not ind.fitness.valid]
+            if todo:
+                for ind, f in zip(todo, evaluate(np.array(todo, dtype=float)), strict=True):
+                    ind.fitness.values = (float(f),)
+
+        if resume:
+            state = pickle.loads(Path(resume).read_bytes())
+            rng.setstate(state["random"])
+            pop = [creator.FisraIndividual(g) for g in state["population"]]
+            for ind, f in zip(pop, state["fitness"], strict=True):
+                ind.fitness.values = (f,)
+            first_gen = state["generation"] + 1
+        else:
+            r0, i0 = fis0.parameter_vectors()
+            first = creator.FisraIndividual([*r0.tolist(), *map(float, i0.tolist())])
+            pop = [first]
+            for _ in range(settings.population - 1):
+                ind = creator.FisraIndividual(list(first))
+                mutate(ind)
+                genome.repair(ind)
+                pop.append(ind)
+            assign(pop)
+            state = {"logbook": [], "validation": [], "settings": settings.__dict__, "seed": seed}
+            first_gen = 1
+            state["logbook"].append(_log_entry(0, pop))
+
+        started = time.time()
+        for gen in range(first_gen, settings.generations + 1):
+            elite = [creator.FisraIndividual(i) for i in tools.selBest(pop, settings.elite)]
+            for e, src in zip(elite, tools.selBest(pop, settings.elite), strict=True):
+                e.fitness.values = src.fitness.values
+            offspring = [
+                creator.FisraIndividual(i) for i in toolbox.select(pop, len(pop) - settings.elite)
+            ]
+            for a, b in zip(offspring[::2], offspring[1::2], strict=False):
+                if rng.random() < settings.cxpb:
+                    toolbox.mate(a, b)
+            for ind in offspring:
+                if rng.random() < settings.mutpb:
+                    mutate(ind)
+                genome.repair(ind)
+            assign(offspring)
+            pop = elite + offspring
+            entry = _log_entry(gen, pop)
+            state["logbook"].append(entry)
+            if validation and (gen % settings.validate_every == 0 or gen == settings.generations):
+                best = tools.selBest(pop, 1)[0]
+                res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
+                v = {"generation": gen, **summary(res, val_baseline)}
+                state["validation"].append(v)
+                log(f"validation gen {gen}: NMAC {v['nmac']}/{v['nmac_without']} (risk ratio {v['risk_ratio']:.3f}), "
+                    f"collisions {v['collisions']}, median extra path {v['median_extra_path_pct']:.2f} %")  # fmt: skip
+            state.update(
+                generation=gen,
+                population=[list(i) for i in pop],
+                fitness=[i.fitness.values[0] for i in pop],
+                random=rng.getstate(),
+            )
+            tmp = checkpoint.with_suffix(checkpoint.suffix + ".tmp")
+            tmp.write_bytes(pickle.dumps(state))
+            tmp.replace(checkpoint)
+            _progress(
+                gen, settings.generations, entry["best"], entry["mean"], started, first_gen - 1
+            )
+        best = tools.selBest(pop, 1)[0]
+        state["best_genes"] = list(best)
+        state["best_fitness"] = best.fitness.values[0]
+        state["start_fitness"] = state["logbook"][0]["start"]
+        state["genome"] = genome
+        return state
 
 
 def _log_entry(gen: int, pop) -> dict:
