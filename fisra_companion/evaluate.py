@@ -1,52 +1,135 @@
-"""``fisra eval`` without the argument parsing: files in, results out."""
+"""``fisra eval`` without the argument parsing: files in, results out.
+
+Encounters are flown in lock-step chunks of at most ``CHUNK`` encounters that
+share ``dt_s`` and their number of aircraft (so none is padded). A chunk is
+the unit of work on Dask, and it draws its sensor noise from its own seed,
+``SeedSequence([seed, chunk index])``: the chunks and their seeds depend only
+on the list of scenarios, so one process and any number of Dask workers give
+the same numbers.
+"""
 
 from __future__ import annotations
 
 from collections import defaultdict
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
+
+import numpy as np
 
 from fisra_companion import metrics, simulate, trajectory
 from fisra_companion.avoidance import AvoidanceConfig
 from fisra_companion.cli.common import UsageError
 from fisra_companion.core.detection import detector
 from fisra_companion.encounter_controller import EncounterController
-from fisra_companion.fis import FIS, load_fis
+from fisra_companion.fis import FIS, load_model
+from fisra_companion.fis.model import FisModel
 from fisra_companion.resources import shipped_fis
 from fisra_companion.scenario import Scenario, load_scenario
 
 ControllerFactory = Callable[[simulate.Batch], simulate.Controller]
 
+CHUNK = 250  # encounters per lock-step batch: ~0.5 GB of recorded positions at most
+LOGICS = ("none", "fis", "vertical", "perpendicular", "geometric")
+
 
 def fis_controller(
-    fis: FIS | None, cfg: AvoidanceConfig = AvoidanceConfig(), seed: int = 0
+    fis: FIS | None, cfg: AvoidanceConfig = AvoidanceConfig(), seed=0
 ) -> ControllerFactory:
-    """A controller factory for ``run_scenarios``; ``fis`` may be None for the baselines."""
+    """A controller factory for ``run_scenarios``; ``fis`` may be None for the baselines.
+    ``seed`` is anything ``numpy.random.default_rng`` takes."""
     return lambda batch: EncounterController(batch, fis, cfg, seed)
+
+
+def plan_chunks(scenarios: list[Scenario], size: int = CHUNK) -> list[list[int]]:
+    """Indices of the scenarios, grouped by (dt_s, number of aircraft) in input
+    order, each group cut into chunks of at most ``size``."""
+    groups: dict[tuple[float, int], list[int]] = defaultdict(list)
+    for k, sc in enumerate(scenarios):
+        groups[(sc.dt_s, sc.n_aircraft)].append(k)
+    return [m[i : i + size] for m in groups.values() for i in range(0, len(m), size)]
 
 
 def run_scenarios(
     scenarios: list[Scenario],
     controller_factory: ControllerFactory | None = None,
     thresholds: str = "paper",
+    record_fields: tuple[str, ...] = simulate.ALL_FIELDS,
 ) -> tuple[list[dict], list[simulate.Run]]:
-    """Simulate scenarios (grouped by dt into lock-step batches); results keep input order."""
-    groups: dict[float, list[int]] = defaultdict(list)
-    for k, sc in enumerate(scenarios):
-        groups[sc.dt_s].append(k)
+    """Simulate scenarios in lock-step chunks; results keep input order."""
     results: list[dict | None] = [None] * len(scenarios)
     runs = []
     ra = detector(thresholds).ra
     volume = metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m)
-    for members in groups.values():
+    for members in plan_chunks(scenarios):
         batch = simulate.pack([scenarios[k] for k in members])
         controller = controller_factory(batch) if controller_factory else simulate.no_avoidance
-        run = simulate.run(batch, controller)
+        run = simulate.run(batch, controller, record_fields=record_fields)
         alerted = getattr(controller, "alerted", None)
         for k, res in zip(members, metrics.encounter_metrics(run, volume, alerted), strict=True):
             results[k] = res
         runs.append(run)
     return results, runs  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class Logic:
+    """A resolution logic to evaluate: a name of ``LOGICS``, and the FIS for ``fis``."""
+
+    name: str
+    fis: FisModel | None = None
+    label: str = ""
+
+    def factory(self, seed) -> ControllerFactory | None:
+        if self.name == "none":
+            return None
+        if self.name == "fis":
+            return fis_controller(FIS(self.fis), seed=seed)
+        return fis_controller(None, AvoidanceConfig(logic=self.name), seed=seed)
+
+
+def evaluate_chunk(
+    scenarios: list[Scenario], logic: Logic, seed, trajectories_dir: str | None = None
+) -> list[dict]:
+    """One chunk: the logic's results, each with the same encounter flown without
+    avoidance under ``baseline`` and the extra path against it. Pure but for the
+    optional trajectory files."""
+    fields = simulate.ALL_FIELDS if trajectories_dir else simulate.POSITIONS
+    results, runs = run_scenarios(scenarios, logic.factory(seed), record_fields=fields)
+    baseline = results if logic.name == "none" else run_scenarios(scenarios)[0]
+    metrics.add_extra_path(results, baseline)
+    for r, b, sc in zip(results, baseline, scenarios, strict=True):
+        r["description"] = sc.description
+        r["baseline"] = {k: b[k] for k in metrics.SEPARATION_KEYS}
+    if trajectories_dir:
+        for run in runs:
+            write_trajectories(run, Path(trajectories_dir))
+    return results
+
+
+def evaluate(
+    scenarios: list[Scenario],
+    logic: Logic,
+    seed: int = 0,
+    client=None,
+    trajectories_dir: str | None = None,
+) -> list[dict]:
+    """Every scenario's results, in input order; chunks go to Dask when ``client`` is given."""
+    chunks = plan_chunks(scenarios)
+    seeds = [np.random.SeedSequence([seed, k]) for k in range(len(chunks))]
+    parts = [[scenarios[i] for i in c] for c in chunks]
+    if client is None:
+        done = [
+            evaluate_chunk(p, logic, s, trajectories_dir) for p, s in zip(parts, seeds, strict=True)
+        ]
+    else:
+        futures = client.map(evaluate_chunk, parts, [logic] * len(parts), seeds, pure=False)
+        done = client.gather(futures)
+    results: list[dict | None] = [None] * len(scenarios)
+    for c, rs in zip(chunks, done, strict=True):
+        for i, r in zip(c, rs, strict=True):
+            results[i] = r
+    return results  # type: ignore[return-value]
 
 
 def write_trajectories(run: simulate.Run, out_dir: Path) -> None:
@@ -65,33 +148,30 @@ def write_trajectories(run: simulate.Run, out_dir: Path) -> None:
         )
 
 
+def resolve_logic(logic: str, fis_path: str | None) -> Logic:
+    """``--logic`` and ``--fis`` -> a ``Logic``; ``fis`` defaults to the shipped trained FIS."""
+    if logic != "fis":
+        if fis_path:
+            raise UsageError(f"--fis: only with --logic fis, not --logic {logic}")
+        return Logic(logic, label=logic)
+    path = fis_path or str(shipped_fis())
+    return Logic("fis", load_model(path), f"fis:{Path(path).name}")
+
+
 def evaluate_files(
     paths: list[str],
-    fis_path: str | None,
-    avoidance: bool,
-    trajectories_dir: str | None,
+    logic: Logic,
+    trajectories_dir: str | None = None,
     seed: int = 0,
-    logic: str = "fis",
+    client=None,
 ) -> dict:
+    """The ``fisra eval --json`` document for scenario files."""
     scenarios = [load_scenario(p) for p in paths]
     names = [s.name for s in scenarios]
-    if trajectories_dir and len(set(names)) != len(names):
-        dup = sorted({n for n in names if names.count(n) > 1})
-        raise UsageError(f"--trajectories: scenario names must be unique, {dup} repeat")
-    factory = None
-    if not avoidance:
-        logic = "none"
-    elif logic == "fis":
-        path = fis_path or str(shipped_fis())
-        factory = fis_controller(load_fis(path), seed=seed)
-        logic = f"fis:{Path(path).name}"
-    else:
-        factory = fis_controller(None, AvoidanceConfig(logic=logic), seed=seed)
-    results, runs = run_scenarios(scenarios, factory)
-    if avoidance:
-        baseline, _ = run_scenarios(scenarios)
-        metrics.add_extra_path(results, baseline)
-    if trajectories_dir:
-        for run in runs:
-            write_trajectories(run, Path(trajectories_dir))
-    return {"logic": logic, "results": results}
+    if len(set(names)) != len(names):
+        dup = sorted({n for n in names if names.count(n) > 1})[:5]
+        raise UsageError(f"scenario names must be unique, {dup} repeat")
+    if trajectories_dir and client is not None:
+        raise UsageError("--trajectories: not with --workers/--dask (workers cannot write here)")
+    results = evaluate(scenarios, logic, seed, client, trajectories_dir)
+    return {"logic": logic.label, "seed": seed, "encounters": len(results), "results": results}

@@ -26,6 +26,9 @@ class Volume:
 
 NMAC = Volume(NMAC_HORIZONTAL_M, NMAC_VERTICAL_M)
 
+# The per-encounter keys that describe separation alone (the no-avoidance ``baseline``).
+SEPARATION_KEYS = ("nmac", "collision", "min_horizontal_m", "min_vertical_m", "min_slant_m")
+
 
 def pair_separations(run: Run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Horizontal and vertical separation for each aircraft pair over time.

@@ -68,6 +68,7 @@ class Scenario:
     dt_s: float = DEFAULT_DT_S
     origin: Origin | None = None
     source: str = field(default="", compare=False)
+    description: str = field(default="", compare=False)
 
     @property
     def n_aircraft(self) -> int:
@@ -182,6 +183,7 @@ def parse_scenario(root: Node) -> Scenario:
         dt_s=dt_s,
         origin=origin,
         source=root.source,
+        description=root["description"].string() if root.has("description") else "",
     )
 
 

@@ -10,25 +10,31 @@ from pathlib import Path
 from fisra_companion import __version__
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
 from fisra_companion.cli.common import Parser, UsageError, run_cli
+from fisra_companion.evaluate import LOGICS
 
 
 def _cmd_eval(args: argparse.Namespace) -> int:
     from fisra_companion import evaluate
+    from fisra_companion.distributed import dask_client
 
-    logic = "none" if args.no_avoidance else (args.logic or "fis")
-    report = evaluate.evaluate_files(
-        args.scenarios,
-        fis_path=args.fis,
-        avoidance=logic != "none",
-        logic=logic,
-        trajectories_dir=args.trajectories,
-        seed=args.seed,
-    )
+    logic = evaluate.resolve_logic("none" if args.no_avoidance else (args.logic or "fis"), args.fis)
+    with dask_client(args.workers, args.dask) as client:
+        report = evaluate.evaluate_files(
+            args.scenarios, logic, args.trajectories, seed=args.seed, client=client
+        )
     text = json.dumps(report, indent=2, sort_keys=True)
     if args.json:
         Path(args.json).write_text(text + "\n")
     else:
         print(text)
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from fisra_companion import report
+
+    for p in report.write(report.load(args.inputs), Path(args.out), args.title):
+        print(p)
     return 0
 
 
@@ -60,16 +66,25 @@ def build_parser() -> Parser:
     e = sub.add_parser("eval", help="fast-time simulation of encounters (no MAVLink)")
     e.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="fisra-scenario/1 files")
     g = e.add_mutually_exclusive_group()
-    g.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
-    g.add_argument(
-        "--no-avoidance", action="store_true", help="fly every aircraft straight (= --logic none)"
-    )
-    g.add_argument("--logic", choices=["none", "fis", "vertical", "perpendicular", "geometric"],
+    g.add_argument("--no-avoidance", action="store_true",
+                   help="fly every aircraft straight to its target (= --logic none)")  # fmt: skip
+    g.add_argument("--logic", choices=LOGICS,
                    help="resolution logic (default fis); the baselines need no FIS file")  # fmt: skip
+    e.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
+    d = e.add_mutually_exclusive_group()
+    d.add_argument("--workers", type=int, metavar="N", help="spread chunks on a local Dask cluster")
+    d.add_argument("--dask", metavar="ADDRESS", help="spread chunks on a running Dask scheduler")
     e.set_defaults(func=_cmd_eval)
+
+    r = sub.add_parser("report", help="risk-ratio report (Markdown, HTML, plots) from eval JSON")
+    r.add_argument("inputs", nargs="+", metavar="JSON_OR_DIR",
+                   help="`fisra eval --json` files, or folders of them; one logic per label")  # fmt: skip
+    r.add_argument("--out", default="report", metavar="DIR", help="output folder (default report)")
+    r.add_argument("--title", default="fisra-companion evaluation", help="the report's title")
+    r.set_defaults(func=_cmd_report)
 
     fis_cmd.add_parser(sub)
     detect_cmd.add_parser(sub)

@@ -30,6 +30,7 @@ def _train(args: argparse.Namespace) -> int:
     from deap import __version__ as deap_version
 
     from fisra_companion import training
+    from fisra_companion.distributed import dask_client, n_workers
     from fisra_companion.fis import load_model, save_model
     from fisra_companion.resources import config_path
     from fisra_companion.scenario import load_scenario
@@ -52,31 +53,17 @@ def _train(args: argparse.Namespace) -> int:
     )
     out = Path(args.out)
     checkpoint = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
-    factory, client, cluster = None, None, None
-    if args.dask or args.workers:
-        from dask.distributed import Client, LocalCluster
+    with dask_client(args.workers, args.dask) as client:
+        factory = None
+        if client is not None:
+            n = n_workers(client)
 
-        if args.dask:
-            client = Client(args.dask)
-        else:
-            cluster = LocalCluster(
-                n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None
-            )
-            client = Client(cluster)
-        n = len(client.scheduler_info()["workers"]) or 1
+            def factory(*a):
+                return training.Evaluator(*a, client=client, chunks=n)
 
-        def factory(*a):
-            return training.Evaluator(*a, client=client, chunks=n)
-
-    try:
         state = training.train(start, train_sc, val_sc, settings, args.seed, checkpoint,
                                resume=args.resume and Path(args.resume), evaluator_factory=factory,
                                log=lambda m: print(m, file=sys.stderr))  # fmt: skip
-    finally:
-        if client is not None:
-            client.close()
-        if cluster is not None:
-            cluster.close()
     provenance = {
         "kind": "trained",
         "started_from": start_path.name,

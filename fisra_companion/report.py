@@ -1,0 +1,349 @@
+"""``fisra report``: the risk-ratio report from ``fisra eval --json`` files.
+
+Definitions (docs/evaluation.md):
+
+- a *conflict* is an encounter with an NMAC when flown without avoidance
+  (each result carries that run under ``baseline``);
+- NMAC risk ratio = NMACs with the logic / NMACs without, on the same
+  encounters, with a 95 % Wilson score interval on that proportion (NMACs
+  with the logic are capped at the count without for the interval);
+- induced NMAC: an NMAC with the logic in an encounter that had none without;
+- a *non-conflict* is an encounter the generator labelled "no conflict"
+  (unlabelled: one whose unmitigated minimum slant range is >= 1000 ft), and
+  the alert rate is the fraction of non-conflicts in which any aircraft alerted;
+- extra path: per aircraft that manoeuvred (time avoiding > 0), against its
+  own no-avoidance path cost.
+
+The numbers are pure functions of the results (``summarise``); files and
+plots are the shell (``load``, ``write``).
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from fisra_companion.cli.common import UsageError
+from fisra_companion.generate import CLASSES, EQUIPAGE
+from fisra_companion.units import FT
+
+Z95 = 1.959963984540054  # the two-sided 95 % normal quantile
+NON_CONFLICT_SLANT_M = 1000 * FT
+_KEYS = ("scenario", "nmac", "collision", "alerted", "time_avoiding_s", "baseline")
+
+
+def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """The Wilson score interval of the proportion k/n; (nan, nan) when n = 0."""
+    if n == 0:
+        return math.nan, math.nan
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def classify(result: dict) -> tuple[str, str, bool]:
+    """(class, equipage, non-conflict) from the generator's description, else
+    ("other", "other", unmitigated slant >= 1000 ft)."""
+    desc = result.get("description") or ""
+    if desc.startswith("generated: "):
+        parts = [p.strip() for p in desc.removeprefix("generated: ").split(",")]
+        if len(parts) == 3 and parts[0] in CLASSES and parts[1] in EQUIPAGE:
+            return parts[0], parts[1], parts[2] == "no conflict"
+    slant = result["baseline"]["min_slant_m"]
+    return "other", "other", slant is not None and slant >= NON_CONFLICT_SLANT_M
+
+
+@dataclass(frozen=True)
+class Summary:
+    encounters: int
+    conflicts: int  # NMACs without avoidance
+    nmac: int
+    induced_nmac: int
+    collisions: int
+    collisions_without: int
+    non_conflicts: int
+    false_alerts: int
+    extra_path_pct: tuple[float, ...]  # per manoeuvring aircraft
+    time_avoiding_s: tuple[float, ...]  # per manoeuvring aircraft
+
+    @property
+    def risk_ratio(self) -> float:
+        return self.nmac / self.conflicts if self.conflicts else math.nan
+
+    @property
+    def risk_ratio_ci(self) -> tuple[float, float]:
+        return wilson(min(self.nmac, self.conflicts), self.conflicts)
+
+    @property
+    def collision_ratio(self) -> float:
+        return self.collisions / self.collisions_without if self.collisions_without else math.nan
+
+    @property
+    def induced_rate(self) -> float:
+        return self.induced_nmac / self.encounters if self.encounters else math.nan
+
+    @property
+    def alert_rate(self) -> float:
+        return self.false_alerts / self.non_conflicts if self.non_conflicts else math.nan
+
+    def extra_path(self, q: float) -> float:
+        return float(np.percentile(self.extra_path_pct, q)) if self.extra_path_pct else math.nan
+
+
+def summarise(results: list[dict]) -> Summary:
+    extra, avoiding = [], []
+    non_conflicts = false_alerts = 0
+    for r in results:
+        for a, t in r["time_avoiding_s"].items():
+            if t:
+                avoiding.append(t)
+                extra.append(r.get("extra_path_pct", {}).get(a, 0.0))
+        if classify(r)[2]:
+            non_conflicts += 1
+            false_alerts += any(r["alerted"].values())
+    return Summary(
+        encounters=len(results),
+        conflicts=sum(r["baseline"]["nmac"] for r in results),
+        nmac=sum(r["nmac"] for r in results),
+        induced_nmac=sum(r["nmac"] and not r["baseline"]["nmac"] for r in results),
+        collisions=sum(r["collision"] for r in results),
+        collisions_without=sum(r["baseline"]["collision"] for r in results),
+        non_conflicts=non_conflicts,
+        false_alerts=false_alerts,
+        extra_path_pct=tuple(extra),
+        time_avoiding_s=tuple(avoiding),
+    )
+
+
+def breakdown(results: list[dict], by: int) -> dict[str, Summary]:
+    """Summaries per encounter class (by=0) or equipage (by=1), in the generator's order."""
+    groups: dict[str, list[dict]] = {}
+    for r in results:
+        groups.setdefault(classify(r)[by], []).append(r)
+    order = [*(CLASSES if by == 0 else EQUIPAGE), "other"]
+    return {k: summarise(groups[k]) for k in order if k in groups}
+
+
+# --- input ---------------------------------------------------------------------------------
+
+
+def load(inputs: list[str]) -> dict[str, list[dict]]:
+    """Results per logic label from ``fisra eval --json`` files (or folders of
+    ``*.json``). Files with the same label are shards and are joined."""
+    files: list[Path] = []
+    for item in inputs:
+        p = Path(item)
+        if p.is_dir():
+            found = sorted(p.glob("*.json"))
+            if not found:
+                raise UsageError(f"{item}: no *.json files in this folder")
+            files += found
+        elif p.is_file():
+            files.append(p)
+        else:
+            raise UsageError(f"{item}: no such file or folder")
+    by_logic: dict[str, list[dict]] = {}
+    for f in files:
+        label, results = _read(f)
+        joined = by_logic.setdefault(label, [])
+        names = {r["scenario"] for r in joined}
+        dup = next((r["scenario"] for r in results if r["scenario"] in names), None)
+        if dup is not None:
+            raise UsageError(f"{f}: scenario {dup!r} of logic {label!r} is already in another file")
+        joined += results
+    return _ordered(by_logic)
+
+
+def _ordered(by_logic: dict[str, list[dict]]) -> dict[str, list[dict]]:
+    """``none`` first, then the baselines, then the FIS files in input order."""
+    rank = {name: k for k, name in enumerate(("none", "vertical", "perpendicular", "geometric"))}
+    labels = sorted(by_logic, key=lambda lab: rank.get(lab, len(rank)))  # stable for FIS files
+    return {lab: by_logic[lab] for lab in labels}
+
+
+def _read(path: Path) -> tuple[str, list[dict]]:
+    try:
+        doc = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise UsageError(f"{path}: not JSON ({exc.msg} at line {exc.lineno})") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("results"), list):
+        raise UsageError(f"{path}: expected a `fisra eval --json` document with a results list")
+    if not isinstance(doc.get("logic"), str):
+        raise UsageError(f"{path}: logic: expected the logic's label (a string)")
+    for i, r in enumerate(doc["results"]):
+        missing = [k for k in _KEYS if not isinstance(r, dict) or k not in r]
+        if missing:
+            raise UsageError(
+                f"{path}: results[{i}]: missing {missing}; expected the output of this "
+                "version's `fisra eval --json`"
+            )
+    return doc["logic"], doc["results"]
+
+
+# --- output --------------------------------------------------------------------------------
+
+
+def _pct(x: float, digits: int = 1) -> str:
+    return "n/a" if math.isnan(x) else f"{100 * x:.{digits}f} %"
+
+
+def _num(x: float, digits: int = 3) -> str:
+    return "n/a" if math.isnan(x) else f"{x:.{digits}f}"
+
+
+def _rr(s: Summary) -> str:
+    lo, hi = s.risk_ratio_ci
+    return f"{_num(s.risk_ratio)} [{_num(lo)}, {_num(hi)}]"
+
+
+def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list[str]]]:
+    head = ["logic", "encounters", "NMAC / conflicts", "risk ratio [95 % CI]", "collisions",
+            "collision ratio", "induced NMAC", "alert rate (non-conflicts)",
+            "extra path median", "extra path p95", "time avoiding (mean)"]  # fmt: skip
+    rows = []
+    for label, results in by_logic.items():
+        s = summarise(results)
+        rows.append(
+            [
+                label,
+                str(s.encounters),
+                f"{s.nmac} / {s.conflicts}",
+                _rr(s),
+                f"{s.collisions} (without: {s.collisions_without})",
+                _num(s.collision_ratio),
+                f"{s.induced_nmac} ({_pct(s.induced_rate, 2)})",
+                f"{s.false_alerts} / {s.non_conflicts} ({_pct(s.alert_rate)})"
+                if s.non_conflicts
+                else "n/a (no non-conflicts)",
+                f"{s.extra_path(50):.2f} %" if s.extra_path_pct else "n/a",
+                f"{s.extra_path(95):.2f} %" if s.extra_path_pct else "n/a",
+                f"{np.mean(s.time_avoiding_s):.1f} s" if s.time_avoiding_s else "n/a",
+            ]
+        )
+    return head, rows
+
+
+def breakdown_table(by_logic: dict[str, list[dict]], by: int) -> tuple[list[str], list[list[str]]]:
+    parts = {label: breakdown(results, by) for label, results in by_logic.items()}
+    keys = list(dict.fromkeys(k for p in parts.values() for k in p))
+    head = ["class" if by == 0 else "equipage", "encounters", *parts]
+    rows = []
+    for k in keys:
+        n = max(p[k].encounters for p in parts.values() if k in p)
+        cells = [
+            f"{p[k].nmac}/{p[k].conflicts} ({_num(p[k].risk_ratio, 2)})" if k in p else "-"
+            for p in parts.values()
+        ]
+        rows.append([k, str(n), *cells])
+    return head, rows
+
+
+def _plots(by_logic: dict[str, list[dict]], out: Path) -> list[Path]:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return []
+    paths = []
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    curves = {
+        label: [r["min_slant_m"] for r in results if r["baseline"]["nmac"]]
+        for label, results in by_logic.items()
+    }
+    if "none" not in curves:  # the unmitigated curve, from the first file's baselines
+        first = next(iter(by_logic.values()))
+        curves = {"none": [r["baseline"]["min_slant_m"] for r in first if r["baseline"]["nmac"]],
+                  **curves}  # fmt: skip
+    for label, miss in curves.items():
+        miss = np.sort([m or 0.0 for m in miss])
+        if miss.size:
+            ax.step(miss, np.arange(1, miss.size + 1) / miss.size, where="post", label=label)
+    ax.axvline(152.4, color="grey", ls=":", lw=1)
+    ax.text(152.4, 0.02, " 500 ft", color="grey")
+    ax.set(xscale="symlog", xlabel="minimum slant range [m]", ylabel="fraction of conflicts",
+           title="Miss distance, encounters that are NMACs without avoidance")  # fmt: skip
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    paths.append(out / "miss-distance-cdf.png")
+    fig.tight_layout()
+    fig.savefig(paths[-1], dpi=110)
+    plt.close(fig)
+
+    parts = {lab: breakdown(res, 0) for lab, res in by_logic.items() if lab != "none"}
+    classes = list(dict.fromkeys(k for p in parts.values() for k in p))
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    width = 0.8 / max(1, len(parts))
+    for j, (label, p) in enumerate(parts.items()):
+        x = np.arange(len(classes)) + (j - (len(parts) - 1) / 2) * width
+        rr = np.array([p[c].risk_ratio if c in p else np.nan for c in classes])
+        ci = np.array([p[c].risk_ratio_ci if c in p else (np.nan, np.nan) for c in classes])
+        err = np.abs(np.stack([rr - ci[:, 0], ci[:, 1] - rr]))
+        ax.bar(x, rr, width, label=label, yerr=np.nan_to_num(err), capsize=2)
+    ax.set_xticks(np.arange(len(classes)), classes)
+    ax.set(ylabel="NMAC risk ratio (95 % Wilson)", title="Risk ratio per encounter class")
+    ax.axhline(0.05, color="grey", ls=":", lw=1)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, axis="y")
+    paths.append(out / "risk-ratio-by-class.png")
+    fig.tight_layout()
+    fig.savefig(paths[-1], dpi=110)
+    plt.close(fig)
+    return paths
+
+
+def _markdown_table(head: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def _html_table(head: list[str], rows: list[list[str]]) -> str:
+    th = "".join(f"<th>{html.escape(h)}</th>" for h in head)
+    body = "".join(
+        "<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows
+    )
+    return f"<table><thead><tr>{th}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def write(by_logic: dict[str, list[dict]], out: Path, title: str) -> list[Path]:
+    """Write ``report.md``, ``report.html`` and the figures into ``out``."""
+    if not by_logic:
+        raise UsageError("no results to report")
+    out.mkdir(parents=True, exist_ok=True)
+    figures = _plots(by_logic, out)
+    sections = [
+        ("Summary", summary_table(by_logic)),
+        ("NMACs / conflicts (risk ratio) by encounter class", breakdown_table(by_logic, 0)),
+        ("NMACs / conflicts (risk ratio) by equipage", breakdown_table(by_logic, 1)),
+    ]
+    note = (
+        "A conflict is an encounter with an NMAC (500 ft horizontally and 100 ft "
+        "vertically at once) when flown without avoidance. Risk ratio = NMACs with the "
+        "logic / NMACs without; the interval is the 95 % Wilson score interval. Extra path "
+        "is per aircraft that manoeuvred."
+    )
+    md = [f"# {title}", "", note, ""]
+    body = [f"<h1>{html.escape(title)}</h1>", f"<p>{html.escape(note)}</p>"]
+    for heading, (head, rows) in sections:
+        md += [f"## {heading}", "", _markdown_table(head, rows), ""]
+        body += [f"<h2>{html.escape(heading)}</h2>", _html_table(head, rows)]
+    if figures:
+        md += ["## Figures", ""] + [f"![{p.stem}]({p.name})" for p in figures] + [""]
+        body += ["<h2>Figures</h2>"] + [f'<img src="{p.name}" alt="{p.stem}">' for p in figures]
+    else:
+        md += ["(No figures: matplotlib is not installed.)", ""]
+    style = "table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px}"
+    page = (
+        f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+        f"<style>{style}</style></head><body>{''.join(body)}</body></html>\n"
+    )
+    (out / "report.md").write_text("\n".join(md))
+    (out / "report.html").write_text(page)
+    return [out / "report.md", out / "report.html", *figures]

@@ -1,0 +1,141 @@
+"""``fisra report``: the arithmetic against hand counts, the files, and eval on Dask."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+from conftest import CONFIGS, run_cli
+
+from fisra_companion import report
+from fisra_companion.evaluate import plan_chunks
+from fisra_companion.scenario import load_scenario
+
+VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))
+
+
+def result(name, nmac, base_nmac, *, collision=False, base_collision=False, alerted=False,
+           desc="generated: head-on, cooperative, conflict", avoid=(0.0, 0.0), extra=(0.0, 0.0),
+           slant=10.0, base_slant=5.0):  # fmt: skip
+    return {
+        "scenario": name,
+        "description": desc,
+        "nmac": nmac,
+        "collision": collision,
+        "min_slant_m": slant,
+        "alerted": {"uav1": alerted, "uav2": False},
+        "time_avoiding_s": {"uav1": avoid[0], "uav2": avoid[1]},
+        "extra_path_pct": {"uav1": extra[0], "uav2": extra[1]},
+        "baseline": {"nmac": base_nmac, "collision": base_collision, "min_slant_m": base_slant},
+    }
+
+
+def test_wilson_matches_published_values():
+    # Newcombe (1998), Table I: 0/10 -> [0, 0.2775]; 1/29 -> [0.0061, 0.1718];
+    # 81/263 -> [0.2553, 0.3662].
+    assert report.wilson(0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
+    assert report.wilson(1, 29) == pytest.approx((0.0061, 0.1718), abs=1e-4)
+    assert report.wilson(81, 263) == pytest.approx((0.2553, 0.3662), abs=1e-4)
+    assert all(math.isnan(x) for x in report.wilson(0, 0))
+
+
+def test_risk_ratio_and_rates_match_a_hand_counted_set():
+    hc = "generated: crossing, noncooperative, no conflict"
+    results = [
+        result("a", nmac=False, base_nmac=True, avoid=(12.0, 0.0), extra=(4.0, 0.0)),
+        result(
+            "b",
+            nmac=True,
+            base_nmac=True,
+            collision=True,
+            base_collision=True,
+            avoid=(8.0, 6.0),
+            extra=(10.0, 2.0),
+        ),
+        result("c", nmac=False, base_nmac=True, base_collision=True),
+        result("d", nmac=True, base_nmac=False, avoid=(3.0, 0.0), extra=(1.0, 0.0)),  # induced
+        result("e", nmac=False, base_nmac=False, alerted=True, desc=hc, base_slant=900.0),
+        result("f", nmac=False, base_nmac=False, desc=hc, base_slant=900.0),
+        result("g", nmac=False, base_nmac=False, desc="hand-made", base_slant=400.0),  # 1312 ft
+    ]
+    s = report.summarise(results)
+    # Conflicts a, b, c; NMACs with the logic b and d: 2 / 3.
+    assert (s.conflicts, s.nmac, s.induced_nmac) == (3, 2, 1)
+    assert s.risk_ratio == pytest.approx(2 / 3)
+    assert s.risk_ratio_ci == pytest.approx(report.wilson(2, 3))
+    assert (s.collisions, s.collisions_without) == (1, 2) and s.collision_ratio == 0.5
+    assert s.induced_rate == pytest.approx(1 / 7)
+    # Non-conflicts: e and f (labelled) and g (unlabelled, 400 m >= 1000 ft); e alerted.
+    assert (s.non_conflicts, s.false_alerts) == (3, 1)
+    # Manoeuvring aircraft: a/uav1, b/uav1, b/uav2, d/uav1 -> extra 4, 10, 2, 1.
+    assert sorted(s.extra_path_pct) == [1.0, 2.0, 4.0, 10.0]
+    assert s.extra_path(50) == pytest.approx(3.0)
+    per_class = report.breakdown(results, 0)
+    assert list(per_class) == ["head-on", "crossing", "other"]
+    assert per_class["head-on"].nmac == 2 and per_class["head-on"].conflicts == 3
+    per_equipage = report.breakdown(results, 1)
+    assert per_equipage["noncooperative"].non_conflicts == 2
+
+
+def test_report_from_eval_files_with_dask_equal_to_in_process(tmp_path):
+    files = [str(p) for p in VAL[:6]]
+    # Two- and three-aircraft encounters fly in separate chunks, so Dask gets two tasks.
+    assert len(plan_chunks([load_scenario(p) for p in files])) == 2
+    for logic in ("none", "vertical"):
+        res = run_cli(
+            "fisra", "eval", *files, "--logic", logic, "--json", tmp_path / f"{logic}.json"
+        )
+        assert res.returncode == 0, res.stderr
+    fis = tmp_path / "fis"
+    fis.mkdir()
+    local = run_cli("fisra", "eval", *files, "--json", fis / "local.json")
+    assert local.returncode == 0, local.stderr
+    dask = run_cli("fisra", "eval", *files, "--workers", 2, "--json", tmp_path / "dask.json",
+                   timeout=300)  # fmt: skip
+    assert dask.returncode == 0, dask.stderr
+    assert (tmp_path / "dask.json").read_text() == (fis / "local.json").read_text()
+
+    res = run_cli("fisra", "report", tmp_path / "none.json", tmp_path / "vertical.json", fis,
+                  "--out", tmp_path / "rep")  # fmt: skip
+    assert res.returncode == 0, res.stderr
+    md = (tmp_path / "rep" / "report.md").read_text()
+    doc = json.loads((fis / "local.json").read_text())
+    s = report.summarise(doc["results"])
+    row = next(line for line in md.splitlines() if line.startswith("| fis:trained.yaml |"))
+    assert f"| {s.nmac} / {s.conflicts} |" in row
+    rows = [line.split(" | ")[0] for line in md.splitlines() if line.startswith("| ")]
+    assert rows[1:4] == ["| none", "| vertical", "| fis:trained.yaml"]
+    assert "<table>" in (tmp_path / "rep" / "report.html").read_text()
+    for png in ("miss-distance-cdf.png", "risk-ratio-by-class.png"):
+        assert (tmp_path / "rep" / png).stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ("{not json", "not JSON"),
+        ('{"results": []}', "logic: expected the logic's label"),
+        ('{"logic": "x", "results": [{"scenario": "a"}]}', "results[0]: missing ["),
+    ],
+)
+def test_bad_input_is_one_line(tmp_path, content, message):
+    bad = tmp_path / "bad.json"
+    bad.write_text(content)
+    res = run_cli("fisra", "report", bad, "--out", tmp_path / "rep")
+    assert res.returncode == 2
+    assert res.stderr.count("\n") == 1 and message in res.stderr and str(bad) in res.stderr
+
+
+def test_shards_of_one_logic_join_but_may_not_overlap(tmp_path):
+    doc = {"logic": "x", "results": [result("a", True, True)]}
+    for name in ("1.json", "2.json"):
+        (tmp_path / name).write_text(json.dumps(doc))
+    res = run_cli("fisra", "report", tmp_path, "--out", tmp_path / "rep")
+    assert (
+        res.returncode == 2 and "scenario 'a' of logic 'x' is already in another file" in res.stderr
+    )
+    doc["results"] = [result("b", False, True)]
+    (tmp_path / "2.json").write_text(json.dumps(doc))
+    assert run_cli("fisra", "report", tmp_path, "--out", tmp_path / "rep").returncode == 0
+    assert "| x | 2 | 1 / 2 |" in (tmp_path / "rep" / "report.md").read_text()
