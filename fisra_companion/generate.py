@@ -56,6 +56,12 @@ def distance_covered(v0: float, d0: float, t: float) -> float:
     return d0 - v_min / k + v_min * (t - t1)
 
 
+def speed_at(v0: float, d0: float, t: float) -> float:
+    """The airspeed at time ``t`` under the same law (the derivative of ``distance_covered``)."""
+    k, v_min = v0 / d0, Limits.v_min_mps
+    return max(v0 * math.exp(-k * t), v_min) if v0 > v_min else v_min
+
+
 def _start_for(v0: float, t_cpa: float, beyond: float) -> tuple[float, float]:
     """(distance start->CPA, distance start->target) so the CPA point is reached at t_cpa."""
     lo, hi = 1.0, v0 * t_cpa * 1.2 + 10
@@ -66,6 +72,12 @@ def _start_for(v0: float, t_cpa: float, beyond: float) -> tuple[float, float]:
         else:
             lo = mid
     return lo, lo + beyond
+
+
+def _velocity_at_cpa(v0: float, t_cpa: float, beyond: float, heading: float) -> np.ndarray:
+    """Horizontal velocity (north, east) [m/s] on reaching the CPA point."""
+    speed = speed_at(v0, _start_for(v0, t_cpa, beyond)[1], t_cpa)
+    return speed * np.array([math.cos(heading), math.sin(heading)])
 
 
 def _aircraft(
@@ -129,9 +141,14 @@ def encounter(name: str, rng: np.random.Generator, mix: Mix = Mix()) -> dict:
             rel = rng.uniform(-math.pi, math.pi)
             v1, v2 = v(), v()
         climb = float(rng.choice([-1, 1]) * rng.uniform(1, 3)) if cls == "vertical" else None
-        a1 = _aircraft("uav1", (0.0, 0.0), alt, psi0, v1, t_cpa, beyond(), rng)
+        psi2, b1, b2 = psi0 + rel, beyond(), beyond()
+        # uav2's CPA point is offset across the relative velocity at CPA, so that the
+        # drawn miss is the closest approach (not just the separation at t_cpa).
+        v_rel = _velocity_at_cpa(v2, t_cpa, b2, psi2) - _velocity_at_cpa(v1, t_cpa, b1, psi0)
+        across = np.array([-v_rel[1], v_rel[0]]) / max(float(np.hypot(*v_rel)), 1e-9)
+        a1 = _aircraft("uav1", (0.0, 0.0), alt, psi0, v1, t_cpa, b1, rng)
         target_alt = None if climb is None else alt + climb * 40
-        a2 = _aircraft("uav2", side * miss_h, alt + miss_v, psi0 + rel, v2, t_cpa, beyond(), rng,
+        a2 = _aircraft("uav2", across * miss_h, alt + miss_v, psi2, v2, t_cpa, b2, rng,
                        target_alt=target_alt, climb=climb)  # fmt: skip
         aircraft = [a1, a2]
     for k, a in enumerate(aircraft):

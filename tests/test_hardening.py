@@ -331,3 +331,96 @@ def test_ownship_telemetry_silence_stops_commanding_and_recovers(tmp_path):
     assert any("silent" in x for x in texts) and any("back" in x for x in texts), texts
     assert commands["before"] > 0 and commands["after"] > 0
     assert commands["silent"] <= 3  # at most what was in flight when the fix went stale
+
+
+_ADSB_OK = (
+    mav.ADSB_FLAGS_VALID_COORDS
+    | mav.ADSB_FLAGS_VALID_ALTITUDE
+    | mav.ADSB_FLAGS_VALID_HEADING
+    | mav.ADSB_FLAGS_VALID_VELOCITY
+)
+_LAT0, _LON0 = -35.363262, 149.165237  # the ownship's fixed position (Autopilot.position)
+
+
+def adsb(ap, icao, north_m=0.0, east_m=0.0, vn=-25.0, alt_m=300.0):
+    """An ADS-B report north_m / east_m of the ownship, flying north at ``vn`` m/s."""
+    lat = _LAT0 + north_m / 111_320
+    lon = _LON0 + east_m / (111_320 * np.cos(np.radians(_LAT0)))
+    heading = 0 if vn >= 0 else 18000
+    ap.conn.mav.adsb_vehicle_send(icao, int(lat * 1e7), int(lon * 1e7), 1, int((584 + alt_m) * 1000),
+                                  heading, int(abs(vn) * 100), 0, b"T", 14, 0, _ADSB_OK, 0)  # fmt: skip
+
+
+def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[list[dict], float | None]:
+    """A companion fed an ownship fix (flying north at 25 m/s) and ``traffic(ap, t_s)``
+    every 0.1 s; returns its log events and when its first RA came [s of traffic]."""
+    port = free_base_port(1)
+    log = tmp_path / "c.jsonl"
+    p = companion(port, log, "--quiet", *extra)
+    time.sleep(1.0)
+    ap = Autopilot(port)
+    t_ms, t0 = 1000, time.time()
+    for k in range(round(seconds * 10)):
+        if k % 10 == 0:
+            ap.heartbeat()
+        t_ms += 100
+        ap.position(t_ms)
+        traffic(ap, k / 10)
+        ap.messages(0.1)
+    assert p.poll() is None
+    assert stop(p)[0] == 0
+    events = [json.loads(x) for x in log.read_text().splitlines()]
+    ras = [e["t_wall"] - t0 for e in events if e["event"] == "ra"]
+    return events, (ras[0] if ras else None)
+
+
+def rejected(events) -> dict:
+    return next(e for e in reversed(events) if e["event"] == "stats")["counters"]["rejected"]
+
+
+def test_own_adsb_reports_are_not_traffic(tmp_path):
+    cfg = tmp_path / "cfg.yaml"
+    cfg.write_text("own_icao: 777\n")
+
+    def traffic(ap, t):
+        adsb(ap, 777, north_m=400.0)  # our own address, even where a threat would be
+        adsb(ap, 778, vn=25.0)  # our own position and velocity under another address
+
+    events, first_ra = fly_traffic(tmp_path, 3.0, traffic, "--config", cfg)
+    counts = rejected(events)
+    assert counts["ADSB_VEHICLE: the ownship's own ICAO address"] >= 20
+    assert counts["ADSB_VEHICLE: a report of the ownship itself"] >= 20
+    assert first_ra is None
+
+
+def test_duplicate_icao_with_conflicting_positions_keeps_both(tmp_path):
+    """Address 7 is a head-on threat 400 m ahead *and*, reported just after it each
+    cycle, a harmless aircraft 7 km east. A table keyed by address alone sees only
+    the latter; both must be avoided until one goes stale."""
+
+    def traffic(ap, t):
+        adsb(ap, 7, north_m=400.0 - 25.0 * t)
+        adsb(ap, 7, east_m=7000.0, vn=0.0)
+
+    events, first_ra = fly_traffic(tmp_path, 3.0, traffic)
+    assert first_ra is not None and first_ra < 2.0
+    assert (
+        rejected(events)[
+            "ADSB_VEHICLE: report does not fit its ICAO address's track: tracked separately"
+        ]
+        >= 1
+    )
+
+
+def test_intruder_that_teleports_is_tracked_where_it_now_is(tmp_path):
+    """Address 9 flies 7 km away, then is suddenly reported 400 m ahead, head-on."""
+
+    def traffic(ap, t):
+        if t < 2.0:
+            adsb(ap, 9, north_m=7000.0)
+        else:
+            adsb(ap, 9, north_m=400.0 - 25.0 * (t - 2.0))
+
+    events, first_ra = fly_traffic(tmp_path, 4.0, traffic)
+    assert first_ra is not None and 2.0 < first_ra < 3.5
+    assert sum(v for k, v in rejected(events).items() if "does not fit" in k) == 1

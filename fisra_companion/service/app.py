@@ -303,9 +303,15 @@ class Service:
             return
         own_pos, own_vel = self.own.position_ned(), np.array(self.own.vel_ned)
         rel = None
+        # Only the live tracks' levels are kept, so churning addresses cannot grow memory.
+        prev_levels, self.last_levels = self.last_levels, {}
+        if len(self.last_collision_report) > 2 * len(keys) + 16:
+            self.last_collision_report = {
+                k: t for k, t in self.last_collision_report.items() if now - t < 1.0
+            }
         for k, key in enumerate(keys):
             level = int(levels[k])
-            prev = self.last_levels.get(key, 0)
+            prev = prev_levels.get(key, 0)
             self.last_levels[key] = level
             if level < TA:
                 continue
@@ -318,7 +324,7 @@ class Service:
                 rel = relative(own_pos[None], own_vel[None], pos[0], vel[0])
             src = (
                 mav.MAV_COLLISION_SRC_ADSB
-                if key[0] == "adsb"
+                if key[0].startswith("adsb")
                 else mav.MAV_COLLISION_SRC_MAVLINK_GPS_GLOBAL_INT
             )
             action = (

@@ -29,7 +29,7 @@ class ServiceConfig:
     v_max_mps: float = 35.0
     climb_max_mps: float = 8.0
     track_timeout_s: float = 5.0  # a track not updated for this long is dropped
-    max_tracks: int = 500
+    max_tracks: int = 1000
     adsb_max_age_s: float = 10.0  # ADS-B reports older than this (tslc) are ignored
     radar_alpha: float = 0.5  # alpha-beta filter of radar tracks
     radar_beta: float = 0.2

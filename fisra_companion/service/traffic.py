@@ -24,11 +24,15 @@ from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
 
 _MAX_SPEED_MPS = 150.0  # no small-UAS encounter involves faster traffic
+# An ADS-B report farther than this from its track's prediction is not that track:
+# another aircraft with the same ICAO address (or a spoofer), or a jump. [m]
+ADSB_GATE_M = 300.0
+ADSB_SLOTS = 3  # tracks kept per ICAO address (the others are dropped, oldest first)
 
 
 @dataclass
 class Track:
-    key: tuple[str, int]  # ("adsb", ICAO) or ("radar", obstacle_id)
+    key: tuple[str, int]  # ("adsb", ICAO), ("adsb#1", ICAO)... or ("radar", obstacle_id)
     pos: np.ndarray  # NED [m] at time t
     vel: np.ndarray  # NED [m/s]
     t_s: float  # vehicle time of the position
@@ -45,6 +49,7 @@ class TrafficTable:
     tracks: dict[tuple[str, int], Track] = field(default_factory=dict)
     notes: list = field(default_factory=list)  # field-level rejections; the service counts them
     jumps: int = 0  # tracks restarted because their estimated speed was impossible
+    duplicates: int = 0  # ADS-B reports that did not fit their address's track
     dropped: int = 0  # tracks dropped because the table was full
 
     def _filter(self, key, z: np.ndarray, t_s: float, reported_vel: np.ndarray | None) -> Track:
@@ -130,15 +135,44 @@ class TrafficTable:
             and (vel is None or np.linalg.norm(vel - np.array(own.vel_ned)) < 3)
         ):
             return "a report of the ownship itself"
-        self._filter(("adsb", int(m.ICAO_address)), pos, own.vehicle_time_s, vel)
+        t = own.vehicle_time_s
+        self._filter(self._adsb_key(int(m.ICAO_address), pos, t), pos, t, vel)
         self._bound(own)
         return None
 
+    def _adsb_key(self, icao: int, pos: np.ndarray, t_s: float) -> tuple[str, int]:
+        """The track a report belongs to. Reports of one address that are
+        ADSB_GATE_M apart are kept as separate tracks (up to ADSB_SLOTS): two
+        aircraft sharing an address, a spoofer or a jump. Either may be real, so
+        both are avoided until one goes stale (track_timeout_s)."""
+        keys = [(f"adsb#{k}" if k else "adsb", icao) for k in range(ADSB_SLOTS)]
+        live = [k for k in keys if k in self.tracks]
+        if not live:
+            return keys[0]
+        dist = {k: float(np.linalg.norm(self.tracks[k].at(t_s) - pos)) for k in live}
+        nearest = min(live, key=dist.__getitem__)
+        if dist[nearest] <= ADSB_GATE_M:
+            return nearest
+        self.duplicates += 1
+        self.notes.append("report does not fit its ICAO address's track: tracked separately")
+        free = [k for k in keys if k not in self.tracks]
+        if free:
+            return free[0]
+        oldest = min(live, key=lambda k: self.tracks[k].t_s)
+        del self.tracks[oldest]
+        return oldest
+
     def _bound(self, own: Ownship) -> None:
-        while len(self.tracks) > self.cfg.max_tracks:
-            here = own.position_ned()
-            far = max(self.tracks.values(), key=lambda tr: float(np.linalg.norm(tr.pos - here)))
-            del self.tracks[far.key]
+        """Over ``max_tracks``, drop the farthest tracks down to 90 % of it: in bulk,
+        so that a flood of addresses costs one sort per many reports, not a scan each."""
+        if len(self.tracks) <= self.cfg.max_tracks:
+            return
+        here = own.position_ned()
+        by_distance = sorted(
+            self.tracks, key=lambda k: float(np.linalg.norm(self.tracks[k].pos - here))
+        )
+        for key in by_distance[int(0.9 * self.cfg.max_tracks) :]:
+            del self.tracks[key]
             self.dropped += 1
 
     def expire(self, t_s: float) -> None:

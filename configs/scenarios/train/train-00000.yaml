@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1256.06
-    east_m: 242.14
+    north_m: -1331.0
+    east_m: 217.39
     alt_m: 186.28
     airspeed_mps: 24.458
     heading_deg: 351.17
   target:
-    north_m: 1794.67
-    east_m: -231.78
+    north_m: 1719.73
+    east_m: -256.53
     alt_m: 186.28
   sensors:
   - adsb

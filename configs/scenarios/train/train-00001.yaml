@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1185.05
-    east_m: -183.87
+    north_m: -1242.13
+    east_m: -172.36
     alt_m: 165.07
     airspeed_mps: 29.54
     heading_deg: 8.874
   target:
-    north_m: 1553.68
-    east_m: 243.73
+    north_m: 1496.6
+    east_m: 255.23
     alt_m: 165.07
   sensors:
   - radar

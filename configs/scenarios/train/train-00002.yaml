@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -481.31
-    east_m: -925.07
+    north_m: -477.09
+    east_m: -1041.92
     alt_m: 152.37
     airspeed_mps: 23.512
     heading_deg: 66.224
   target:
-    north_m: 612.95
-    east_m: 1558.77
+    north_m: 617.16
+    east_m: 1441.92
     alt_m: 152.37
   sensors:
   - radar

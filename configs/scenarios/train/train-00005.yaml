@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 517.16
-    east_m: 790.91
+    north_m: 592.02
+    east_m: 738.65
     alt_m: 232.57
     airspeed_mps: 25.586
     heading_deg: 234.052
   target:
-    north_m: -825.27
-    east_m: -1060.32
+    north_m: -750.41
+    east_m: -1112.58
     alt_m: 232.57
   sensors:
   - radar

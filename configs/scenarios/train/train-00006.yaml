@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 776.39
-    east_m: 498.15
+    north_m: 793.01
+    east_m: 494.96
     alt_m: 148.99
     airspeed_mps: 22.515
     heading_deg: 212.431
   target:
-    north_m: -1414.06
-    east_m: -893.64
+    north_m: -1397.44
+    east_m: -896.82
     alt_m: 148.99
   sensors:
   - radar

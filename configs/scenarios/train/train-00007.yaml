@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1080.1
-    east_m: -426.91
+    north_m: 992.82
+    east_m: -394.4
     alt_m: 171.79
     airspeed_mps: 21.757
     heading_deg: 159.772
   target:
-    north_m: -1815.85
-    east_m: 640.22
+    north_m: -1903.13
+    east_m: 672.73
     alt_m: 171.79
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 924.26
-    east_m: 313.58
+    north_m: 811.14
+    east_m: 350.97
     alt_m: 387.42
     airspeed_mps: 19.592
     heading_deg: 203.592
   target:
-    north_m: -1148.24
-    east_m: -591.52
+    north_m: -1261.36
+    east_m: -554.14
     alt_m: 186.35
   climb_max_mps: 2.012
   sensors:

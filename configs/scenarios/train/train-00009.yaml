@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -758.78
-    east_m: 946.23
+    north_m: -781.8
+    east_m: 1006.74
     alt_m: 16.19
     airspeed_mps: 22.71
     heading_deg: 308.898
   target:
-    north_m: 1264.95
-    east_m: -1561.96
+    north_m: 1241.93
+    east_m: -1501.45
     alt_m: 291.56
   climb_max_mps: 2.682
   sensors:

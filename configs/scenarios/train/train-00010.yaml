@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1220.46
-    east_m: -95.64
+    north_m: 1298.36
+    east_m: -71.99
     alt_m: 168.35
     airspeed_mps: 31.506
     heading_deg: 180.791
   target:
-    north_m: -1389.71
-    east_m: -131.67
+    north_m: -1311.82
+    east_m: -108.02
     alt_m: 168.35
   sensors:
   - radar

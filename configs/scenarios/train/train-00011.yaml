@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 460.1
-    east_m: -1129.17
+    north_m: 283.51
+    east_m: -1109.57
     alt_m: 162.81
     airspeed_mps: 21.642
     heading_deg: 108.641
   target:
-    north_m: -316.56
-    east_m: 1173.21
+    north_m: -493.16
+    east_m: 1192.82
     alt_m: 162.81
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -941.58
-    east_m: 301.53
+    north_m: -909.55
+    east_m: 281.61
     alt_m: 134.16
     airspeed_mps: 19.852
     heading_deg: 343.206
   target:
-    north_m: 1085.59
-    east_m: -310.3
+    north_m: 1117.62
+    east_m: -330.21
     alt_m: 134.16
   sensors:
   - radar

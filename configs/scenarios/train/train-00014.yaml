@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 792.3
-    east_m: -488.06
+    north_m: 775.81
+    east_m: -530.95
     alt_m: 273.97
     airspeed_mps: 27.559
     heading_deg: 147.0
   target:
-    north_m: -850.67
-    east_m: 578.89
+    north_m: -867.16
+    east_m: 536.0
     alt_m: 40.37
   climb_max_mps: 2.69
   sensors:

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -864.17
-    east_m: -763.02
+    north_m: -901.76
+    east_m: -711.93
     alt_m: 151.07
     airspeed_mps: 25.278
     heading_deg: 39.871
   target:
-    north_m: 1115.37
-    east_m: 890.45
+    north_m: 1077.77
+    east_m: 941.54
     alt_m: 151.07
   sensors:
   - radar

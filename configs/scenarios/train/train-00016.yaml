@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 416.92
-    east_m: -557.44
+    north_m: 396.44
+    east_m: -604.25
     alt_m: 8.15
     airspeed_mps: 18.258
     heading_deg: 125.194
   target:
-    north_m: -624.0
-    east_m: 918.48
+    north_m: -644.48
+    east_m: 871.67
     alt_m: 239.2
   climb_max_mps: 2.652
   sensors:

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -203.78
-    east_m: 1199.79
+    north_m: -149.14
+    east_m: 1097.3
     alt_m: 167.21
     airspeed_mps: 29.6
     heading_deg: 280.21
   target:
-    north_m: 326.13
-    east_m: -1742.34
+    north_m: 380.78
+    east_m: -1844.82
     alt_m: 167.21
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 503.07
-    east_m: 808.96
+    north_m: 580.6
+    east_m: 752.63
     alt_m: 182.35
     airspeed_mps: 18.626
     heading_deg: 235.241
   target:
-    north_m: -687.25
-    east_m: -906.35
+    north_m: -609.73
+    east_m: -962.67
     alt_m: 182.35
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 583.88
-    east_m: 1062.65
+    north_m: 475.03
+    east_m: 917.02
     alt_m: 165.21
     airspeed_mps: 22.516
     heading_deg: 244.913
   target:
-    north_m: -532.0
-    east_m: -1320.85
+    north_m: -640.85
+    east_m: -1466.48
     alt_m: 165.21
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -610.86
-    east_m: -1131.59
+    north_m: -797.97
+    east_m: -1012.58
     alt_m: 258.26
     airspeed_mps: 25.588
     heading_deg: 56.693
   target:
-    north_m: 1014.0
-    east_m: 1341.39
+    north_m: 826.89
+    east_m: 1460.4
     alt_m: 258.26
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -615.92
-    east_m: 948.81
+    north_m: -413.71
+    east_m: 1062.09
     alt_m: 149.17
     airspeed_mps: 27.749
     heading_deg: 297.116
   target:
-    north_m: 445.28
-    east_m: -1123.55
+    north_m: 647.5
+    east_m: -1010.26
     alt_m: 149.17
   sensors:
   - radar

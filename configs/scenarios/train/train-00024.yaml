@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -834.4
-    east_m: -570.16
+    north_m: -929.57
+    east_m: -609.23
     alt_m: 143.05
     airspeed_mps: 27.767
     heading_deg: 35.084
   target:
-    north_m: 1079.97
-    east_m: 774.48
+    north_m: 984.81
+    east_m: 735.41
     alt_m: 143.05
   sensors:
   - radar

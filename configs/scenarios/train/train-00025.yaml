@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -815.34
-    east_m: -515.63
+    north_m: -974.1
+    east_m: -529.27
     alt_m: 150.44
     airspeed_mps: 22.212
     heading_deg: 31.794
   target:
-    north_m: 1071.38
-    east_m: 653.89
+    north_m: 912.61
+    east_m: 640.25
     alt_m: 150.44
   sensors:
   - adsb

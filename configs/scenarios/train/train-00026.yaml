@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1067.36
-    east_m: 323.78
+    north_m: 1117.18
+    east_m: 364.96
     alt_m: 297.07
     airspeed_mps: 29.802
     heading_deg: 201.349
   target:
-    north_m: -1191.88
-    east_m: -559.28
+    north_m: -1142.06
+    east_m: -518.1
     alt_m: 297.07
   sensors:
   - radar

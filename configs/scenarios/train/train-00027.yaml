@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 594.6
-    east_m: 1060.05
+    north_m: 603.06
+    east_m: 997.4
     alt_m: 141.28
     airspeed_mps: 28.438
     heading_deg: 240.176
   target:
-    north_m: -543.45
-    east_m: -925.2
+    north_m: -535.0
+    east_m: -987.85
     alt_m: 141.28
   sensors:
   - radar

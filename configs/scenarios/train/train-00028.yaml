@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 557.63
-    east_m: -792.67
+    north_m: 458.68
+    east_m: -931.18
     alt_m: 143.88
     airspeed_mps: 20.652
     heading_deg: 120.793
   target:
-    north_m: -940.75
-    east_m: 1721.6
+    north_m: -1039.71
+    east_m: 1583.09
     alt_m: 143.88
   sensors:
   - radar

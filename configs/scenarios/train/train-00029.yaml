@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -327.59
-    east_m: -876.75
+    north_m: -519.02
+    east_m: -763.96
     alt_m: 183.7
     airspeed_mps: 21.454
     heading_deg: 62.713
   target:
-    north_m: 674.15
-    east_m: 1065.19
+    north_m: 482.71
+    east_m: 1177.98
     alt_m: 183.7
   sensors:
   - radar

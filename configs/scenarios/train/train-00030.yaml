@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1134.71
-    east_m: -502.8
+    north_m: 1220.57
+    east_m: -665.55
     alt_m: 299.26
     airspeed_mps: 28.87
     heading_deg: 154.646
   target:
-    north_m: -1385.16
-    east_m: 691.24
+    north_m: -1299.3
+    east_m: 528.48
     alt_m: 187.9
   climb_max_mps: 1.195
   sensors:

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 735.8
-    east_m: -668.1
+    north_m: 734.97
+    east_m: -742.47
     alt_m: 244.4
     airspeed_mps: 23.819
     heading_deg: 136.565
   target:
-    north_m: -1368.37
-    east_m: 1324.14
+    north_m: -1369.2
+    east_m: 1249.77
     alt_m: 244.4
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 436.74
-    east_m: 1028.55
+    north_m: 546.45
+    east_m: 980.67
     alt_m: 211.37
     airspeed_mps: 26.743
     heading_deg: 243.928
   target:
-    north_m: -638.19
-    east_m: -1168.33
+    north_m: -528.47
+    east_m: -1216.21
     alt_m: 211.37
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1041.05
-    east_m: -194.92
+    north_m: -1083.77
+    east_m: -207.66
     alt_m: 222.86
     airspeed_mps: 27.243
     heading_deg: 11.455
   target:
-    north_m: 1219.24
-    east_m: 263.11
+    north_m: 1176.52
+    east_m: 250.37
     alt_m: 222.86
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -890.92
-    east_m: 702.11
+    north_m: -790.96
+    east_m: 792.71
     alt_m: 199.26
     airspeed_mps: 25.078
     heading_deg: 318.383
   target:
-    north_m: 724.14
-    east_m: -732.67
+    north_m: 824.11
+    east_m: -642.07
     alt_m: 199.26
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -642.46
-    east_m: -838.86
+    north_m: -684.48
+    east_m: -810.06
     alt_m: 133.6
     airspeed_mps: 25.311
     heading_deg: 51.178
   target:
-    north_m: 785.5
-    east_m: 935.77
+    north_m: 743.49
+    east_m: 964.58
     alt_m: 133.6
   sensors:
   - radar

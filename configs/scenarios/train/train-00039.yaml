@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1177.55
-    east_m: 808.16
+    north_m: 1178.83
+    east_m: 809.13
     alt_m: 250.12
     airspeed_mps: 34.0
     heading_deg: 215.509
   target:
-    north_m: -1040.4
-    east_m: -774.43
+    north_m: -1039.12
+    east_m: -773.46
     alt_m: 250.12
   sensors:
   - radar

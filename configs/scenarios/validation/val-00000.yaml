@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -496.74
-    east_m: 504.62
+    north_m: -505.2
+    east_m: 671.66
     alt_m: 200.41
     airspeed_mps: 19.801
     heading_deg: 311.893
   target:
-    north_m: 1144.36
-    east_m: -1324.84
+    north_m: 1135.9
+    east_m: -1157.8
     alt_m: 200.41
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 827.97
-    east_m: 699.32
+    north_m: 837.55
+    east_m: 655.91
     alt_m: 174.96
     airspeed_mps: 21.818
     heading_deg: 219.214
   target:
-    north_m: -1141.2
-    east_m: -907.53
+    north_m: -1131.62
+    east_m: -950.94
     alt_m: 174.96
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1011.4
-    east_m: -263.96
+    north_m: -878.65
+    east_m: -269.83
     alt_m: 372.88
     airspeed_mps: 25.121
     heading_deg: 18.352
   target:
-    north_m: 1467.36
-    east_m: 558.32
+    north_m: 1600.11
+    east_m: 552.45
     alt_m: 186.46
   climb_max_mps: 1.876
   sensors:

@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1055.87
-    east_m: -296.83
+    north_m: 944.6
+    east_m: -320.8
     alt_m: 242.0
     airspeed_mps: 21.554
     heading_deg: 163.872
   target:
-    north_m: -1654.2
-    east_m: 486.83
+    north_m: -1765.47
+    east_m: 462.86
     alt_m: 242.0
   sensors:
   - adsb

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1069.97
-    east_m: -447.24
+    north_m: 1065.17
+    east_m: -460.17
     alt_m: 161.75
     airspeed_mps: 22.675
     heading_deg: 156.975
   target:
-    north_m: -1399.82
-    east_m: 602.37
+    north_m: -1404.61
+    east_m: 589.45
     alt_m: 161.75
   sensors:
   - radar

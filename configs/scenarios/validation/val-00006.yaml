@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -909.16
-    east_m: 316.68
+    north_m: -834.99
+    east_m: 443.69
     alt_m: 157.64
     airspeed_mps: 20.509
     heading_deg: 336.465
   target:
-    north_m: 1583.8
-    east_m: -769.08
+    north_m: 1657.97
+    east_m: -642.07
     alt_m: 157.64
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -837.2
-    east_m: -566.78
+    north_m: -912.74
+    east_m: -373.08
     alt_m: 279.22
     airspeed_mps: 19.033
     heading_deg: 28.269
   target:
-    north_m: 1461.3
-    east_m: 669.22
+    north_m: 1385.76
+    east_m: 862.92
     alt_m: 279.22
   sensors:
   - radar

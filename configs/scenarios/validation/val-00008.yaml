@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -114.96
-    east_m: 935.64
+    north_m: -33.03
+    east_m: 1097.24
     alt_m: 202.79
     airspeed_mps: 18.528
     heading_deg: 275.536
   target:
-    north_m: 135.25
-    east_m: -1645.98
+    north_m: 217.18
+    east_m: -1484.38
     alt_m: 202.79
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -716.65
-    east_m: 708.21
+    north_m: -715.94
+    east_m: 708.09
     alt_m: 92.7
     airspeed_mps: 23.587
     heading_deg: 315.333
   target:
-    north_m: 1382.19
-    east_m: -1366.35
+    north_m: 1382.9
+    east_m: -1366.47
     alt_m: 186.29
   climb_max_mps: 1.235
   sensors:

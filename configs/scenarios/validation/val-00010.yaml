@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 640.76
-    east_m: 830.89
+    north_m: 722.53
+    east_m: 753.21
     alt_m: 138.33
     airspeed_mps: 20.895
     heading_deg: 229.287
   target:
-    north_m: -947.3
-    east_m: -1014.56
+    north_m: -865.53
+    east_m: -1092.23
     alt_m: 138.33
   sensors:
   - radar

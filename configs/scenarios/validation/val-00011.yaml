@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1300.76
-    east_m: 846.47
+    north_m: -1287.65
+    east_m: 833.59
     alt_m: 263.61
     airspeed_mps: 34.0
     heading_deg: 328.129
   target:
-    north_m: 1304.13
-    east_m: -773.08
+    north_m: 1317.24
+    east_m: -785.96
     alt_m: 263.61
   sensors:
   - adsb

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -783.55
-    east_m: 599.49
+    north_m: -787.61
+    east_m: 625.12
     alt_m: 82.4
     airspeed_mps: 18.168
     heading_deg: 322.209
   target:
-    north_m: 1513.32
-    east_m: -1181.6
+    north_m: 1509.27
+    east_m: -1155.97
     alt_m: 364.29
   climb_max_mps: 2.579
   sensors:

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 636.74
-    east_m: -583.33
+    north_m: 627.39
+    east_m: -586.9
     alt_m: 249.21
     airspeed_mps: 23.62
     heading_deg: 137.232
   target:
-    north_m: -868.91
-    east_m: 809.37
+    north_m: -878.27
+    east_m: 805.8
     alt_m: 249.21
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -564.28
-    east_m: 888.0
+    north_m: -344.74
+    east_m: 833.22
     alt_m: 157.56
     airspeed_mps: 18.141
     heading_deg: 299.001
   target:
-    north_m: 845.75
-    east_m: -1655.66
+    north_m: 1065.29
+    east_m: -1710.44
     alt_m: 157.56
   sensors:
   - radar

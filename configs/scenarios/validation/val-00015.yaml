@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 121.31
-    east_m: -994.83
+    north_m: -109.88
+    east_m: -990.34
     alt_m: 302.63
     airspeed_mps: 20.777
     heading_deg: 90.331
   target:
-    north_m: 108.82
-    east_m: 1165.49
+    north_m: -122.37
+    east_m: 1169.98
     alt_m: 302.63
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 418.53
-    east_m: -633.31
+    north_m: 406.94
+    east_m: -746.77
     alt_m: 206.84
     airspeed_mps: 22.24
     heading_deg: 121.767
   target:
-    north_m: -651.46
-    east_m: 1094.64
+    north_m: -663.05
+    east_m: 981.17
     alt_m: 206.84
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -799.82
-    east_m: 482.63
+    north_m: -644.82
+    east_m: 609.64
     alt_m: 313.67
     airspeed_mps: 21.089
     heading_deg: 323.024
   target:
-    north_m: 957.87
-    east_m: -840.72
+    north_m: 1112.87
+    east_m: -713.71
     alt_m: 186.92
   climb_max_mps: 1.443
   sensors:

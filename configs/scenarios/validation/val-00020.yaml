@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 751.7
-    east_m: 372.75
+    north_m: 865.47
+    east_m: 243.69
     alt_m: 195.2
     airspeed_mps: 19.569
     heading_deg: 201.083
   target:
-    north_m: -1853.19
-    east_m: -631.52
+    north_m: -1739.42
+    east_m: -760.57
     alt_m: 195.2
   sensors:
   - radar

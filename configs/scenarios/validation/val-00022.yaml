@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -47.04
-    east_m: -1154.48
+    north_m: -36.98
+    east_m: -1214.46
     alt_m: 136.15
     airspeed_mps: 26.591
     heading_deg: 88.926
   target:
-    north_m: -0.88
-    east_m: 1308.43
+    north_m: 9.18
+    east_m: 1248.46
     alt_m: 136.15
   sensors:
   - radar

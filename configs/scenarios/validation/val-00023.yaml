@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 558.01
-    east_m: -1128.49
+    north_m: 626.79
+    east_m: -1283.37
     alt_m: 348.17
     airspeed_mps: 28.571
     heading_deg: 118.128
   target:
-    north_m: -625.32
-    east_m: 1085.11
+    north_m: -556.54
+    east_m: 930.23
     alt_m: 38.65
   climb_max_mps: 2.841
   sensors:

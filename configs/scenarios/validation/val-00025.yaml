@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 234.89
-    east_m: -1387.85
+    north_m: 309.67
+    east_m: -1509.15
     alt_m: 175.13
     airspeed_mps: 29.965
     heading_deg: 102.573
   target:
-    north_m: -342.57
-    east_m: 1201.22
+    north_m: -267.79
+    east_m: 1079.92
     alt_m: 175.13
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 765.51
-    east_m: -189.39
+    north_m: 707.86
+    east_m: -336.15
     alt_m: 146.88
     airspeed_mps: 21.271
     heading_deg: 160.371
   target:
-    north_m: -1118.62
-    east_m: 482.59
+    north_m: -1176.27
+    east_m: 335.84
     alt_m: 146.88
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1024.64
-    east_m: 451.06
+    north_m: -1061.51
+    east_m: 446.26
     alt_m: 151.53
     airspeed_mps: 24.844
     heading_deg: 337.33
   target:
-    north_m: 1096.01
-    east_m: -434.73
+    north_m: 1059.13
+    east_m: -439.53
     alt_m: 151.53
   sensors:
   - radar

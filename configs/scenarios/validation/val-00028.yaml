@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -776.55
-    east_m: -661.51
+    north_m: -779.84
+    east_m: -650.73
     alt_m: 319.2
     airspeed_mps: 19.449
     heading_deg: 40.152
   target:
-    north_m: 898.36
-    east_m: 751.5
+    north_m: 895.07
+    east_m: 762.29
     alt_m: 114.62
   climb_max_mps: 1.904
   sensors:

@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -509.77
-    east_m: -945.75
+    north_m: -424.99
+    east_m: -826.18
     alt_m: 73.5
     airspeed_mps: 24.214
     heading_deg: 64.909
   target:
-    north_m: 377.47
-    east_m: 949.09
+    north_m: 462.25
+    east_m: 1068.67
     alt_m: 340.23
   climb_max_mps: 2.675
   sensors:

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1039.2
-    east_m: 146.37
+    north_m: 1108.35
+    east_m: 187.15
     alt_m: 202.19
     airspeed_mps: 29.962
     heading_deg: 193.164
   target:
-    north_m: -1360.5
-    east_m: -414.89
+    north_m: -1291.34
+    east_m: -374.11
     alt_m: 202.19
   sensors:
   - radar

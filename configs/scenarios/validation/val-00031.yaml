@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 491.31
-    east_m: 1067.33
+    north_m: 647.99
+    east_m: 1203.44
     alt_m: 223.8
     airspeed_mps: 24.856
     heading_deg: 245.08
   target:
-    north_m: -795.7
-    east_m: -1702.72
+    north_m: -639.02
+    east_m: -1566.61
     alt_m: 223.8
   sensors:
   - radar

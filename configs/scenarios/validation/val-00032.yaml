@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -441.24
-    east_m: 1103.93
+    north_m: -320.12
+    east_m: 1151.09
     alt_m: 222.76
     airspeed_mps: 26.309
     heading_deg: 288.658
   target:
-    north_m: 290.48
-    east_m: -1063.03
+    north_m: 411.61
+    east_m: -1015.88
     alt_m: 222.76
   sensors:
   - adsb

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -106.14
-    east_m: -1108.22
+    north_m: -121.65
+    east_m: -1099.16
     alt_m: 199.19
     airspeed_mps: 19.816
     heading_deg: 84.136
   target:
-    north_m: 167.84
-    east_m: 1559.22
+    north_m: 152.33
+    east_m: 1568.28
     alt_m: 199.19
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -42.23
-    east_m: 1346.13
+    north_m: -4.16
+    east_m: 1165.13
     alt_m: 173.22
     airspeed_mps: 26.306
     heading_deg: 273.194
   target:
-    north_m: 91.98
-    east_m: -1059.21
+    north_m: 130.05
+    east_m: -1240.2
     alt_m: 173.22
   sensors:
   - radar

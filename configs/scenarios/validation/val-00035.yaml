@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1002.55
-    east_m: 860.6
+    north_m: 1074.57
+    east_m: 861.64
     alt_m: 387.65
     airspeed_mps: 27.385
     heading_deg: 220.025
   target:
-    north_m: -986.9
-    east_m: -810.2
+    north_m: -914.88
+    east_m: -809.16
     alt_m: 106.49
   climb_max_mps: 2.703
   sensors:

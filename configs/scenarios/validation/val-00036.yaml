@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1455.31
-    east_m: 221.52
+    north_m: 1472.44
+    east_m: 240.48
     alt_m: 234.88
     airspeed_mps: 32.102
     heading_deg: 189.326
   target:
-    north_m: -1042.91
-    east_m: -188.73
+    north_m: -1025.78
+    east_m: -169.77
     alt_m: 234.88
   sensors:
   - radar

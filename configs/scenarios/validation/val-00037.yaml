@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -798.37
-    east_m: -656.11
+    north_m: -898.83
+    east_m: -452.61
     alt_m: 143.44
     airspeed_mps: 23.293
     heading_deg: 33.186
   target:
-    north_m: 1463.31
-    east_m: 823.12
+    north_m: 1362.85
+    east_m: 1026.61
     alt_m: 143.44
   sensors:
   - radar

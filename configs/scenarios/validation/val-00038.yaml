@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -401.86
-    east_m: 1139.24
+    north_m: -207.46
+    east_m: 1210.94
     alt_m: 241.69
     airspeed_mps: 27.014
     heading_deg: 284.551
   target:
-    north_m: 183.2
-    east_m: -1114.76
+    north_m: 377.6
+    east_m: -1043.06
     alt_m: 241.69
   sensors:
   - adsb

@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1549.85
-    east_m: 517.39
+    north_m: 1611.2
+    east_m: 575.04
     alt_m: 185.59
     airspeed_mps: 34.0
     heading_deg: 201.686
   target:
-    north_m: -1363.56
-    east_m: -641.16
+    north_m: -1302.21
+    east_m: -583.51
     alt_m: 185.59
   sensors:
   - adsb

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 425.92
-    east_m: -904.63
+    north_m: 281.28
+    east_m: -1049.3
     alt_m: 149.78
     airspeed_mps: 25.127
     heading_deg: 110.24
   target:
-    north_m: -409.01
-    east_m: 1359.77
+    north_m: -553.65
+    east_m: 1215.11
     alt_m: 346.79
   climb_max_mps: 2.289
   sensors:

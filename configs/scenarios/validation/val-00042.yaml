@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -73.82
-    east_m: -1175.82
+    north_m: -69.21
+    east_m: -1212.65
     alt_m: 195.32
     airspeed_mps: 25.802
     heading_deg: 87.205
   target:
-    north_m: 76.81
-    east_m: 1909.84
+    north_m: 81.42
+    east_m: 1873.0
     alt_m: 195.32
   sensors:
   - radar

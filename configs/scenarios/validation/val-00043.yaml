@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -703.39
-    east_m: 613.52
+    north_m: -559.61
+    east_m: 509.85
     alt_m: 251.44
     airspeed_mps: 21.11
     heading_deg: 321.701
   target:
-    north_m: 1078.2
-    east_m: -793.47
+    north_m: 1221.97
+    east_m: -897.14
     alt_m: 251.44
   sensors:
   - radar

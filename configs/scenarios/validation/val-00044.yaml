@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 938.34
-    east_m: 873.3
+    north_m: 1004.93
+    east_m: 806.7
     alt_m: 211.03
     airspeed_mps: 29.546
     heading_deg: 220.848
   target:
-    north_m: -973.56
-    east_m: -779.79
+    north_m: -906.97
+    east_m: -846.4
     alt_m: 211.03
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 930.66
-    east_m: -343.47
+    north_m: 939.14
+    east_m: -361.19
     alt_m: 124.18
     airspeed_mps: 22.996
     heading_deg: 159.462
   target:
-    north_m: -1444.62
-    east_m: 546.41
+    north_m: -1436.14
+    east_m: 528.68
     alt_m: 344.3
   climb_max_mps: 2.184
   sensors:

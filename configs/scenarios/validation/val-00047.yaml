@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -931.16
-    east_m: 269.85
+    north_m: -924.71
+    east_m: 285.02
     alt_m: 200.48
     airspeed_mps: 19.866
     heading_deg: 343.356
   target:
-    north_m: 1081.71
-    east_m: -331.88
+    north_m: 1088.17
+    east_m: -316.72
     alt_m: 200.48
   sensors:
   - radar

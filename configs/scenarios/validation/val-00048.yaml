@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 820.53
-    east_m: 232.92
+    north_m: 954.97
+    east_m: 140.7
     alt_m: 218.03
     airspeed_mps: 19.595
     heading_deg: 192.766
   target:
-    north_m: -1706.55
-    east_m: -339.64
+    north_m: -1572.11
+    east_m: -431.87
     alt_m: 218.03
   sensors:
   - adsb

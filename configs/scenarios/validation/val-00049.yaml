@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 760.64
-    east_m: 548.33
+    north_m: 802.9
+    east_m: 496.99
     alt_m: 258.04
     airspeed_mps: 22.241
     heading_deg: 213.772
   target:
-    north_m: -928.88
-    east_m: -581.5
+    north_m: -886.62
+    east_m: -632.84
     alt_m: 258.04
   sensors:
   - radar

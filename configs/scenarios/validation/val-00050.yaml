@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -153.59
-    east_m: 1153.34
+    north_m: -46.22
+    east_m: 1174.65
     alt_m: 171.75
     airspeed_mps: 25.072
     heading_deg: 274.915
   target:
-    north_m: 79.41
-    east_m: -1555.98
+    north_m: 186.79
+    east_m: -1534.67
     alt_m: 171.75
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 232.11
-    east_m: -1001.12
+    north_m: 207.55
+    east_m: -1028.31
     alt_m: 165.69
     airspeed_mps: 23.449
     heading_deg: 102.347
   target:
-    north_m: -258.71
-    east_m: 1241.12
+    north_m: -283.27
+    east_m: 1213.94
     alt_m: 165.69
   sensors:
   - radar

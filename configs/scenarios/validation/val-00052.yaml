@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -76.61
-    east_m: 1134.99
+    north_m: 42.66
+    east_m: 1095.18
     alt_m: 212.38
     airspeed_mps: 29.958
     heading_deg: 270.992
   target:
-    north_m: -34.4
-    east_m: -1302.16
+    north_m: 84.88
+    east_m: -1341.97
     alt_m: 212.38
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1253.09
-    east_m: -369.59
+    north_m: -1291.09
+    east_m: -431.28
     alt_m: 213.64
     airspeed_mps: 34.0
     heading_deg: 18.599
   target:
-    north_m: 958.1
-    east_m: 374.52
+    north_m: 920.1
+    east_m: 312.83
     alt_m: 213.64
   sensors:
   - radar

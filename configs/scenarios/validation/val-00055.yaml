@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -217.21
-    east_m: -1015.52
+    north_m: -428.28
+    east_m: -945.33
     alt_m: 137.65
     airspeed_mps: 26.675
     heading_deg: 71.779
   target:
-    north_m: 454.5
-    east_m: 1024.97
+    north_m: 243.43
+    east_m: 1095.16
     alt_m: 137.65
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -838.46
-    east_m: 763.6
+    north_m: -781.22
+    east_m: 620.38
     alt_m: 122.06
     airspeed_mps: 24.703
     heading_deg: 322.058
   target:
-    north_m: 1318.14
-    east_m: -917.82
+    north_m: 1375.38
+    east_m: -1061.04
     alt_m: 237.83
   climb_max_mps: 1.095
   sensors:

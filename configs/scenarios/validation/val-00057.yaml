@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 25.63
-    east_m: 1444.83
+    north_m: 82.62
+    east_m: 1440.33
     alt_m: 207.18
     airspeed_mps: 28.383
     heading_deg: 267.852
   target:
-    north_m: -96.98
-    east_m: -1824.08
+    north_m: -39.99
+    east_m: -1828.58
     alt_m: 207.18
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 742.54
-    east_m: -1010.07
+    north_m: 742.62
+    east_m: -1071.35
     alt_m: 304.59
     airspeed_mps: 24.05
     heading_deg: 125.872
   target:
-    north_m: -1134.67
-    east_m: 1585.82
+    north_m: -1134.59
+    east_m: 1524.55
     alt_m: 160.37
   climb_max_mps: 1.304
   sensors:

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1044.62
-    east_m: -803.05
+    north_m: 1008.77
+    east_m: -840.24
     alt_m: 272.46
     airspeed_mps: 25.281
     heading_deg: 141.333
   target:
-    north_m: -1509.84
-    east_m: 1241.01
+    north_m: -1545.68
+    east_m: 1203.82
     alt_m: 272.46
   sensors:
   - radar

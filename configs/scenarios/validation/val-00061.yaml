@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 528.54
-    east_m: 780.05
+    north_m: 514.55
+    east_m: 732.36
     alt_m: 246.65
     airspeed_mps: 19.968
     heading_deg: 236.069
   target:
-    north_m: -639.72
-    east_m: -956.45
+    north_m: -653.71
+    east_m: -1004.14
     alt_m: 246.65
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 1062.76
-    east_m: 14.0
+    north_m: 877.94
+    east_m: -85.06
     alt_m: 211.75
     airspeed_mps: 21.408
     heading_deg: 179.777
   target:
-    north_m: -1371.8
-    east_m: 23.48
+    north_m: -1556.62
+    east_m: -75.59
     alt_m: 211.75
   sensors:
   - radar

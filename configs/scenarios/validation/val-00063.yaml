@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -966.98
-    east_m: 170.05
+    north_m: -956.91
+    east_m: 168.98
     alt_m: 176.11
     airspeed_mps: 24.845
     heading_deg: 350.172
   target:
-    north_m: 1528.13
-    east_m: -262.19
+    north_m: 1538.2
+    east_m: -263.26
     alt_m: 176.11
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 957.75
-    east_m: 669.31
+    north_m: 993.72
+    east_m: 744.32
     alt_m: 117.14
     airspeed_mps: 31.922
     heading_deg: 218.425
   target:
-    north_m: -908.95
-    east_m: -811.54
+    north_m: -872.98
+    east_m: -736.53
     alt_m: 117.14
   sensors:
   - radar

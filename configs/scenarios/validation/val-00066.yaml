@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1021.41
-    east_m: 529.19
+    north_m: 1185.37
+    east_m: 528.08
     alt_m: 215.41
     airspeed_mps: 27.141
     heading_deg: 206.954
   target:
-    north_m: -1595.68
-    east_m: -801.65
+    north_m: -1431.73
+    east_m: -802.76
     alt_m: 215.41
   sensors:
   - radar

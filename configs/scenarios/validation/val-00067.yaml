@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -816.61
-    east_m: 267.44
+    north_m: -806.11
+    east_m: 477.33
     alt_m: 377.76
     airspeed_mps: 20.164
     heading_deg: 335.657
   target:
-    north_m: 1078.12
-    east_m: -589.79
+    north_m: 1088.62
+    east_m: -379.89
     alt_m: 142.26
   climb_max_mps: 2.465
   sensors:

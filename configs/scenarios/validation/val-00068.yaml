@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1181.33
-    east_m: -139.32
+    north_m: 1119.63
+    east_m: -205.15
     alt_m: 140.43
     airspeed_mps: 29.801
     heading_deg: 171.771
   target:
-    north_m: -1881.25
-    east_m: 303.58
+    north_m: -1942.96
+    east_m: 237.75
     alt_m: 140.43
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 358.64
-    east_m: -771.78
+    north_m: 236.39
+    east_m: -660.84
     alt_m: 181.66
     airspeed_mps: 19.894
     heading_deg: 114.866
   target:
-    north_m: -689.57
-    east_m: 1489.86
+    north_m: -811.82
+    east_m: 1600.8
     alt_m: 181.66
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -876.68
-    east_m: 920.88
+    north_m: -805.93
+    east_m: 983.11
     alt_m: 131.31
     airspeed_mps: 29.239
     heading_deg: 311.468
   target:
-    north_m: 1284.06
-    east_m: -1524.15
+    north_m: 1354.82
+    east_m: -1461.92
     alt_m: 131.31
   sensors:
   - adsb

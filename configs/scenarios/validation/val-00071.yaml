@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 751.04
-    east_m: 430.83
+    north_m: 779.38
+    east_m: 485.79
     alt_m: 206.61
     airspeed_mps: 23.459
     heading_deg: 212.197
   target:
-    north_m: -1104.93
-    east_m: -737.8
+    north_m: -1076.59
+    east_m: -682.84
     alt_m: 206.61
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -532.87
-    east_m: 1055.9
+    north_m: -519.28
+    east_m: 966.76
     alt_m: 328.54
     airspeed_mps: 29.414
     heading_deg: 300.084
   target:
-    north_m: 849.72
-    east_m: -1330.72
+    north_m: 863.31
+    east_m: -1419.86
     alt_m: 211.21
   climb_max_mps: 1.322
   sensors:

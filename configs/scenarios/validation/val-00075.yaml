@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 393.46
-    east_m: 1125.82
+    north_m: 528.74
+    east_m: 1001.3
     alt_m: 274.44
     airspeed_mps: 29.479
     heading_deg: 246.727
   target:
-    north_m: -459.01
-    east_m: -856.18
+    north_m: -323.74
+    east_m: -980.71
     alt_m: 274.44
   sensors:
   - adsb

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1050.01
-    east_m: 633.39
+    north_m: -1010.94
+    east_m: 695.12
     alt_m: 129.35
     airspeed_mps: 27.074
     heading_deg: 327.194
   target:
-    north_m: 1420.43
-    east_m: -959.08
+    north_m: 1459.51
+    east_m: -897.35
     alt_m: 129.35
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 666.93
-    east_m: -794.36
+    north_m: 543.05
+    east_m: -901.92
     alt_m: 230.43
     airspeed_mps: 18.819
     heading_deg: 125.514
   target:
-    north_m: -953.06
-    east_m: 1475.59
+    north_m: -1076.94
+    east_m: 1368.02
     alt_m: 230.43
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 792.57
-    east_m: -553.35
+    north_m: 599.58
+    east_m: -532.64
     alt_m: 221.44
     airspeed_mps: 18.4
     heading_deg: 144.038
   target:
-    north_m: -1357.11
-    east_m: 1006.32
+    north_m: -1550.1
+    east_m: 1027.03
     alt_m: 221.44
   sensors:
   - radar

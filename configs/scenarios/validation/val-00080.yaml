@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 411.93
-    east_m: -797.62
+    north_m: 359.85
+    east_m: -691.92
     alt_m: 127.01
     airspeed_mps: 21.874
     heading_deg: 119.823
   target:
-    north_m: -849.63
-    east_m: 1403.11
+    north_m: -901.71
+    east_m: 1508.81
     alt_m: 127.01
   sensors:
   - radar

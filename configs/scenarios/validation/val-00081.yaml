@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1049.14
-    east_m: -260.64
+    north_m: -1051.78
+    east_m: -242.52
     alt_m: 172.89
     airspeed_mps: 24.424
     heading_deg: 13.47
   target:
-    north_m: 1107.32
-    east_m: 255.87
+    north_m: 1104.69
+    east_m: 273.99
     alt_m: 172.89
   sensors:
   - radar

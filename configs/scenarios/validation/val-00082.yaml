@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -1151.34
-    east_m: -510.54
+    north_m: -972.63
+    east_m: -473.09
     alt_m: 122.15
     airspeed_mps: 25.412
     heading_deg: 27.898
   target:
-    north_m: 1406.29
-    east_m: 843.52
+    north_m: 1584.99
+    east_m: 880.97
     alt_m: 122.15
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -820.52
-    east_m: -510.89
+    north_m: -923.76
+    east_m: -580.23
     alt_m: 163.76
     airspeed_mps: 26.982
     heading_deg: 34.364
   target:
-    north_m: 1444.0
-    east_m: 1037.57
+    north_m: 1340.76
+    east_m: 968.23
     alt_m: 163.76
   sensors:
   - radar

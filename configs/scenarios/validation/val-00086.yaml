@@ -18,14 +18,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 367.84
-    east_m: -680.71
+    north_m: 371.76
+    east_m: -663.94
     alt_m: 251.65
     airspeed_mps: 20.595
     heading_deg: 119.098
   target:
-    north_m: -507.7
-    east_m: 892.49
+    north_m: -503.79
+    east_m: 909.26
     alt_m: 79.63
   climb_max_mps: 1.842
   sensors:

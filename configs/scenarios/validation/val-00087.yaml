@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -656.78
-    east_m: -685.16
+    north_m: -752.64
+    east_m: -566.41
     alt_m: 264.36
     airspeed_mps: 19.601
     heading_deg: 41.609
   target:
-    north_m: 1510.76
-    east_m: 1239.85
+    north_m: 1414.9
+    east_m: 1358.6
     alt_m: 264.36
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 989.75
-    east_m: 444.77
+    north_m: 1088.33
+    east_m: 485.75
     alt_m: 179.28
     airspeed_mps: 22.624
     heading_deg: 205.484
   target:
-    north_m: -1667.63
-    east_m: -821.85
+    north_m: -1569.05
+    east_m: -780.87
     alt_m: 179.28
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 890.34
-    east_m: 482.15
+    north_m: 1058.07
+    east_m: 373.59
     alt_m: 62.53
     airspeed_mps: 21.443
     heading_deg: 204.231
   target:
-    north_m: -1114.41
-    east_m: -420.14
+    north_m: -946.68
+    east_m: -528.7
     alt_m: 331.1
   climb_max_mps: 2.667
   sensors:

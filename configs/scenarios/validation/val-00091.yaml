@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -944.65
-    east_m: 816.79
+    north_m: -956.42
+    east_m: 822.49
     alt_m: 135.36
     airspeed_mps: 23.919
     heading_deg: 319.431
   target:
-    north_m: 1455.8
-    east_m: -1238.42
+    north_m: 1444.03
+    east_m: -1232.72
     alt_m: 135.36
   sensors:
   - radar

@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -1140.11
-    east_m: -212.57
+    north_m: -1129.91
+    east_m: -212.71
     alt_m: 244.7
     airspeed_mps: 33.9
     heading_deg: 11.274
   target:
-    north_m: 1325.97
-    east_m: 279.03
+    north_m: 1336.17
+    east_m: 278.9
     alt_m: 244.7
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 1154.85
-    east_m: 539.5
+    north_m: 1125.11
+    east_m: 525.82
     alt_m: 279.26
     airspeed_mps: 29.256
     heading_deg: 205.479
   target:
-    north_m: -1089.85
-    east_m: -530.18
+    north_m: -1119.59
+    east_m: -543.86
     alt_m: 279.26
   sensors:
   - radar

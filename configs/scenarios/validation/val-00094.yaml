@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -830.57
-    east_m: -417.18
+    north_m: -799.09
+    east_m: -379.66
     alt_m: 150.64
     airspeed_mps: 25.289
     heading_deg: 26.637
   target:
-    north_m: 988.64
-    east_m: 495.27
+    north_m: 1020.13
+    east_m: 532.79
     alt_m: 150.64
   sensors:
   - radar

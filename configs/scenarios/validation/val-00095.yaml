@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 856.8
-    east_m: 621.01
+    north_m: 991.21
+    east_m: 603.38
     alt_m: 222.49
     airspeed_mps: 22.118
     heading_deg: 214.28
   target:
-    north_m: -1538.54
-    east_m: -1011.75
+    north_m: -1404.13
+    east_m: -1029.38
     alt_m: 222.49
   sensors:
   - radar

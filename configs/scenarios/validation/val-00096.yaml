@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: 855.57
-    east_m: 151.85
+    north_m: 829.13
+    east_m: 165.73
     alt_m: 257.58
     airspeed_mps: 25.33
     heading_deg: 191.398
   target:
-    north_m: -997.55
-    east_m: -221.75
+    north_m: -1023.98
+    east_m: -207.87
     alt_m: 257.58
   sensors:
   - radar

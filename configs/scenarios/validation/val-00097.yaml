@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: 753.73
-    east_m: -630.55
+    north_m: 778.04
+    east_m: -641.85
     alt_m: 184.9
     airspeed_mps: 19.498
     heading_deg: 140.803
   target:
-    north_m: -955.74
-    east_m: 763.49
+    north_m: -931.43
+    east_m: 752.2
     alt_m: 184.9
   sensors:
   - radar

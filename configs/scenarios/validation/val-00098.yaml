@@ -19,14 +19,14 @@ aircraft:
   - adsb
 - id: uav2
   start:
-    north_m: -384.85
-    east_m: 1424.95
+    north_m: -395.06
+    east_m: 1403.82
     alt_m: 207.49
     airspeed_mps: 30.146
     heading_deg: 285.743
   target:
-    north_m: 404.92
-    east_m: -1376.6
+    north_m: 394.71
+    east_m: -1397.74
     alt_m: 207.49
   sensors:
   - radar

@@ -18,14 +18,14 @@ aircraft:
   - radar
 - id: uav2
   start:
-    north_m: -773.56
-    east_m: 327.1
+    north_m: -782.44
+    east_m: 301.22
     alt_m: 205.39
     airspeed_mps: 23.901
     heading_deg: 338.013
   target:
-    north_m: 1098.72
-    east_m: -428.85
+    north_m: 1089.84
+    east_m: -454.74
     alt_m: 67.75
   climb_max_mps: 1.324
   sensors:

@@ -1,0 +1,117 @@
+"""``fisra generate``: its distributions match docs/generator.md (fixed seeds,
+so each test is deterministic; the significance level only says how unlikely
+a false failure would have been had the seed been drawn at random)."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import numpy as np
+import pytest
+from conftest import run_cli
+from scipy import stats
+
+from fisra_companion import generate
+from fisra_companion.evaluate import run_scenarios
+from fisra_companion.scenario import parse_scenario
+from fisra_companion.schema import Node
+
+ALPHA = 0.001
+N = 3000
+
+
+@pytest.fixture(scope="module")
+def docs():
+    rng = np.random.default_rng(20261213)
+    return [generate.encounter(f"t{k}", rng, generate.Mix(no_conflict=0.1)) for k in range(N)]
+
+
+def label(doc, part: int) -> str:
+    return doc["description"].removeprefix("generated: ").split(", ")[part]
+
+
+def heading_difference_deg(doc) -> float:
+    h1, h2 = (a["start"]["heading_deg"] for a in doc["aircraft"][:2])
+    return abs((h2 - h1 + 180) % 360 - 180)
+
+
+def ks_uniform(values, lo: float, hi: float) -> float:
+    return stats.kstest(values, stats.uniform(lo, hi - lo).cdf).pvalue
+
+
+@pytest.mark.parametrize(("part", "names", "weights"), [
+    (0, generate.CLASSES, generate.Mix.classes),
+    (1, generate.EQUIPAGE, generate.Mix.equipage),
+])  # fmt: skip
+def test_class_and_equipage_frequencies(docs, part, names, weights):
+    counts = Counter(label(d, part) for d in docs)
+    observed = [counts[n] for n in names]
+    assert sum(observed) == N
+    expected = np.array(weights) / sum(weights) * N
+    assert stats.chisquare(observed, expected).pvalue > ALPHA
+
+
+def test_no_conflict_fraction(docs):
+    k = sum(label(d, 2) == "no conflict" for d in docs)
+    assert stats.binomtest(k, N, 0.1).pvalue > ALPHA
+
+
+def test_time_to_cpa_speed_and_height_are_uniform(docs):
+    # duration = time to CPA + 40 s, rounded to 0.1 s: KS on U(45, 70) up to the rounding.
+    t_cpa = [d["duration_s"] - 40.0 for d in docs]
+    assert ks_uniform(t_cpa, 45, 70) > ALPHA and min(t_cpa) >= 45 and max(t_cpa) <= 70.05
+    speeds = [a["start"]["airspeed_mps"] for d in docs if label(d, 0) != "overtaking"
+              for a in d["aircraft"]]  # fmt: skip
+    assert ks_uniform(speeds, 18, 30) > ALPHA
+    # uav1 of the two-aircraft classes flies level through its CPA height.
+    heights = [d["aircraft"][0]["start"]["alt_m"] for d in docs if len(d["aircraft"]) == 2]
+    assert ks_uniform(heights, 120, 280) > ALPHA
+
+
+def test_relative_headings_by_class(docs):
+    crossing = [heading_difference_deg(d) for d in docs if label(d, 0) == "crossing"]
+    assert ks_uniform(crossing, 20, 160) > ALPHA
+    head_on = [heading_difference_deg(d) for d in docs if label(d, 0) == "head-on"]
+    assert min(head_on) >= 170 - 0.01
+    assert ks_uniform(head_on, 170, 180) > ALPHA  # |180 +- U(0, 10)| folds onto U(170, 180)
+    over = [d for d in docs if label(d, 0) == "overtaking"]
+    assert max(heading_difference_deg(d) for d in over) <= 10 + 0.01
+    # The faster flies 1.3-1.8 x the slower, capped at 34 m/s: test the ratio where
+    # the cap cannot bite (slower <= 34 / 1.8), and the cap where it can.
+    v = np.array([[a["start"]["airspeed_mps"] for a in d["aircraft"]] for d in over])
+    uncapped = v[:, 0] <= 34 / 1.8
+    ratio = v[uncapped, 1] / v[uncapped, 0]
+    assert uncapped.sum() > 50 and v[:, 1].max() <= 34.0
+    assert ks_uniform(ratio, 1.3, 1.8) > ALPHA
+    n_conv = Counter(len(d["aircraft"]) for d in docs if label(d, 0) == "converging")
+    assert set(n_conv) == {3, 4} and stats.binomtest(n_conv[3], n_conv.total()).pvalue > ALPHA
+
+
+def test_flown_miss_distances_match_the_drawn_ones():
+    """Fly 300 two-aircraft encounters without avoidance: the horizontal miss is
+    U(0, 120) m for conflicts and U(800, 1500) m otherwise, to within the lag
+    of the inner loops (the construction is exact for the speed law only)."""
+    rng = np.random.default_rng(7)
+    mix = generate.Mix(classes=(1, 1, 1, 0, 0), no_conflict=0.3)  # level classes: miss_v stays put
+    docs = [generate.encounter(f"f{k}", rng, mix) for k in range(300)]
+    results, _ = run_scenarios([parse_scenario(Node(d, "<generated>")) for d in docs])
+    miss = np.array([r["min_horizontal_m"] for r in results])
+    conflict = np.array([label(d, 2) == "conflict" for d in docs])
+    assert ks_uniform(miss[conflict], 0, 120) > ALPHA
+    assert miss[conflict].max() < 125
+    assert ks_uniform(miss[~conflict], 800, 1500) > ALPHA
+    vertical = np.array([r["min_vertical_m"] for r in results])
+    # The vertical miss U(-25, 25) m holds for the whole flight of level encounters.
+    assert ks_uniform(vertical[conflict], 0, 25) > ALPHA
+
+
+def test_same_seed_same_files_and_bad_mix_is_one_line(tmp_path):
+    for name in ("a", "b"):
+        res = run_cli("fisra", "generate", "--count", 5, "--seed", 3, "--out", tmp_path / name)
+        assert res.returncode == 0, res.stderr
+    a, b = (sorted((tmp_path / n).glob("*.yaml")) for n in ("a", "b"))
+    assert [p.read_text() for p in a] == [p.read_text() for p in b] and len(a) == 5
+    res = run_cli("fisra", "generate", "--count", 1, "--seed", 1, "--out", tmp_path / "c",
+                  "--mix", "loop=1")  # fmt: skip
+    assert res.returncode == 2 and "--mix: unknown class 'loop'" in res.stderr
+    assert res.stderr.count("\n") == 1
