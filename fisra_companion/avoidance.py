@@ -227,26 +227,24 @@ class Avoidance:
             chosen = np.argmax(ra, axis=-1)
             multi = np.nonzero(ra.sum(-1) > 1)[0]
             if multi.size:
-                col = lambda x: np.broadcast_to(np.asarray(x), (n,))[multi, None]  # noqa: E731
+                # Only the candidates (C of them) against every intruder: (C, K), never (K, K).
+                mr, mc = np.nonzero(ra[multi])
+                r = multi[mr]
+                per = lambda x: np.broadcast_to(np.asarray(x), (n,))[r]  # noqa: E731
                 cand_cmd = Command(
-                    cand_psi[multi],
-                    cand_h[multi],
-                    np.clip(cand_v[multi], col(limits.v_min_mps), col(limits.v_max_mps)),
+                    cand_psi[r, mc],
+                    cand_h[r, mc],
+                    np.clip(cand_v[r, mc], per(limits.v_min_mps), per(limits.v_max_mps)),
                 )
                 vel = command_velocity(
-                    cand_cmd, own.h[multi, None], self.gains.k_h, col(limits.climb_max_mps)
+                    cand_cmd, own.h[r], self.gains.k_h, per(limits.climb_max_mps)
                 )
                 ra_vol = self.detector.ra
-                miss = predicted_miss(
-                    own_pos[multi, None, None],
-                    vel[:, :, None],
-                    int_pos[multi, None],
-                    int_vel[multi, None],
-                    ra_vol.dmod_m,
-                    ra_vol.zthr_m,
-                )
-                worst = np.where(seen[multi, None, :], miss, np.inf).min(-1)  # (M, K candidates)
-                chosen[multi] = np.argmax(np.where(ra[multi], worst, -np.inf), axis=-1)
+                miss = predicted_miss(own_pos[r, None], vel[:, None], int_pos[r], int_vel[r],
+                                      ra_vol.dmod_m, ra_vol.zthr_m)  # fmt: skip
+                score = np.full((multi.size, k), -np.inf)
+                score[mr, mc] = np.where(seen[r], miss, np.inf).min(-1)  # worst miss per candidate
+                chosen[multi] = np.argmax(score, axis=-1)
         threatened = ra.any(-1)
         lane = self.lane
         raw = Command(

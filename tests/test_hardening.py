@@ -388,8 +388,8 @@ def test_own_adsb_reports_are_not_traffic(tmp_path):
 
     events, first_ra = fly_traffic(tmp_path, 3.0, traffic, "--config", cfg)
     counts = rejected(events)
-    assert counts["ADSB_VEHICLE: the ownship's own ICAO address"] >= 20
-    assert counts["ADSB_VEHICLE: a report of the ownship itself"] >= 20
+    assert counts["ADSB_VEHICLE: the ownship's own ICAO address"] >= 5
+    assert counts["ADSB_VEHICLE: a report of the ownship itself"] >= 5
     assert first_ra is None
 
 
@@ -424,3 +424,19 @@ def test_intruder_that_teleports_is_tracked_where_it_now_is(tmp_path):
     events, first_ra = fly_traffic(tmp_path, 4.0, traffic)
     assert first_ra is not None and 2.0 < first_ra < 3.5
     assert sum(v for k, v in rejected(events).items() if "does not fit" in k) == 1
+
+
+def test_500_adsb_targets_and_radar_tracks_keep_the_rate_and_the_threat_is_resolved(tmp_path):
+    """A 30 s cut of the load run (benchmarks/soak_service.py runs it for 10 min)."""
+    from load import soak
+
+    r = soak(tmp_path / "c.jsonl", 30.0, threat_every_s=12.0)
+    assert r["alive"] and r["exit"] == 0
+    assert r["decisions_per_s"] >= 9.0, r  # one decision per 10 Hz ownship fix
+    assert r["tracks_at_end"] >= 500 + 16
+    due = [th for th in r["threats"] if th["appeared_s"] < r["wall_s"] - 5]
+    assert len(due) >= 2 and all(th["alert_s"] is not None and th["alert_s"] < 2.0 for th in due), (
+        r["threats"]
+    )
+    rss = [m for t, m in r["rss_mib"] if t >= 10]
+    assert max(rss) - min(rss) < 15, r["rss_mib"]

@@ -11,6 +11,7 @@ import json
 import logging
 import math
 import os
+import resource
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -107,6 +108,7 @@ class Service:
         self.fallback_sent = False
         self.last_collision_report: dict = {}
         self.last_levels: dict = {}
+        self.stats_written_s = time.monotonic()
         self.candidates: dict = {}
         self.target_addrs: set = set()
 
@@ -343,11 +345,24 @@ class Service:
 
     # --- periodic -----------------------------------------------------------------------------
 
+    def write_stats(self) -> None:
+        """A ``stats`` event: the counters, the table's size and the peak memory."""
+        if self.events:
+            peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # Linux: KiB
+            self.events.write(json.dumps({"t_wall": round(time.time(), 3), "event": "stats",
+                                          "counters": self.counters.as_dict(),
+                                          "commands_sent": self.profile.sent,
+                                          "tracks": len(self.traffic.tracks),
+                                          "peak_rss_mib": round(peak_mib, 1)}) + "\n")  # fmt: skip
+
     def tick(self, now: float) -> None:
         """1 Hz housekeeping: heartbeat, watchdogs."""
         self.send(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID,
                                                 0, 0, mav.MAV_STATE_ACTIVE, 3))  # fmt: skip
         self.profile.check_timeouts(now)
+        if now - self.stats_written_s >= self.cfg.stats_period_s:
+            self.stats_written_s = now
+            self.write_stats()
         fix = self.own.fix_wall_s
         if fix is not None and now - fix > self.cfg.telemetry_timeout_s and not self.telemetry_lost:
             self.telemetry_lost = True
@@ -391,10 +406,7 @@ class Service:
             if fd is not None:
                 loop.remove_reader(fd)
             self.profile.release()
-            if self.events:
-                self.events.write(json.dumps({"t_wall": round(time.time(), 3), "event": "stats",
-                                              "counters": self.counters.as_dict(),
-                                              "commands_sent": self.profile.sent}) + "\n")  # fmt: skip
+            self.write_stats()
             with contextlib.suppress(OSError):
                 self.conn.close()
             if self.events:

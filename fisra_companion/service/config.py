@@ -34,6 +34,7 @@ class ServiceConfig:
     radar_alpha: float = 0.5  # alpha-beta filter of radar tracks
     radar_beta: float = 0.2
     telemetry_timeout_s: float = 2.0  # ownship silent this long (wall): stop commanding
+    stats_period_s: float = 60.0  # a "stats" event in the --log file this often (wall)
     stream_silent_s: float = 5.0  # warn when a requested stream stays silent this long
     target_system: int = 0  # 0: the first autopilot heard
     target_component: int = 0
