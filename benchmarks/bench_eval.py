@@ -1,7 +1,9 @@
 """Encounter-seconds simulated per wall second, with the FIS active, for 1, 100
-and 1,000 two-aircraft encounters of 150 s at once (configs/fis/manual.yaml).
+and 1,000 two-aircraft encounters of 150 s (configs/fis/manual.yaml); then
+5,000 as ``fisra eval`` does them (the FIS run plus the no-avoidance
+baseline), in one process and on a local Dask cluster of 2 workers.
 
-    python benchmarks/bench_eval.py
+    python benchmarks/bench_eval.py [N ...]
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.evaluate import fis_controller, run_scenarios
+from fisra_companion.evaluate import Logic, evaluate, fis_controller, run_scenarios
 from fisra_companion.fis import load_fis
 from fisra_companion.scenario import AircraftSpec, Scenario
 from fisra_companion.units import DEG
@@ -50,6 +52,24 @@ def main() -> None:
         wall = time.perf_counter() - t0
         nmac = sum(r["nmac"] for r in results)
         print(f"{n:>10} {wall:>8.2f} {n * 150 / wall:>12.0f} {nmac:>6}")
+    if sys.argv[1:]:
+        return
+    from dask.distributed import Client, LocalCluster
+
+    scen, logic = encounters(5000), Logic("fis", fis.model, "manual")
+    print("\n5,000 encounters as `fisra eval` runs them (FIS + baseline):")
+    print(f"{'setup':>22} {'wall s':>8} {'enc / s':>8} {'enc / s / core':>15}")
+    t0 = time.perf_counter()
+    alone = evaluate(scen, logic)
+    wall = time.perf_counter() - t0
+    print(f"{'in process':>22} {wall:>8.1f} {5000 / wall:>8.1f} {5000 / wall:>15.1f}")
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:  # fmt: skip
+        t0 = time.perf_counter()
+        spread = evaluate(scen, logic, client=client)
+        wall = time.perf_counter() - t0
+    print(f"{'Dask, 2 workers':>22} {wall:>8.1f} {5000 / wall:>8.1f} {5000 / wall / 2:>15.1f}")
+    print("identical results:", alone == spread)
 
 
 if __name__ == "__main__":

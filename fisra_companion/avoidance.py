@@ -42,6 +42,9 @@ class AvoidanceConfig:
     clear_s: float = 3.0  # RA-free time before clear of conflict (hysteresis)
     smoothing_s: float = 1.0  # first-order time constant of the command filter
     min_alt_m: float = 30.0  # never command below this height
+    # A track not updated for this long is forgotten; until then it is extrapolated
+    # (the service's traffic table, and the simulated sensors, alike).
+    track_timeout_s: float = 5.0
     multi_threat: str = "best-miss"  # best-miss | nearest
     logic: str = (
         "fis"  # fis | vertical | perpendicular | geometric (fisra_companion.core.baselines)
@@ -193,7 +196,7 @@ class Avoidance:
         threatened = ra.any(-1)
         rows = np.nonzero(threatened)[0]
         vol = self.detector.ra
-        cmd = baselines.geometric(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows],
+        cmd = baselines.geometric(sit.own_pos[rows], sit.desired.psi_c[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows],
                                   sit.int_vel[rows], sit.seen[rows], sit.climb_max[rows], self.gains.k_h,
                                   vol.dmod_m, vol.zthr_m)  # fmt: skip
         d = sit.desired

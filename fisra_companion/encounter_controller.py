@@ -33,7 +33,14 @@ class EncounterController:
         self.batch = batch
         self.cfg = cfg
         self.sensors = SimulatedSensors(
-            batch.has_radar, batch.has_adsb, batch.adsb_out, batch.active, cfg.radar, cfg.adsb, seed
+            batch.has_radar,
+            batch.has_adsb,
+            batch.adsb_out,
+            batch.active,
+            cfg.radar,
+            cfg.adsb,
+            seed,
+            cfg.track_timeout_s,
         )
         self.avoidance = Avoidance(fis, batch.active.size, cfg)
         self.equipped = _flat(batch.avoidance & batch.active)

@@ -159,7 +159,7 @@ def resolve_logic(logic: str, fis_path: str | None) -> Logic:
 
 
 def evaluate_files(
-    paths: list[str],
+    paths: list[str | Path],
     logic: Logic,
     trajectories_dir: str | None = None,
     seed: int = 0,

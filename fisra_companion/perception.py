@@ -7,6 +7,11 @@ noise; velocity is the truth (the service estimates it from successive
 positions instead). ADS-B (``adsb`` receivers, ``adsb_out`` targets): one
 report per ``period_s``, ``latency_s`` late, with position noise and
 dropout, extrapolated with its reported velocity. Radar wins where both see.
+
+As in the service's traffic table, a track is extrapolated from its last
+update until ``track_timeout_s`` has passed without one: a radar target that
+leaves the field of view (because the ownship turned away from it) is still
+avoided for that long, and an ADS-B target that stops reporting is dropped.
 """
 
 from __future__ import annotations
@@ -20,10 +25,10 @@ from fisra_companion.core.sensing import AdsbConfig, RadarConfig, radar_sees
 
 
 class SimulatedSensors:
-    def __init__(
-        self, has_radar, has_adsb, adsb_out, active, radar: RadarConfig, adsb: AdsbConfig, seed: int
-    ):
+    def __init__(self, has_radar, has_adsb, adsb_out, active, radar: RadarConfig, adsb: AdsbConfig,
+                 seed, track_timeout_s: float = 5.0):  # fmt: skip
         self.rng = np.random.default_rng(seed)
+        self.timeout_s = track_timeout_s
         self.radar, self.adsb = radar, adsb
         shape = active.shape  # (E, A)
         self.has_radar = has_radar & active
@@ -35,6 +40,10 @@ class SimulatedSensors:
         self.last_pos = np.zeros((*shape, 3))
         self.last_vel = np.zeros((*shape, 3))
         self.last_t = np.full(shape, -np.inf)
+        pairs = (*shape, shape[1])  # [e, i, j]: what i's radar last measured of j
+        self.radar_pos = np.zeros((*pairs, 3))
+        self.radar_vel = np.zeros((*pairs, 3))
+        self.radar_t = np.full(pairs, -np.inf)
 
     def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Perceived intruder positions and velocities (E, A, A, 3) and ``seen`` (E, A, A):
@@ -56,7 +65,8 @@ class SimulatedSensors:
             self.last_t = np.where(valid, t_rep, self.last_t)
         age = np.where(np.isfinite(self.last_t), t_s - self.last_t, 0.0)
         adsb_pos = self.last_pos + self.last_vel * age[..., None]
-        adsb_seen = self.has_adsb[:, :, None] & np.isfinite(self.last_t)[:, None, :]
+        adsb_fresh = np.isfinite(self.last_t) & (age <= self.timeout_s + 1e-9)
+        adsb_seen = self.has_adsb[:, :, None] & adsb_fresh[:, None, :]
 
         rel = pos[:, None, :, :] - pos[:, :, None, :]  # [e, i, j] = j relative to i
         own = lambda x: x[:, :, None]  # noqa: E731
@@ -66,7 +76,16 @@ class SimulatedSensors:
         radar_pos = np.broadcast_to(pos[:, None], rel.shape)
         if self.radar.noise_m > 0:
             radar_pos = radar_pos + self.rng.normal(0.0, self.radar.noise_m, rel.shape)
-        seen = (radar_seen | adsb_seen) & self.not_self
-        int_pos = np.where(radar_seen[..., None], radar_pos, adsb_pos[:, None])
-        int_vel = np.where(radar_seen[..., None], vel[:, None], self.last_vel[:, None])
+        self.radar_pos = np.where(radar_seen[..., None], radar_pos, self.radar_pos)
+        self.radar_vel = np.where(radar_seen[..., None], vel[:, None], self.radar_vel)
+        self.radar_t = np.where(radar_seen, t_s, self.radar_t)
+        radar_age = t_s - self.radar_t
+        coasting = radar_age <= self.timeout_s + 1e-9  # seen now, or recently enough
+        coasted = self.radar_pos + self.radar_vel * np.where(coasting, radar_age, 0.0)[..., None]
+        seen = (coasting | adsb_seen) & self.not_self
+        # Fresh radar, else ADS-B (at most a report period old), else the coasted radar track.
+        int_pos = np.where(radar_seen[..., None], radar_pos,
+                           np.where(adsb_seen[..., None], adsb_pos[:, None], coasted))  # fmt: skip
+        int_vel = np.where(radar_seen[..., None], vel[:, None],
+                           np.where(adsb_seen[..., None], self.last_vel[:, None], self.radar_vel))  # fmt: skip
         return int_pos, int_vel, seen

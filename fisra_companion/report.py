@@ -8,6 +8,8 @@ Definitions (docs/evaluation.md):
   encounters, with a 95 % Wilson score interval on that proportion (NMACs
   with the logic are capped at the count without for the interval);
 - induced NMAC: an NMAC with the logic in an encounter that had none without;
+- an unalerted NMAC is one in which no aircraft ever had an RA: the sensors
+  (range, field of view) missed it, not the resolution;
 - a *non-conflict* is an encounter the generator labelled "no conflict"
   (unlabelled: one whose unmitigated minimum slant range is >= 1000 ft), and
   the alert rate is the fraction of non-conflicts in which any aircraft alerted;
@@ -64,6 +66,7 @@ class Summary:
     encounters: int
     conflicts: int  # NMACs without avoidance
     nmac: int
+    nmac_unalerted: int  # NMACs in which no aircraft alerted: what sensing, not the logic, missed
     induced_nmac: int
     collisions: int
     collisions_without: int
@@ -111,6 +114,7 @@ def summarise(results: list[dict]) -> Summary:
         encounters=len(results),
         conflicts=sum(r["baseline"]["nmac"] for r in results),
         nmac=sum(r["nmac"] for r in results),
+        nmac_unalerted=sum(r["nmac"] and not any(r["alerted"].values()) for r in results),
         induced_nmac=sum(r["nmac"] and not r["baseline"]["nmac"] for r in results),
         collisions=sum(r["collision"] for r in results),
         collisions_without=sum(r["baseline"]["collision"] for r in results),
@@ -203,7 +207,7 @@ def _rr(s: Summary) -> str:
 
 
 def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list[str]]]:
-    head = ["logic", "encounters", "NMAC / conflicts", "risk ratio [95 % CI]", "collisions",
+    head = ["logic", "encounters", "NMAC / conflicts", "risk ratio [95 % CI]", "NMAC unalerted", "collisions",
             "collision ratio", "induced NMAC", "alert rate (non-conflicts)",
             "extra path median", "extra path p95", "time avoiding (mean)"]  # fmt: skip
     rows = []
@@ -215,6 +219,7 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
                 str(s.encounters),
                 f"{s.nmac} / {s.conflicts}",
                 _rr(s),
+                "-" if label == "none" else str(s.nmac_unalerted),
                 f"{s.collisions} (without: {s.collisions_without})",
                 _num(s.collision_ratio),
                 f"{s.induced_nmac} ({_pct(s.induced_rate, 2)})",

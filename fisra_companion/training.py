@@ -64,6 +64,10 @@ class GaSettings:
     elite: int = 2
     fitness: str = "normalised"
     validate_every: int = 5
+    # The vertical/horizontal weight W_h (eq. 32-33) whose rules are also seeded at
+    # each of its terms, so the first population holds all-vertical to all-horizontal
+    # variants of the start FIS: a turn-only start rarely finds climbs by mutation.
+    seed_output: str = "w_h"
 
 
 # --- genome -----------------------------------------------------------------------------
@@ -361,11 +365,10 @@ def train(
                 ind.fitness.values = (f,)
             first_gen = state["generation"] + 1
         else:
-            r0, i0 = fis0.parameter_vectors()
-            first = creator.FisraIndividual([*r0.tolist(), *map(float, i0.tolist())])
-            pop = [first]
-            for _ in range(settings.population - 1):
-                ind = creator.FisraIndividual(list(first))
+            seeds = [creator.FisraIndividual(g) for g in seed_genes(fis0, settings.seed_output)]
+            pop = list(seeds)
+            while len(pop) < settings.population:
+                ind = creator.FisraIndividual(list(seeds[len(pop) % len(seeds)]))
                 mutate(ind)
                 genome.repair(ind)
                 pop.append(ind)
@@ -397,7 +400,12 @@ def train(
                 best = tools.selBest(pop, 1)[0]
                 res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
                 v = {"generation": gen, **summary(res, val_baseline)}
+                v["fitness"] = float(np.mean([encounter_cost(r, b, settings.fitness)
+                                              for r, b in zip(res, val_baseline, strict=True)]))  # fmt: skip
                 state["validation"].append(v)
+                if v["fitness"] < state.get("selected_fitness", np.inf):
+                    state.update(selected_genes=list(best), selected_fitness=v["fitness"],
+                                 selected_generation=gen)  # fmt: skip
                 log(f"validation gen {gen}: NMAC {v['nmac']}/{v['nmac_without']} (risk ratio {v['risk_ratio']:.3f}), "
                     f"collisions {v['collisions']}, median extra path {v['median_extra_path_pct']:.2f} %")  # fmt: skip
             state.update(
@@ -413,11 +421,41 @@ def train(
                 gen, settings.generations, entry["best"], entry["mean"], started, first_gen - 1
             )
         best = tools.selBest(pop, 1)[0]
+        # Early stopping: with a validation set, the checked individual that did best on
+        # it is the result (the claims are made on a third, independent set).
+        if "selected_genes" in state:
+            kept = [i for i in pop if list(i) == state["selected_genes"]]
+            best = kept[0] if kept else creator.FisraIndividual(state["selected_genes"])
+        else:
+            state["selected_generation"] = settings.generations
         state["best_genes"] = list(best)
-        state["best_fitness"] = best.fitness.values[0]
+        state["best_fitness"] = _train_fitness(best, evaluate)
         state["start_fitness"] = state["logbook"][0]["start"]
         state["genome"] = genome
         return state
+
+
+def seed_genes(fis: FIS, output: str) -> list[list[float]]:
+    """The start FIS, then one variant per term of ``output`` with every rule that
+    concludes on it set to that term (nothing more if no system outputs it)."""
+    r0, i0 = fis.parameter_vectors()
+    _, ints = fis.parameter_layout()
+    at = [k for k, (_, name, _, _) in enumerate(ints) if name == output]
+    seeds = [[*r0.tolist(), *map(float, i0.tolist())]]
+    n_terms = ints[at[0]][3] if at else 0
+    for term in range(n_terms):
+        i = i0.copy()
+        i[at] = term
+        if not np.array_equal(i, i0):
+            seeds.append([*r0.tolist(), *map(float, i.tolist())])
+    return seeds
+
+
+def _train_fitness(ind, evaluate) -> float:
+    """Training fitness of an individual; evaluated again only if it was not kept."""
+    if ind.fitness.valid:
+        return ind.fitness.values[0]
+    return float(evaluate(np.array([ind], dtype=float))[0])
 
 
 def _log_entry(gen: int, pop) -> dict:
@@ -458,11 +496,13 @@ def write_report(state: dict, out_dir: Path) -> list[Path]:
     curve = out_dir / "fitness.png"
     fig.savefig(curve)
     plt.close(fig)
-    lines = ["| generation | NMAC | NMAC without | risk ratio | induced NMAC | collisions | median extra path [%] |",
-             "|---|---|---|---|---|---|---|"]  # fmt: skip
+    lines = ["| generation | NMAC | NMAC without | risk ratio | induced NMAC | collisions | median extra path [%] | fitness |",
+             "|---|---|---|---|---|---|---|---|"]  # fmt: skip
     for v in state["validation"]:
-        lines.append(f"| {v['generation']} | {v['nmac']} | {v['nmac_without']} | {v['risk_ratio']:.3f} | "
-                     f"{v['induced_nmac']} | {v['collisions']} | {v['median_extra_path_pct']:.2f} |")  # fmt: skip
+        mark = " (selected)" if v["generation"] == state.get("selected_generation") else ""
+        lines.append(f"| {v['generation']}{mark} | {v['nmac']} | {v['nmac_without']} | {v['risk_ratio']:.3f} | "
+                     f"{v['induced_nmac']} | {v['collisions']} | {v['median_extra_path_pct']:.2f} | "
+                     f"{v.get('fitness', float('nan')):.4f} |")  # fmt: skip
     table = out_dir / "validation.md"
     table.write_text("\n".join(lines) + "\n")
     (out_dir / "logbook.json").write_text(

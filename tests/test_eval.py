@@ -66,6 +66,32 @@ def test_intruder_outside_radar_fov_is_seen_only_by_adsb():
     assert sensors.perceive(0.0, ahead)[2][0, 0, 1]
 
 
+def test_tracks_coast_for_the_timeout_then_are_dropped():
+    """A radar target that leaves the field of view is extrapolated for
+    track_timeout_s, as the service's traffic table does; ADS-B that stops likewise."""
+    active = np.ones((1, 2), bool)
+
+    def state(p_n, p_e, v_n=-20.0):
+        return State.from_arrays(p_n=[[0.0, p_n]], p_e=[[0.0, p_e]], p_d=-300.0, v_a=20.0,
+                                 psi=[[0.0, np.pi if v_n < 0 else 0.0]], gamma=0.0, phi=0.0,
+                                 phi_dot=0.0)  # fmt: skip
+
+    radar = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0,
+                             track_timeout_s=5.0)  # fmt: skip
+    assert radar.perceive(0.0, state(400.0, 0.0))[2][0, 0, 1]  # dead ahead, coming south
+    pos, _, seen = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
+    assert seen[0, 0, 1]
+    assert pos[0, 0, 1, :2] == pytest.approx([340.0, 0.0])  # where it would be by now
+    assert not radar.perceive(5.5, state(290.0, 600.0))[2][0, 0, 1]  # 5.5 s unseen: dropped
+
+    adsb = SimulatedSensors(~active, active, active, active, RadarConfig(), AdsbConfig(), seed=0,
+                            track_timeout_s=5.0)  # fmt: skip
+    assert adsb.perceive(0.0, state(400.0, 0.0))[2][0, 0, 1]  # the report of t = 0
+    adsb.adsb = AdsbConfig(dropout=1.0)  # from now on every report is lost
+    assert adsb.perceive(4.9, state(400.0, 0.0))[2][0, 0, 1]
+    assert not adsb.perceive(5.2, state(400.0, 0.0))[2][0, 0, 1]
+
+
 def test_adsb_reports_arrive_late_and_are_extrapolated():
     active = np.ones((1, 2), bool)
     cfg = AdsbConfig(period_s=1.0, latency_s=0.5)

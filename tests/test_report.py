@@ -62,6 +62,7 @@ def test_risk_ratio_and_rates_match_a_hand_counted_set():
     s = report.summarise(results)
     # Conflicts a, b, c; NMACs with the logic b and d: 2 / 3.
     assert (s.conflicts, s.nmac, s.induced_nmac) == (3, 2, 1)
+    assert s.nmac_unalerted == 2  # b and d: nobody alerted
     assert s.risk_ratio == pytest.approx(2 / 3)
     assert s.risk_ratio_ci == pytest.approx(report.wilson(2, 3))
     assert (s.collisions, s.collisions_without) == (1, 2) and s.collision_ratio == 0.5
@@ -138,4 +139,7 @@ def test_shards_of_one_logic_join_but_may_not_overlap(tmp_path):
     doc["results"] = [result("b", False, True)]
     (tmp_path / "2.json").write_text(json.dumps(doc))
     assert run_cli("fisra", "report", tmp_path, "--out", tmp_path / "rep").returncode == 0
-    assert "| x | 2 | 1 / 2 |" in (tmp_path / "rep" / "report.md").read_text()
+    assert (
+        "| x | 2 | 1 / 2 | 0.500 [0.095, 0.905] | 1 |"
+        in (tmp_path / "rep" / "report.md").read_text()
+    )

@@ -19,8 +19,9 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
     logic = evaluate.resolve_logic("none" if args.no_avoidance else (args.logic or "fis"), args.fis)
     with dask_client(args.workers, args.dask) as client:
+        paths = train_cmd.scenario_files(args.scenarios, "SCENARIO")
         report = evaluate.evaluate_files(
-            args.scenarios, logic, args.trajectories, seed=args.seed, client=client
+            paths, logic, args.trajectories, seed=args.seed, client=client
         )
     text = json.dumps(report, indent=2, sort_keys=True)
     if args.json:
@@ -64,7 +65,12 @@ def build_parser() -> Parser:
     sub = p.add_subparsers(dest="command", required=True, parser_class=Parser, metavar="COMMAND")
 
     e = sub.add_parser("eval", help="fast-time simulation of encounters (no MAVLink)")
-    e.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="fisra-scenario/1 files")
+    e.add_argument(
+        "scenarios",
+        nargs="+",
+        metavar="SCENARIO",
+        help="fisra-scenario/1 files, or folders of *.yaml",
+    )
     g = e.add_mutually_exclusive_group()
     g.add_argument("--no-avoidance", action="store_true",
                    help="fly every aircraft straight to its target (= --logic none)")  # fmt: skip

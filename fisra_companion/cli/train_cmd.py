@@ -69,6 +69,7 @@ def _train(args: argparse.Namespace) -> int:
         "started_from": start_path.name,
         "seed": args.seed,
         "generations": settings.generations,
+        "selected_generation": state["selected_generation"],
         "ga": {"library": f"deap {deap_version}", **{k: v for k, v in settings.__dict__.items()}},
         "fitness": {
             "name": settings.fitness,

@@ -7,9 +7,11 @@ sensing, detection, threat selection and dynamics.
 - ``perpendicular``: like ArduPilot AP_Avoidance's horizontal action, turn to
   fly perpendicular to the line of sight, on the side that gives the larger
   predicted miss;
-- ``geometric``: brute force over candidate headings and heights with
-  straight-line CPA prediction against every perceived intruder: an upper
-  bound on what a reactive logic could do.
+- ``geometric``: brute force over candidate headings (about the desired track,
+  so that re-planning every cycle cannot spiral) and height changes, with
+  straight-line CPA prediction against every perceived intruder (climbs level
+  off at the candidate height): the best a reactive one-step planner with
+  this model can pick, though not a proven optimum (it ignores turn dynamics).
 """
 
 from __future__ import annotations
@@ -81,23 +83,22 @@ HEIGHTS_M = np.array([-100.0, -50.0, 0.0, 50.0, 100.0])
 
 
 def geometric(
-    own_pos, own_psi, own_h, own_v, int_pos, int_vel, seen, climb_max, k_h, dmod, zthr
+    own_pos, desired_psi, own_h, own_v, int_pos, int_vel, seen, climb_max, k_h, dmod, zthr
 ) -> Command:
-    """Per ownship (M,): the heading and height change, from a grid, that maximises the
-    worst normalised miss against all its (M, K) perceived intruders; ties go to the
-    smallest change."""
+    """Per ownship (M,): the heading (about the desired track) and height change, from
+    a grid, that maximises the worst normalised miss against all its (M, K) perceived
+    intruders; ties go to the smallest change."""
     dpsi = np.radians(HEADINGS_DEG)
     dpsi, dh = np.meshgrid(dpsi, HEIGHTS_M, indexing="ij")
     dpsi, dh = dpsi.ravel(), dh.ravel()  # (C,)
-    psi = wrap_pi(own_psi[:, None] + dpsi)  # (M, C)
+    psi = wrap_pi(desired_psi[:, None] + dpsi)  # (M, C)
     h = own_h[:, None] + dh
     v = np.broadcast_to(own_v[:, None], psi.shape)
     vel = command_velocity(
         Command(psi, h, v), own_h[:, None], k_h, np.asarray(climb_max)[..., None]
     )  # (M, C, 3)
-    miss = predicted_miss(
-        own_pos[:, None, None], vel[:, :, None], int_pos[:, None], int_vel[:, None], dmod, zthr
-    )
+    miss = predicted_miss(own_pos[:, None, None], vel[:, :, None], int_pos[:, None],
+                          int_vel[:, None], dmod, zthr, np.abs(dh)[None, :, None])  # fmt: skip
     worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (M, C)
     score = np.minimum(worst, 1.5) - 1e-3 * (
         np.abs(dpsi) / np.pi + np.abs(dh) / 100.0

@@ -59,16 +59,23 @@ def ca_command(
     return Command(psi_c=psi_c, h_c=h_c, va_c=np.sqrt((v_own * v_own).sum(-1)))
 
 
-def predicted_miss(own_pos, cand_vel, int_pos, int_vel, dmod_m: float, zthr_m: float) -> np.ndarray:
+def predicted_miss(
+    own_pos, cand_vel, int_pos, int_vel, dmod_m: float, zthr_m: float, dz_max_m=None
+) -> np.ndarray:
     """Normalised straight-line miss of a candidate ownship velocity against an
     intruder: max(HMD / DMOD, VMD / ZTHR) at the horizontal CPA (>= 1 is clear).
-    Broadcasts (..., 3) arrays."""
+    With ``dz_max_m``, the ownship's climb or descent stops after that height change
+    (a height command's level-off). Broadcasts (..., 3) arrays."""
     d = int_pos - own_pos
     v = int_vel - cand_vel
     speed2 = (v[..., :2] ** 2).sum(-1)
     t = np.where(speed2 > 1e-9, -(d[..., :2] * v[..., :2]).sum(-1) / np.maximum(speed2, 1e-9), 0.0)
     t = np.maximum(t, 0.0)[..., None]
     at = d + v * t
+    if dz_max_m is not None:
+        climb = cand_vel[..., 2:] * t  # the ownship's own height change, down positive
+        capped = np.clip(climb, -np.asarray(dz_max_m)[..., None], np.asarray(dz_max_m)[..., None])
+        at = np.concatenate([at[..., :2], at[..., 2:] + climb - capped], -1)
     return np.maximum(np.hypot(at[..., 0], at[..., 1]) / dmod_m, np.abs(at[..., 2]) / zthr_m)
 
 
