@@ -17,7 +17,8 @@ Distributions (docs/generator.md):
 - vertical: one aircraft climbs or descends through the other's level at 1-3 m/s;
 - equipage: cooperative (both avoid, radar + ADS-B), non-cooperative intruder
   (no avoidance, no ADS-B out; the ownship has radar only), radar-only, ADS-B-only;
-- a fraction ``no_conflict`` of encounters have miss distances of 800-1500 m (false alerts).
+- a fraction ``no_conflict`` of encounters have miss distances of 800-1500 m (false alerts);
+  they are two-aircraft encounters (a converging draw is redrawn among the others).
 """
 
 from __future__ import annotations
@@ -107,6 +108,11 @@ def encounter(name: str, rng: np.random.Generator, mix: Mix = Mix()) -> dict:
     cls = CLASSES[rng.choice(len(CLASSES), p=np.array(mix.classes) / sum(mix.classes))]
     equip = EQUIPAGE[rng.choice(len(EQUIPAGE), p=np.array(mix.equipage) / sum(mix.equipage))]
     conflict = rng.random() >= mix.no_conflict
+    if not conflict and cls == "converging":
+        # 3-4 aircraft converging on one point always conflict somewhere: a
+        # no-conflict encounter is drawn from the two-aircraft classes instead.
+        w = np.array(mix.classes[:-1])
+        cls = CLASSES[rng.choice(len(w), p=w / w.sum())]
     t_cpa = rng.uniform(45, 70)
     alt = rng.uniform(120, 280)
     miss_h = rng.uniform(0, 120) if conflict else rng.uniform(800, 1500)

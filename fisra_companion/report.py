@@ -268,12 +268,15 @@ def _plots(by_logic: dict[str, list[dict]], out: Path) -> list[Path]:
         curves = {"none": [r["baseline"]["min_slant_m"] for r in first if r["baseline"]["nmac"]],
                   **curves}  # fmt: skip
     for label, miss in curves.items():
-        miss = np.sort([m or 0.0 for m in miss])
+        miss = np.sort(np.maximum([m or 0.0 for m in miss], 1.0))  # log axis: 1 m floor
         if miss.size:
             ax.step(miss, np.arange(1, miss.size + 1) / miss.size, where="post", label=label)
     ax.axvline(152.4, color="grey", ls=":", lw=1)
-    ax.text(152.4, 0.02, " 500 ft", color="grey")
-    ax.set(xscale="symlog", xlabel="minimum slant range [m]", ylabel="fraction of conflicts",
+    ax.text(
+        152.4, 0.02, " 500 ft (an NMAC also needs < 100 ft vertically)", color="grey", fontsize=8
+    )
+    ax.set(xscale="log", xlim=(1.0, None), xlabel="minimum slant range [m] (1 m floor)",
+           ylabel="fraction of conflicts",
            title="Miss distance, encounters that are NMACs without avoidance")  # fmt: skip
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)

@@ -47,7 +47,11 @@ def test_class_and_equipage_frequencies(docs, part, names, weights):
     counts = Counter(label(d, part) for d in docs)
     observed = [counts[n] for n in names]
     assert sum(observed) == N
-    expected = np.array(weights) / sum(weights) * N
+    p = np.array(weights) / sum(weights)
+    if part == 0:  # no-conflict converging draws (10 %) go to the two-aircraft classes
+        conv = p[-1]
+        p = np.append(p[:-1] * (1 + conv * 0.1 / (1 - conv)), conv * 0.9)
+    expected = p * N
     assert stats.chisquare(observed, expected).pvalue > ALPHA
 
 
@@ -103,6 +107,15 @@ def test_flown_miss_distances_match_the_drawn_ones():
     vertical = np.array([r["min_vertical_m"] for r in results])
     # The vertical miss U(-25, 25) m holds for the whole flight of level encounters.
     assert ks_uniform(vertical[conflict], 0, 25) > ALPHA
+
+
+def test_no_conflict_encounters_have_no_nmac_when_flown():
+    rng = np.random.default_rng(11)
+    docs = [generate.encounter(f"n{k}", rng, generate.Mix(no_conflict=1.0)) for k in range(200)]
+    assert all(len(d["aircraft"]) == 2 for d in docs)
+    results, _ = run_scenarios([parse_scenario(Node(d, "<generated>")) for d in docs])
+    miss = np.array([r["min_horizontal_m"] for r in results])
+    assert not any(r["nmac"] for r in results) and miss.min() > 790
 
 
 def test_same_seed_same_files_and_bad_mix_is_one_line(tmp_path):

@@ -25,6 +25,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         )
     text = json.dumps(report, indent=2, sort_keys=True)
     if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(text + "\n")
     else:
         print(text)
