@@ -6,6 +6,7 @@ provenance:
   started_from: manual.yaml
   seed: 1
   generations: 30
+  selected_generation: 30
   ga:
     library: deap 1.4
     population: 24
@@ -18,17 +19,19 @@ provenance:
     elite: 2
     fitness: normalised
     validate_every: 5
-  fitness: {name: normalised, start: 4.877527, best: 2.934576}
-  training_scenarios: {count: 40, sha256: 8fbd74634ffe3ff2e2add4b4bbd2910e3292133984c80d56a32336319bae4340}
+    seed_output: w_h
+  fitness: {name: normalised, start: 2.526876, best: 2.044841}
+  training_scenarios: {count: 40, sha256: 75d48d5a65e514c3e12115828bc7778edb0854d6f00101bea774ea1ca08204e9}
   validation:
     generation: 30
     encounters: 100
-    nmac: 14
+    nmac: 8
     nmac_without: 100
-    risk_ratio: 0.14
+    risk_ratio: 0.08
     induced_nmac: 0
-    collisions: 15
-    median_extra_path_pct: 7.631481039045357
+    collisions: 9
+    median_extra_path_pct: 4.302476235085235
+    fitness: 2.015104680364401
   command: fisra train --scenarios configs/scenarios/train --validation configs/scenarios/validation --seed 1 --generations
     30 --population 24 --workers 2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
@@ -53,26 +56,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-180, -180, -60, 25.15576958460069]
+      params: [-178.92854668752966, -141.16802121716307, -50.52409911841462, 0]
     - name: Ahead
       type: triangle
-      params: [-79.82261659316725, -37.82622312297021, 61.2845280369036]
+      params: [-39.72606409379111, 0, 26.514552267538164]
     - name: Right
       type: trapezoid
-      params: [0, 89.76602287080247, 172.26482720145583, 190.44015858402682]
+      params: [0, 56.00457002098183, 180, 199.33159686330984]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -180, -90, 9.364808055698342]
+      params: [-180, -160.0212710966573, -58.57209886524539, 9.911624895709224]
     - name: Zero
       type: triangle
-      params: [-79.03775936173777, -30.13747330014824, 109.19794183811581]
+      params: [-27.827122103244363, 10.727143624783533, 90]
     - name: Positive
       type: trapezoid
-      params: [37.79699663455182, 80.92143075399498, 169.05029225644194, 189.19360658143648]
+      params: [-18.542005788603173, 121.1942484078652, 180, 182.1315035938103]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -80,20 +83,20 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1770395312330857, -0.9697732716421608, -0.5, 0.3548225222713826]
+      params: [-1.4261589975396833, -1.1299299292400224, -0.48051440101565335, 0]
     - name: Zero
       type: triangle
-      params: [-0.5335753880492583, -0.01241837576099772, 0.6434845899306444]
+      params: [-0.5, -0.000137149246407559, 0.5]
     - name: Right
       type: trapezoid
-      params: [-0.2537742610027886, 0.8091581412293636, 1, 1]
+      params: [0, 0.5, 1, 1.1984483074858985]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Right}
-  - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Zero}
+  - if: {bearing_deg: Left, rel_heading_deg: Zero}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
@@ -101,11 +104,11 @@ systems:
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
     then: {a_geom_sense: Left}
 - name: A2
@@ -117,26 +120,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -180, -103.4593387144429, -5.4597249092657405]
+      params: [-182.58346417619376, -180, -84.28535651075066, -22.533234318412074]
     - name: Zero
       type: triangle
-      params: [-124.88449503240295, 43.24437724432467, 76.45923343759742]
+      params: [-68.30276654910507, 0, 84.07483676390066]
     - name: Positive
       type: trapezoid
-      params: [0, 90, 197.53041848780055, 202.22260289986437]
+      params: [-8.76032947933484, 117.69265194460885, 167.83789874664328, 180]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-169.77227406486986, 71.81094467290121, 300, 663.7657055614895]
+      params: [-40.52297849250792, 0, 200.1689656256985, 639.3294505183637]
     - name: Medium
       type: triangle
-      params: [352.65197384619387, 719.4593227365892, 900]
+      params: [358.0336248210749, 636.6739410096927, 802.1774570502829]
     - name: High
       type: trapezoid
-      params: [600, 900, 1185.0964040826977, 1200]
+      params: [453.6836177592271, 900, 1200, 1228.8033250778533]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -144,13 +147,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.040999695804679076, 0.10450436270093658, 0.22199246410552603, 0.3249123417447276]
+      params: [0, 0.09472137152491997, 0.25, 0.39227167048477174]
     - name: Medium
       type: triangle
-      params: [0.37930133616174133, 0.530035863050112, 0.75]
+      params: [0.25, 0.5, 0.8432440459325619]
     - name: High
       type: trapezoid
-      params: [0.43698669790790756, 0.7806546340371968, 1.017722871064084, 1.0342563602640367]
+      params: [0.5, 0.75, 1, 1.0714960282997443]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -159,7 +162,7 @@ systems:
   - if: {rel_heading_deg: Negative, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Negative, d_h_m: High}
-    then: {a_threat: Low}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
@@ -169,9 +172,9 @@ systems:
   - if: {rel_heading_deg: Positive, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
-    then: {a_threat: Medium}
-  - if: {rel_heading_deg: Positive, d_h_m: High}
     then: {a_threat: Low}
+  - if: {rel_heading_deg: Positive, d_h_m: High}
+    then: {a_threat: High}
 - name: A5
   description: geometry decides the sense; with none, turn the way the target lies
   inputs:
@@ -180,26 +183,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1383788151832175, -0.9365640986806247, -0.5, 0.03631377005200738]
+      params: [-1.1171843006881257, -0.8800551218532627, -0.698760741041409, 0]
     - name: Zero
       type: triangle
-      params: [-0.5, 0.12308003702820991, 0.5]
+      params: [-0.5397385039191763, 0.19482136969075198, 0.5]
     - name: Right
       type: trapezoid
-      params: [0.0370096877991716, 0.3634464564773925, 1.100336057553133, 1.2106124981184443]
+      params: [0.29308848477944816, 0.5932132685638478, 0.8364712287771683, 1]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-216.9509096154252, -212.6571758618659, -98.49257964777705, 0]
+      params: [-214.43124129559843, -180, -118.64344655342963, -12.08870430125656]
     - name: Zero
       type: triangle
-      params: [-90, -35.06957938572144, 5.061996107230733]
+      params: [-83.8866543028043, -1.4282101038507546, 90]
     - name: Positive
       type: trapezoid
-      params: [-23.848234384222263, 90, 151.1917285504943, 190.09011149521143]
+      params: [10.475695028135153, 114.82414193126016, 180, 198.93927441795472]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -207,34 +210,34 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0647835143358346, -1, -0.5, -0.11496509330750988]
+      params: [-1.0267527603358102, -1, -0.4911173318549397, 0.08939020355107725]
     - name: Zero
       type: triangle
-      params: [-0.5177431428891979, -0.007742422885185817, 0.45530234169229894]
+      params: [-0.5, 0.06745484591728727, 0.7374938358212477]
     - name: Right
       type: trapezoid
-      params: [0.09083305179380108, 0.3631402021311763, 1, 1.0556431392639323]
+      params: [0.0025918495541890803, 0.5730855616732283, 0.9890856473798233, 1.0322410031520939]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_geom_sense: Left, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Left, desired_turn_deg: Zero}
-    then: {a_sense: Right}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
-    then: {a_sense: Right}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
-    then: {a_sense: Zero}
+    then: {a_sense: Right}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
-    then: {a_sense: Right}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Right, desired_turn_deg: Zero}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Positive}
-    then: {a_sense: Zero}
+    then: {a_sense: Right}
 - name: A3
   description: 'heading change: the sense, larger when close'
   inputs:
@@ -243,26 +246,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0876239738604552, -1, -0.5, 0]
+      params: [-1.1488405616387758, -0.7769124720169412, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.5, -0.010222420168402566, 0.5]
+      params: [-0.41747484403665863, 0.010192465009516358, 0.40906604187867807]
     - name: Right
       type: trapezoid
-      params: [-0.07051891134267241, 0.3501655080436403, 1, 1.188474634188112]
+      params: [0.3596034671914219, 0.37367347372826787, 1, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-29.442532266275485, 2.9862244995015037, 182.04588748192833, 600]
+      params: [0, 51.3087310604283, 257.8669521686562, 661.0647059640189]
     - name: Medium
       type: triangle
-      params: [300, 523.5760594190536, 892.667078488679]
+      params: [418.37059018595403, 600, 900]
     - name: High
       type: trapezoid
-      params: [600, 897.6332626713631, 1200, 1200]
+      params: [600, 900, 1200, 1200]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -271,13 +274,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-90, -75.54703313352245, -34.11268071734544, 0]
+      params: [-88.99190492120717, -88.99190492120717, -45, 0]
     - name: Zero
       type: triangle
-      params: [-45, 5.2345254353135, 45]
+      params: [-45, 0.8135880535189384, 34.77300946341088]
     - name: Right
       type: trapezoid
-      params: [0, 45, 88.73263710950468, 90]
+      params: [18.764544517179196, 61.444657270605255, 82.65419203194526, 94.91970911415571]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -290,15 +293,15 @@ systems:
   - if: {a_sense: Zero, d_h_m: Low}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: Medium}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: High}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Right, d_h_m: Low}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: Medium}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
 - name: A4
   description: slow the closure when the threat is high and closing
   inputs:
@@ -307,26 +310,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.048966662994364876, -0.03564872690887942, 0.25, 0.5]
+      params: [0, 0, 0.25, 0.5069053579844345]
     - name: Medium
       type: triangle
-      params: [0.16241199830927427, 0.4728006846882728, 0.75]
+      params: [0.25, 0.5, 0.8047779514709709]
     - name: High
       type: trapezoid
-      params: [0.6110677018549426, 0.75, 0.9760010745760396, 1]
+      params: [0.5517693371848282, 0.75, 1, 1]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-72.88478235475054, -62.98535498590813, -20, 5.611522272791634]
+      params: [-60, -58.936684010090076, -12.12089026534836, 0]
     - name: Zero
       type: triangle
-      params: [-30.568180088347532, 8.75451315127532, 20.57446381732343]
+      params: [-20, 0, 20]
     - name: Positive
       type: trapezoid
-      params: [-14.721597377708308, 8.548253115505283, 65.09249484238626, 65.09249484238626]
+      params: [-27.551458289202582, 2.9875833565227357, 60, 61.74430568097367]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -335,18 +338,18 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-10, -10, -5, 0]
+      params: [-10, -9.97417922566459, -5, 3.5113351058107334]
     - name: Zero
       type: triangle
-      params: [-5, 0.3822801386488806, 1.770283046278411]
+      params: [-5.929559815393849, -1.5958078290602946, 5.848004092359064]
     - name: Increase
       type: trapezoid
-      params: [0, 3.220115249016147, 8.7854809497356, 10.981149437684392]
+      params: [3.2978876099583787, 5, 9.850608856155826, 10]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_threat: Low, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Low, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
@@ -354,7 +357,7 @@ systems:
   - if: {a_threat: Medium, v_x_mps: Negative}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Zero}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Positive}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: High, v_x_mps: Negative}
@@ -372,26 +375,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-300, -300, -52.327214772573754, 32.3489088387165]
+      params: [-271.39389045227784, -271.39389045227784, -58.84473555584369, 11.688885749876533]
     - name: Level
       type: triangle
-      params: [-51.74982089591818, -4.3417101603432355, 60]
+      params: [-60, -5.23547387080373, 82.26714450485446]
     - name: Below
       type: trapezoid
-      params: [0, 2.6710364771560187, 251.4679374792155, 300]
+      params: [0, 52.25343733710009, 293.4678879016024, 300]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-181.01665635353095, -168.1508530976658, -87.98208670285885, -49.217334344225975]
+      params: [-200, -200, -56.803067101367766, -29.879158612083096]
     - name: Zero
       type: triangle
-      params: [-50, 0, 43.81068824381169]
+      params: [-50, 0, 87.72449638191495]
     - name: Positive
       type: trapezoid
-      params: [45.126005260277125, 62.219538173886605, 192.76500366957026, 221.2083346895838]
+      params: [0, 50, 197.65093619439108, 221.4122703161045]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -399,24 +402,24 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.1938738043206767, -1.1897506411539098, -0.5, 0.1884180017811132]
+      params: [-1.2123301459899698, -1, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.5, 0.15543755359272962, 0.15543755359272962]
+      params: [-0.3236255078407053, 0, 0.5]
     - name: Climb
       type: trapezoid
-      params: [0, 0.5, 1, 1.2882335063909727]
+      params: [0.05153411241085494, 0.5, 1.0360728495888587, 1.1837407512006504]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_v_m: Above, dh_target_m: Negative}
-    then: {b_sense: Descend}
+    then: {b_sense: Climb}
   - if: {d_v_m: Above, dh_target_m: Zero}
     then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Positive}
-    then: {b_sense: Zero}
+    then: {b_sense: Descend}
   - if: {d_v_m: Level, dh_target_m: Negative}
-    then: {b_sense: Zero}
+    then: {b_sense: Descend}
   - if: {d_v_m: Level, dh_target_m: Zero}
     then: {b_sense: Zero}
   - if: {d_v_m: Level, dh_target_m: Positive}
@@ -436,26 +439,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 14.275334550910637, 75, 141.21489407266318]
+      params: [-30.203301425000145, 0, 75, 138.3604444565876]
     - name: Medium
       type: triangle
-      params: [75, 150, 215.56966962505842]
+      params: [75, 133.76949548246674, 225]
     - name: High
       type: trapezoid
-      params: [150, 248.88892555424394, 310.3299618651341, 316.84671836903453]
+      params: [131.62675864965655, 225, 293.11778231122236, 320.896681050011]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.070929821059696, -10, -5.423981866843938, 0]
+      params: [-10, -8.967645320251755, -3, 0.8977285127251788]
     - name: Zero
       type: triangle
-      params: [-4.614149727072711, 1.0224886765382561, 3]
+      params: [-3, 0, 3.2486777663360824]
     - name: Positive
       type: trapezoid
-      params: [-0.14521343399442524, 3, 10.655646460870917, 11.318181211898448]
+      params: [1.772370462594022, 5.650121058685842, 10.389977236207846, 10.389977236207846]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -463,24 +466,24 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.02535408686093403, 0.034471119160872914, 0.25, 0.5]
+      params: [0, 0.13639498537273653, 0.17708399048877144, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.4003044298158142, 0.5956588773284917]
+      params: [0.25, 0.5, 0.7007663128122431]
     - name: High
       type: trapezoid
-      params: [0.48590293910846855, 0.7650229660456361, 0.9900675968593006, 1]
+      params: [0.5, 0.6438746743613046, 1, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
-    then: {b_threat: Medium}
+    then: {b_threat: High}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {b_threat: Low}
+    then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
@@ -490,7 +493,7 @@ systems:
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {b_threat: Low}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {b_threat: Medium}
+    then: {b_threat: High}
 - name: B3
   description: 'altitude change: the sense, scaled by the threat'
   inputs:
@@ -499,25 +502,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1, -0.7952297080556584, -0.5759358016064431, 0.02897141468021544]
+      params: [-1.2194924046102145, -1.0657725300194107, -0.4440046308218156, -0.19082022253964945]
     - name: Zero
       type: triangle
-      params: [-0.5, -0.18883274303778047, 0.6056618661991165]
+      params: [-0.6109432783447868, 0.03872945647411582, 0.5]
     - name: Climb
       type: trapezoid
-      params: [0, 0.47217384813976276, 1, 1]
+      params: [0.010336728084915797, 0.5, 0.902125035106692, 1.118827805353568]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.040656612778050695, 0.32714176684507473, 0.5079785570984067]
+      params: [-0.164489276113146, 0.04510275449407115, 0.09945663821625686, 0.6922510845834764]
     - name: Medium
       type: triangle
-      params: [0.28238224701937087, 0.5239909213479218, 0.812552997250384]
+      params: [0.274440128590212, 0.5, 0.7424150017367358]
     - name: High
       type: trapezoid
-      params: [0.6189388649943588, 0.7642069397185557, 0.9315009123180089, 1.0015218328909004]
+      params: [0.5, 0.7256592370640531, 1, 1]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -526,20 +529,20 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-183.19545173357525, -122.6817545666243, -62.0059132189073, -16.915755229701713]
+      params: [-153.66787059757706, -151.39345817443686, -138.6179573575481, 2.672767431014176]
     - name: Zero
       type: triangle
-      params: [-93.82108624266385, 1.9006549862382673, 66.19708873072122]
+      params: [-63.852995126193, 0, 76.55305121608885]
     - name: Up
       type: trapezoid
-      params: [0, 75, 126.53394246702584, 150]
+      params: [16.975236067723873, 75, 159.58787788735904, 169.83269173488608]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_sense: Descend, b_threat: Low}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Descend, b_threat: Medium}
-    then: {dh_ca_m: Down}
+    then: {dh_ca_m: Up}
   - if: {b_sense: Descend, b_threat: High}
     then: {dh_ca_m: Down}
   - if: {b_sense: Zero, b_threat: Low}
@@ -549,7 +552,7 @@ systems:
   - if: {b_sense: Zero, b_threat: High}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Low}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: High}
@@ -562,26 +565,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.003053540249662609, 0, 0.27426054093887237, 0.4786524732882687]
+      params: [-0.17862970089082547, 0.06954325670999727, 0.3263989216261452, 0.5433551621758717]
     - name: Medium
       type: triangle
-      params: [0.24368827279889638, 0.5119543911478928, 0.5795916054318262]
+      params: [0.3519064423036248, 0.4758277795039417, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7783140686695255, 1.00219942972738, 1.023667402168332]
+      params: [0.5299321233568289, 0.746417130649714, 1, 1.0818981190496295]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.829973809417032, -9.690498687290596, -3, 0]
+      params: [-11.842080370741552, -9.216209624035988, -4.0904436752907385, -1.66139080597668]
     - name: Zero
       type: triangle
-      params: [-3, 1.3857396036474416, 4.986149291451266]
+      params: [-4.598592964810918, 0.9905672234611974, 3.30515149371858]
     - name: Positive
       type: trapezoid
-      params: [-2.5492597181557906, 2.1994391951841723, 8.734324825388276, 10]
+      params: [-2.024776780982962, 0.5834380638147683, 10, 10]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -590,34 +593,34 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-5.774026195937471, -5, -2.5, 0]
+      params: [-5, -5, -2.5, -0.281087049726178]
     - name: Zero
       type: triangle
-      params: [-2.170774811198511, 0, 2.5]
+      params: [-2.5, -0.13837619303419024, 2.2259864058452115]
     - name: Increase
       type: trapezoid
-      params: [0, 3.464385625870473, 3.822403167338618, 5]
+      params: [0.8538041556017129, 1.6735510643794005, 4.887997093267823, 5.545601673073775]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_threat: Low, v_z_mps: Negative}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Zero}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: Medium, v_z_mps: Zero}
-    then: {dvz_ca_mps: Zero}
-  - if: {b_threat: Medium, v_z_mps: Positive}
-    then: {dvz_ca_mps: Increase}
-  - if: {b_threat: High, v_z_mps: Negative}
-    then: {dvz_ca_mps: Increase}
-  - if: {b_threat: High, v_z_mps: Zero}
     then: {dvz_ca_mps: Decrease}
-  - if: {b_threat: High, v_z_mps: Positive}
+  - if: {b_threat: Medium, v_z_mps: Positive}
+    then: {dvz_ca_mps: Zero}
+  - if: {b_threat: High, v_z_mps: Negative}
+    then: {dvz_ca_mps: Zero}
+  - if: {b_threat: High, v_z_mps: Zero}
     then: {dvz_ca_mps: Increase}
+  - if: {b_threat: High, v_z_mps: Positive}
+    then: {dvz_ca_mps: Decrease}
 - name: C1
   description: 'horizontal urgency: close and closing'
   inputs:
@@ -627,26 +630,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-31.586460946265976, 52.44459353160159, 300, 710.2562990067394]
+      params: [-63.329821658148774, 0, 300, 600]
     - name: Medium
       type: triangle
-      params: [300, 600, 946.5131386624572]
+      params: [300, 885.9398920513828, 900]
     - name: High
       type: trapezoid
-      params: [842.8806587207621, 900, 1200, 1200]
+      params: [479.0624233895298, 900, 1200, 1249.989419721839]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-67.80468383653252, -67.59479169643771, -31.510216789901342, -0.720133552560104]
+      params: [-72.51346330931494, -60, -20, 5.192962682243993]
     - name: Zero
       type: triangle
-      params: [-20.914906755015583, -2.961074584406196, 20.2608806657197]
+      params: [-28.931459364629305, 0, 20]
     - name: Positive
       type: trapezoid
-      params: [5.906983100330704, 20, 60, 65.49523421585711]
+      params: [0, 14.68911057861793, 60, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -654,20 +657,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.023719225739565378, 0.13784660818466904, 0.24945706045818938, 0.5122376196996117]
+      params: [-0.1311305238899185, 0, 0.25, 0.476868728801662]
     - name: Medium
       type: triangle
-      params: [0.1446694188011204, 0.5, 0.689482573602687]
+      params: [0.302068818472711, 0.4913763633159714, 0.72167037327219]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 1, 1.0432471415531215]
+      params: [0.5, 0.7707845096205156, 1.0090318559335933, 1.1536460241893958]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_h_m: Low, v_x_mps: Negative}
     then: {c_h_urgency: Medium}
   - if: {d_h_m: Low, v_x_mps: Zero}
-    then: {c_h_urgency: Low}
+    then: {c_h_urgency: High}
   - if: {d_h_m: Low, v_x_mps: Positive}
     then: {c_h_urgency: High}
   - if: {d_h_m: Medium, v_x_mps: Negative}
@@ -675,13 +678,13 @@ systems:
   - if: {d_h_m: Medium, v_x_mps: Zero}
     then: {c_h_urgency: Medium}
   - if: {d_h_m: Medium, v_x_mps: Positive}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: High}
   - if: {d_h_m: High, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Zero}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Positive}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: Low}
 - name: C2
   description: 'vertical dominance: already apart vertically and not closing'
   inputs:
@@ -691,26 +694,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 7.6352139705477144, 75, 147.47649009706893]
+      params: [-3.7862937891240067, 7.188753329062547, 97.40832357071511, 172.69973094071491]
     - name: Medium
       type: triangle
-      params: [75, 150, 230.06865050840335]
+      params: [75, 150.44338137527586, 206.2919025705132]
     - name: High
       type: trapezoid
-      params: [150, 213.70372295227318, 270.0328453849878, 308.453959712737]
+      params: [177.43609323365777, 225, 283.1773292774401, 321.75428920805655]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.26435349994649, -9.954735277654299, -3, 0]
+      params: [-10, -10, -4.8289487880539195, -0.5038636770403604]
     - name: Zero
       type: triangle
-      params: [-3.4577855967935927, -1.746098683587532, 4.7725591404488945]
+      params: [-4.573406161358961, -0.255205454123168, 3]
     - name: Positive
       type: trapezoid
-      params: [1.5657701608150478, 1.5657701608150478, 10, 11.040511286301664]
+      params: [-0.35285783797151143, 2.6623978654701035, 8.225949325740869, 9.239559825720367]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -718,28 +721,28 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.06002452178595352, 0.25, 0.48894957484087614]
+      params: [0.03293611964239725, 0.03293611964239725, 0.24706801722060073, 0.619921049292415]
     - name: Medium
       type: triangle
-      params: [0.3611239444922588, 0.502126955176224, 0.6133213613969832]
+      params: [0.25, 0.5, 0.6816939648346176]
     - name: High
       type: trapezoid
-      params: [0.5284405031236658, 0.75, 1, 1.0501113023487192]
+      params: [0.5435133256367909, 0.75, 0.9546472041042459, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
@@ -754,25 +757,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.13689216888333053, 0, 0.25, 0.45923257588836214]
+      params: [-0.01580033998880277, 0, 0.22896496391936874, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.47164499556687206, 0.7082293596822078]
+      params: [0.267913846394898, 0.5, 0.6913382898765194]
     - name: High
       type: trapezoid
-      params: [0.5691272588966257, 0.7413577758695294, 1.0368667656423152, 1.0645041256539824]
+      params: [0.30332467917968264, 0.75, 1, 1.0221198055883134]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.13602714961374537, 0.25, 0.5]
+      params: [0, 0.011684350549264162, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.30029484119481553, 0.5663456335424089, 0.75]
+      params: [0.34346900606612923, 0.612345772691192, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.36241693124125407, 0.7577482964464513, 0.9273478570831254, 0.9900210567708975]
+      params: [0.5006315316761829, 0.75, 1, 1]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -780,31 +783,31 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.08506138449256753, -0.01115793499236873, 0.3651809550657586, 0.5346769856988738]
+      params: [0.029698614785389356, 0.06131996529557214, 0.19523914797620717, 0.42456446313739415]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.6805572612966964]
+      params: [0.34551902373764376, 0.517897059784166, 0.7855285609386967]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9768930745971869, 1.0362748768904395]
+      params: [0.5, 0.75, 1, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
     then: {w_h: Medium}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
-    then: {w_h: Low}
+    then: {w_h: Medium}
   - if: {c_h_urgency: Low, c_v_dominance: High}
-    then: {w_h: Low}
+    then: {w_h: Medium}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
     then: {w_h: Medium}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
-    then: {w_h: Low}
+    then: {w_h: Medium}
   - if: {c_h_urgency: High, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: Medium}
-    then: {w_h: High}
-  - if: {c_h_urgency: High, c_v_dominance: High}
     then: {w_h: Medium}
+  - if: {c_h_urgency: High, c_v_dominance: High}
+    then: {w_h: Low}

@@ -42,6 +42,9 @@ _MSG_IDS = {"GLOBAL_POSITION_INT": 33, "ATTITUDE": 30, "VFR_HUD": 74, "NAV_CONTR
             "ADSB_VEHICLE": 246, "OBSTACLE_DISTANCE_3D": 11037}  # fmt: skip
 
 
+_TRAFFIC = {"ADSB_VEHICLE", "OBSTACLE_DISTANCE_3D"}
+
+
 @dataclass
 class Counters:
     received: int = 0
@@ -434,25 +437,36 @@ class Service:
         parser starts clean on each: a truncated or hostile datagram cannot swallow
         the next one. Replies go only to addresses that the autopilot spoke from."""
         sock, parser = self.conn.port, self.conn.mav
-        for _ in range(1000):
-            try:
-                data, addr = sock.recvfrom(65535)
-            except (BlockingIOError, InterruptedError):
-                return
-            except OSError as exc:
-                log.debug("recvfrom: %s", exc)
-                return
-            parser.buf, parser.buf_index = bytearray(), 0
-            parser.expected_length = mav.HEADER_LEN_V1 + 2
-            try:
-                msgs = parser.parse_buffer(data) or []
-            except Exception as exc:  # pymavlink raises on some malformed input
-                self.counters.bad_data += 1
-                log.debug("parse error: %s", exc)
-                continue
-            for m in msgs:
-                self.conn.post_message(m)
-                self._reply_to(m, addr)
+        # Traffic that arrives with an ownship fix is applied after the fix's decision:
+        # a burst of hundreds of ADS-B reports must not delay the command (the
+        # reports are already up to a second old and are extrapolated anyway).
+        traffic = []
+        try:
+            for _ in range(1000):
+                try:
+                    data, addr = sock.recvfrom(65535)
+                except (BlockingIOError, InterruptedError):
+                    return
+                except OSError as exc:
+                    log.debug("recvfrom: %s", exc)
+                    return
+                parser.buf, parser.buf_index = bytearray(), 0
+                parser.expected_length = mav.HEADER_LEN_V1 + 2
+                try:
+                    msgs = parser.parse_buffer(data) or []
+                except Exception as exc:  # pymavlink raises on some malformed input
+                    self.counters.bad_data += 1
+                    log.debug("parse error: %s", exc)
+                    continue
+                for m in msgs:
+                    self.conn.post_message(m)
+                    self._reply_to(m, addr)
+                    if m.get_type() in _TRAFFIC:
+                        traffic.append(m)
+                    else:
+                        self.handle(m, now)
+        finally:
+            for m in traffic:
                 self.handle(m, now)
 
     def _reply_to(self, m, addr) -> None:
