@@ -440,3 +440,46 @@ def test_500_adsb_targets_and_radar_tracks_keep_the_rate_and_the_threat_is_resol
     )
     rss = [m for t, m in r["rss_mib"] if t >= 10]
     assert max(rss) - min(rss) < 15, r["rss_mib"]
+
+
+def test_other_system_ids_are_ignored_for_control(tmp_path):
+    """Once the autopilot (system 1) is adopted and a real threat is being resolved,
+    an impostor (system 2, component 1) that heartbeats LOITER, as a pilot override
+    would look, and claims another ownship fix changes nothing: the resolution goes
+    on, and the impostor's messages are counted."""
+    port = free_base_port(1)
+    log = tmp_path / "c.jsonl"
+    p = companion(port, log, "--quiet")
+    time.sleep(1.0)
+    ap = Autopilot(port)
+    impostor = mavutil.mavlink_connection(
+        f"udpout:127.0.0.1:{port}", source_system=2, source_component=1
+    )
+    ap.heartbeat()
+    ap.heartbeat()
+    ap.messages(0.3)
+    mode, t_ms, commands = 10, 1000, 0
+    for k in range(40):
+        t_ms += 100
+        if k % 5 == 0:
+            ap.heartbeat(mode)
+            impostor.mav.heartbeat_send(mav.MAV_TYPE_FIXED_WING, mav.MAV_AUTOPILOT_ARDUPILOTMEGA,
+                                        mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, 12, 4)  # fmt: skip
+        ap.position(t_ms)
+        impostor.mav.global_position_int_send(t_ms, int((_LAT0 + 0.05) * 1e7), int(_LON0 * 1e7), 884000,
+                                              300000, 2500, 0, 0, 0)  # fmt: skip
+        adsb(ap, 5, north_m=500.0 - 50.0 * k / 10)  # a head-on threat for the real ownship
+        for m in ap.messages(0.1):
+            if m.get_type() == "COMMAND_LONG" and m.command == mav.MAV_CMD_DO_SET_MODE:
+                mode = int(m.param2)
+            commands += m.get_type() == "COMMAND_INT"
+    assert p.poll() is None and stop(p)[0] == 0
+    events = [json.loads(x) for x in log.read_text().splitlines()]
+    kinds = {e["event"] for e in events}
+    assert {"ra", "take"} <= kinds and "override" not in kinds, kinds
+    assert mode == 15 and commands > 5  # still in GUIDED, still commanding
+    counters = next(e for e in reversed(events) if e["event"] == "stats")["counters"]
+    assert counters["ignored_source"] >= 40
+    assert not any(
+        "jumped" in k for k in counters["rejected"]
+    )  # its fixes never reached the estimator
