@@ -12,7 +12,9 @@ import logging
 import math
 import os
 import resource
+import select
 import time
+from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -42,7 +44,17 @@ _MSG_IDS = {"GLOBAL_POSITION_INT": 33, "ATTITUDE": 30, "VFR_HUD": 74, "NAV_CONTR
             "ADSB_VEHICLE": 246, "OBSTACLE_DISTANCE_3D": 11037}  # fmt: skip
 
 
-_TRAFFIC = {"ADSB_VEHICLE", "OBSTACLE_DISTANCE_3D"}
+_TRAFFIC_IDS = {_MSG_IDS["ADSB_VEHICLE"], _MSG_IDS["OBSTACLE_DISTANCE_3D"]}
+
+
+_BACKLOG_MAX = 5000  # traffic datagrams held at most (10 s of 500 targets at 1 Hz)
+
+
+def _is_traffic(data: bytes) -> bool:
+    """Whether a datagram's first frame is a traffic report, from its header alone."""
+    if len(data) >= 10 and data[0] == 0xFD:  # MAVLink 2: 24-bit id at bytes 7-9
+        return (data[7] | data[8] << 8 | data[9] << 16) in _TRAFFIC_IDS
+    return len(data) >= 6 and data[0] == 0xFE and data[5] in _TRAFFIC_IDS  # MAVLink 1
 
 
 @dataclass
@@ -115,6 +127,7 @@ class Service:
         self.stats_written_s = time.monotonic()
         self.candidates: dict = {}
         self.target_addrs: set = set()
+        self.traffic_backlog: deque = deque()  # (datagram, address) of traffic not yet parsed
 
     # --- output ---------------------------------------------------------------------------
 
@@ -399,6 +412,9 @@ class Service:
                     next_tick = now + 1.0
                     self.tick(now)
                 ready.clear()
+                if self.traffic_backlog:  # more to do now: only yield to the event loop
+                    await asyncio.sleep(0)
+                    continue
                 waiter = (
                     asyncio.ensure_future(ready.wait()) if fd is not None else asyncio.sleep(0.005)
                 )
@@ -436,38 +452,45 @@ class Service:
         """Datagrams one by one. A MAVLink frame never spans UDP datagrams, so the
         parser starts clean on each: a truncated or hostile datagram cannot swallow
         the next one. Replies go only to addresses that the autopilot spoke from."""
-        sock, parser = self.conn.port, self.conn.mav
-        # Traffic that arrives with an ownship fix is applied after the fix's decision:
-        # a burst of hundreds of ADS-B reports must not delay the command (the
-        # reports are already up to a second old and are extrapolated anyway).
-        traffic = []
+        sock = self.conn.port
+        for _ in range(1000):  # bounded: never starve the housekeeping
+            try:
+                data, addr = sock.recvfrom(65535)
+            except (BlockingIOError, InterruptedError):
+                break
+            except OSError as exc:
+                log.debug("recvfrom: %s", exc)
+                break
+            if _is_traffic(data):
+                if len(self.traffic_backlog) >= _BACKLOG_MAX:
+                    self.traffic_backlog.popleft()
+                    self.counters.reject("traffic backlog full: oldest report dropped")
+                self.traffic_backlog.append((data, addr))
+            else:
+                self._parse(data, addr, now)
+        # Traffic waits behind ownship and control messages: a burst of hundreds of
+        # ADS-B reports (~90 us each) must not delay the decision on a fix that comes
+        # just after it. A slice at a time, while no new datagram is waiting.
+        for k in range(len(self.traffic_backlog)):
+            if k and k % 16 == 0 and select.select([sock], [], [], 0)[0]:
+                return
+            self._parse(*self.traffic_backlog.popleft(), now)
+
+    def _parse(self, data: bytes, addr, now: float) -> None:
+        """One datagram, parsed on its own."""
+        parser = self.conn.mav
+        parser.buf, parser.buf_index = bytearray(), 0
+        parser.expected_length = mav.HEADER_LEN_V1 + 2
         try:
-            for _ in range(1000):
-                try:
-                    data, addr = sock.recvfrom(65535)
-                except (BlockingIOError, InterruptedError):
-                    return
-                except OSError as exc:
-                    log.debug("recvfrom: %s", exc)
-                    return
-                parser.buf, parser.buf_index = bytearray(), 0
-                parser.expected_length = mav.HEADER_LEN_V1 + 2
-                try:
-                    msgs = parser.parse_buffer(data) or []
-                except Exception as exc:  # pymavlink raises on some malformed input
-                    self.counters.bad_data += 1
-                    log.debug("parse error: %s", exc)
-                    continue
-                for m in msgs:
-                    self.conn.post_message(m)
-                    self._reply_to(m, addr)
-                    if m.get_type() in _TRAFFIC:
-                        traffic.append(m)
-                    else:
-                        self.handle(m, now)
-        finally:
-            for m in traffic:
-                self.handle(m, now)
+            msgs = parser.parse_buffer(data) or []
+        except Exception as exc:  # pymavlink raises on some malformed input
+            self.counters.bad_data += 1
+            log.debug("parse error: %s", exc)
+            return
+        for m in msgs:
+            self.conn.post_message(m)
+            self._reply_to(m, addr)
+            self.handle(m, now)
 
     def _reply_to(self, m, addr) -> None:
         """Replies go to the autopilot's address(es) only; until it is known, to

@@ -184,6 +184,8 @@ class TrafficTable:
         keys = list(self.tracks)
         if not keys:
             return keys, np.zeros((1, 0, 3)), np.zeros((1, 0, 3))
-        pos = np.array([self.tracks[k].at(t_s) for k in keys])[None]
-        vel = np.array([self.tracks[k].vel for k in keys])[None]
-        return keys, pos, vel
+        tracks = list(self.tracks.values())
+        vel = np.array([tr.vel for tr in tracks])
+        age = t_s - np.array([tr.t_s for tr in tracks])
+        pos = np.array([tr.pos for tr in tracks]) + vel * age[:, None]  # Track.at, for all
+        return keys, pos[None], vel[None]
