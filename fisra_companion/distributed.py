@@ -6,6 +6,7 @@ Dask is an optional extra: it is imported only when ``--workers`` or
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Iterator
 from contextlib import contextmanager
 
@@ -34,9 +35,10 @@ def dask_client(workers: int | None, address: str | None) -> Iterator[object | N
         except OSError as exc:
             raise UsageError(f"--dask: cannot reach the scheduler at {address}: {exc}") from None
     else:
-        cluster = LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
-        )
+        # Quiet workers: a worker that heartbeats the scheduler as it closes logs a
+        # harmless traceback. A task's own exception still reaches us through gather.
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=logging.CRITICAL)  # fmt: skip
         client = Client(cluster)
     try:
         yield client
