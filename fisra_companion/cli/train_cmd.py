@@ -80,7 +80,10 @@ def _train(args: argparse.Namespace) -> int:
             "count": len(train_paths),
             "sha256": training.scenarios_hash(train_paths),
         },
-        "validation": state["validation"][-1] if state["validation"] else None,
+        "validation": next(  # the selected individual's validation figures
+            (v for v in state["validation"] if v["generation"] == state["selected_generation"]),
+            None,
+        ),
         "command": "fisra " + " ".join(shlex.quote(a) for a in args.argv),
     }
     save_model(training.trained_model(start, state, provenance), out)
