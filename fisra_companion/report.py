@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.cli.common import UsageError
+from fisra_companion.cli.common import UsageError, expand_folders
 from fisra_companion.generate import CLASSES, EQUIPAGE
 from fisra_companion.units import FT
 
@@ -140,18 +140,10 @@ def breakdown(results: list[dict], by: int) -> dict[str, Summary]:
 def load(inputs: list[str]) -> dict[str, list[dict]]:
     """Results per logic label from ``fisra eval --json`` files (or folders of
     ``*.json``). Files with the same label are shards and are joined."""
-    files: list[Path] = []
-    for item in inputs:
-        p = Path(item)
-        if p.is_dir():
-            found = sorted(p.glob("*.json"))
-            if not found:
-                raise UsageError(f"{item}: no *.json files in this folder")
-            files += found
-        elif p.is_file():
-            files.append(p)
-        else:
-            raise UsageError(f"{item}: no such file or folder")
+    files = expand_folders(inputs, "*.json")
+    missing = next((p for p in files if not p.is_file()), None)
+    if missing is not None:
+        raise UsageError(f"{missing}: no such file or folder")
     by_logic: dict[str, list[dict]] = {}
     for f in files:
         label, results = _read(f)

@@ -53,17 +53,25 @@ def stop(p) -> tuple[int, float]:
     return rc, time.monotonic() - t0
 
 
+def listening(tmp_path, *extra):
+    """A companion on a free port, logging to c.jsonl, and an Autopilot peer for it."""
+    port = free_base_port(1)
+    log = tmp_path / "c.jsonl"
+    p = companion(port, log, "--quiet", *extra)
+    time.sleep(1.0)
+    return p, Autopilot(port), log, port
+
+
+def events(log) -> list[dict]:
+    return [json.loads(x) for x in log.read_text().splitlines()]
+
+
 def stats(log) -> dict:
-    lines = [json.loads(x) for x in log.read_text().splitlines()]
-    return next(e for e in reversed(lines) if e["event"] == "stats")
+    return next(e for e in reversed(events(log)) if e["event"] == "stats")
 
 
 def test_fuzz_100k_datagrams_then_still_alive_and_identical(tmp_path):
-    port = free_base_port(1)
-    log = tmp_path / "c.jsonl"
-    p = companion(port, log, "--quiet")
-    time.sleep(1.0)
-    ap = Autopilot(port)
+    p, ap, log, port = listening(tmp_path)
     rng = np.random.default_rng(1)
     dest = ("127.0.0.1", port)
     # Real frames to mutate: MAVLink 2 and MAVLink 1, several message ids.
@@ -130,11 +138,7 @@ def test_fuzz_100k_datagrams_then_still_alive_and_identical(tmp_path):
 
 
 def test_absurd_values_are_rejected_per_field_and_never_tracked(tmp_path):
-    port = free_base_port(1)
-    log = tmp_path / "c.jsonl"
-    p = companion(port, log, "--quiet")
-    time.sleep(1.0)
-    ap = Autopilot(port)
+    p, ap, log, _ = listening(tmp_path)
     ap.heartbeat()
     ap.heartbeat()
     ap.messages(0.5)
@@ -187,8 +191,7 @@ def test_absurd_values_are_rejected_per_field_and_never_tracked(tmp_path):
                      "lat/lon out of range or 0/0", "position jumped", "altitude not plausible",
                      "velocity not plausible"):  # fmt: skip
         assert expected in text, (expected, sorted(rejected))
-    events = [json.loads(x)["event"] for x in log.read_text().splitlines()]
-    assert "ra" not in events  # nothing absurd became a threat
+    assert "ra" not in {e["event"] for e in events(log)}  # nothing absurd became a threat
 
 
 def test_sigterm_mid_resolution_restores_the_mode_and_exits_within_2_s(tmp_path):
@@ -272,11 +275,7 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
 
 
 def test_ownship_telemetry_silence_stops_commanding_and_recovers(tmp_path):
-    port = free_base_port(1)
-    log = tmp_path / "c.jsonl"
-    p = companion(port, log, "--quiet")
-    time.sleep(1.0)
-    ap = Autopilot(port)
+    p, ap, log, _ = listening(tmp_path)
     ok = (
         mav.ADSB_FLAGS_VALID_COORDS
         | mav.ADSB_FLAGS_VALID_ALTITUDE
@@ -326,8 +325,7 @@ def test_ownship_telemetry_silence_stops_commanding_and_recovers(tmp_path):
     phase("after", 3)
     rc, _ = stop(p)
     assert rc == 0
-    events = [json.loads(x) for x in log.read_text().splitlines()]
-    texts = [e["text"] for e in events if e["event"] == "telemetry"]
+    texts = [e["text"] for e in events(log) if e["event"] == "telemetry"]
     assert any("silent" in x for x in texts) and any("back" in x for x in texts), texts
     assert commands["before"] > 0 and commands["after"] > 0
     assert commands["silent"] <= 3  # at most what was in flight when the fix went stale
@@ -351,14 +349,10 @@ def adsb(ap, icao, north_m=0.0, east_m=0.0, vn=-25.0, alt_m=300.0):
                                   heading, int(abs(vn) * 100), 0, b"T", 14, 0, _ADSB_OK, 0)  # fmt: skip
 
 
-def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[list[dict], float | None]:
+def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[dict, float | None]:
     """A companion fed an ownship fix (flying north at 25 m/s) and ``traffic(ap, t_s)``
-    every 0.1 s; returns its log events and when its first RA came [s of traffic]."""
-    port = free_base_port(1)
-    log = tmp_path / "c.jsonl"
-    p = companion(port, log, "--quiet", *extra)
-    time.sleep(1.0)
-    ap = Autopilot(port)
+    every 0.1 s; returns its rejection counters and when its first RA came [s of traffic]."""
+    p, ap, log, _ = listening(tmp_path, *extra)
     t_ms, t0 = 1000, time.time()
     for k in range(round(seconds * 10)):
         if k % 10 == 0:
@@ -369,13 +363,8 @@ def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[list[dict], 
         ap.messages(0.1)
     assert p.poll() is None
     assert stop(p)[0] == 0
-    events = [json.loads(x) for x in log.read_text().splitlines()]
-    ras = [e["t_wall"] - t0 for e in events if e["event"] == "ra"]
-    return events, (ras[0] if ras else None)
-
-
-def rejected(events) -> dict:
-    return next(e for e in reversed(events) if e["event"] == "stats")["counters"]["rejected"]
+    ras = [e["t_wall"] - t0 for e in events(log) if e["event"] == "ra"]
+    return stats(log)["counters"]["rejected"], (ras[0] if ras else None)
 
 
 def test_own_adsb_reports_are_not_traffic(tmp_path):
@@ -386,8 +375,7 @@ def test_own_adsb_reports_are_not_traffic(tmp_path):
         adsb(ap, 777, north_m=400.0)  # our own address, even where a threat would be
         adsb(ap, 778, vn=25.0)  # our own position and velocity under another address
 
-    events, first_ra = fly_traffic(tmp_path, 3.0, traffic, "--config", cfg)
-    counts = rejected(events)
+    counts, first_ra = fly_traffic(tmp_path, 3.0, traffic, "--config", cfg)
     assert counts["ADSB_VEHICLE: the ownship's own ICAO address"] >= 5
     assert counts["ADSB_VEHICLE: a report of the ownship itself"] >= 5
     assert first_ra is None
@@ -402,12 +390,10 @@ def test_duplicate_icao_with_conflicting_positions_keeps_both(tmp_path):
         adsb(ap, 7, north_m=400.0 - 25.0 * t)
         adsb(ap, 7, east_m=7000.0, vn=0.0)
 
-    events, first_ra = fly_traffic(tmp_path, 3.0, traffic)
+    counts, first_ra = fly_traffic(tmp_path, 3.0, traffic)
     assert first_ra is not None and first_ra < 2.0
     assert (
-        rejected(events)[
-            "ADSB_VEHICLE: report does not fit its ICAO address's track: tracked separately"
-        ]
+        counts["ADSB_VEHICLE: report does not fit its ICAO address's track: tracked separately"]
         >= 1
     )
 
@@ -421,9 +407,9 @@ def test_intruder_that_teleports_is_tracked_where_it_now_is(tmp_path):
         else:
             adsb(ap, 9, north_m=400.0 - 25.0 * (t - 2.0))
 
-    events, first_ra = fly_traffic(tmp_path, 4.0, traffic)
+    counts, first_ra = fly_traffic(tmp_path, 4.0, traffic)
     assert first_ra is not None and 2.0 < first_ra < 3.5
-    assert sum(v for k, v in rejected(events).items() if "does not fit" in k) == 1
+    assert sum(v for k, v in counts.items() if "does not fit" in k) == 1
 
 
 def test_500_adsb_targets_and_radar_tracks_keep_the_rate_and_the_threat_is_resolved(tmp_path):
@@ -447,11 +433,7 @@ def test_other_system_ids_are_ignored_for_control(tmp_path):
     an impostor (system 2, component 1) that heartbeats LOITER, as a pilot override
     would look, and claims another ownship fix changes nothing: the resolution goes
     on, and the impostor's messages are counted."""
-    port = free_base_port(1)
-    log = tmp_path / "c.jsonl"
-    p = companion(port, log, "--quiet")
-    time.sleep(1.0)
-    ap = Autopilot(port)
+    p, ap, log, port = listening(tmp_path)
     impostor = mavutil.mavlink_connection(
         f"udpout:127.0.0.1:{port}", source_system=2, source_component=1
     )
@@ -474,11 +456,10 @@ def test_other_system_ids_are_ignored_for_control(tmp_path):
                 mode = int(m.param2)
             commands += m.get_type() == "COMMAND_INT"
     assert p.poll() is None and stop(p)[0] == 0
-    events = [json.loads(x) for x in log.read_text().splitlines()]
-    kinds = {e["event"] for e in events}
+    kinds = {e["event"] for e in events(log)}
     assert {"ra", "take"} <= kinds and "override" not in kinds, kinds
     assert mode == 15 and commands > 5  # still in GUIDED, still commanding
-    counters = next(e for e in reversed(events) if e["event"] == "stats")["counters"]
+    counters = stats(log)["counters"]
     assert counters["ignored_source"] >= 40
     assert not any(
         "jumped" in k for k in counters["rejected"]

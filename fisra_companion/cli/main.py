@@ -9,7 +9,7 @@ from pathlib import Path
 
 from fisra_companion import __version__
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
-from fisra_companion.cli.common import Parser, UsageError, run_cli
+from fisra_companion.cli.common import Parser, UsageError, expand_folders, run_cli
 from fisra_companion.evaluate import LOGICS
 
 
@@ -19,7 +19,8 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
     logic = evaluate.resolve_logic("none" if args.no_avoidance else (args.logic or "fis"), args.fis)
     with dask_client(args.workers, args.dask) as client:
-        paths = _expand_folders(args.scenarios)
+        # A missing file is left to the scenario loader's one-line error.
+        paths = expand_folders(args.scenarios, "*.yaml")
         report = evaluate.evaluate_files(
             paths, logic, args.trajectories, seed=args.seed, client=client
         )
@@ -30,21 +31,6 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     else:
         print(text)
     return 0
-
-
-def _expand_folders(items: list[str]) -> list[str | Path]:
-    """Scenario arguments: a folder stands for its *.yaml files (sorted); files pass
-    through, so that a missing one gets the loader's own one-line error."""
-    paths: list[str | Path] = []
-    for item in items:
-        if Path(item).is_dir():
-            found = sorted(Path(item).glob("*.yaml"))
-            if not found:
-                raise UsageError(f"{item}: no *.yaml scenario files in this folder")
-            paths += found
-        else:
-            paths.append(item)
-    return paths
 
 
 def _cmd_report(args: argparse.Namespace) -> int:

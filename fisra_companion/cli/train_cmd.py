@@ -7,22 +7,15 @@ import shlex
 import sys
 from pathlib import Path
 
-from fisra_companion.cli.common import UsageError
+from fisra_companion.cli.common import UsageError, expand_folders
 
 
 def scenario_files(items: list[str], what: str) -> list[Path]:
     """Files and folders (every *.yaml inside) -> sorted scenario paths."""
-    paths: list[Path] = []
-    for item in items:
-        p = Path(item)
-        if p.is_dir():
-            paths += sorted(p.glob("*.yaml"))
-        elif p.is_file():
-            paths.append(p)
-        else:
-            raise UsageError(f"{what}: {item}: no such file or folder")
-    if not paths:
-        raise UsageError(f"{what}: no scenario files in {items}")
+    paths = expand_folders(items, "*.yaml", what)
+    missing = next((p for p in paths if not p.is_file()), None)
+    if missing is not None:
+        raise UsageError(f"{what}: {missing}: no such file or folder")
     return paths
 
 
