@@ -18,7 +18,10 @@ Distributions (docs/generator.md):
 - equipage: cooperative (both avoid, radar + ADS-B), non-cooperative intruder
   (no avoidance, no ADS-B out; the ownship has radar only), radar-only, ADS-B-only;
 - a fraction ``no_conflict`` of encounters have miss distances of 800-1500 m (false alerts);
-  they are two-aircraft encounters (a converging draw is redrawn among the others).
+  they are two-aircraft encounters (a converging draw is redrawn among the others);
+- every pair starts at least MIN_START_M apart horizontally: a draw that starts
+  closer (slow overtakes and climbs, whose closure is slow) is redrawn whole, so
+  no encounter begins in, or seconds from, an NMAC.
 """
 
 from __future__ import annotations
@@ -32,9 +35,11 @@ import yaml
 
 from fisra_companion.core.dynamics import Limits
 from fisra_companion.scenario import FORMAT
+from fisra_companion.units import FT
 
 CLASSES = ("head-on", "crossing", "overtaking", "vertical", "converging")
 EQUIPAGE = ("cooperative", "noncooperative", "radar-only", "adsb-only")
+MIN_START_M = 1000 * FT  # 304.8 m: twice the NMAC's horizontal radius
 
 
 @dataclass(frozen=True)
@@ -104,7 +109,9 @@ def _aircraft(
 
 
 def encounter(name: str, rng: np.random.Generator, mix: Mix = Mix()) -> dict:
-    """One scenario document (``fisra-scenario/1``)."""
+    """One scenario document (``fisra-scenario/1``). The class, equipage and
+    conflict are drawn once; the geometry is redrawn until every pair starts at
+    least MIN_START_M apart horizontally, so the mix keeps its weights."""
     cls = CLASSES[rng.choice(len(CLASSES), p=np.array(mix.classes) / sum(mix.classes))]
     equip = EQUIPAGE[rng.choice(len(EQUIPAGE), p=np.array(mix.equipage) / sum(mix.equipage))]
     conflict = rng.random() >= mix.no_conflict
@@ -113,6 +120,22 @@ def encounter(name: str, rng: np.random.Generator, mix: Mix = Mix()) -> dict:
         # no-conflict encounter is drawn from the two-aircraft classes instead.
         w = np.array(mix.classes[:-1])
         cls = CLASSES[rng.choice(len(w), p=w / w.sum())]
+    while True:
+        doc = geometry(name, rng, cls, equip, conflict)
+        if min_start_separation(doc) >= MIN_START_M:
+            return doc
+
+
+def min_start_separation(doc: dict) -> float:
+    """The smallest horizontal distance between two aircraft's starts [m]."""
+    starts = np.array([(a["start"]["north_m"], a["start"]["east_m"]) for a in doc["aircraft"]])
+    i, j = np.triu_indices(len(starts), k=1)
+    return float(np.hypot(*(starts[i] - starts[j]).T).min())
+
+
+def geometry(name: str, rng: np.random.Generator, cls: str, equip: str, conflict: bool) -> dict:
+    """One draw of an encounter of the given class, equipage and conflict, with no
+    check of its start (the drawing laws of the module docstring, unconditioned)."""
     t_cpa = rng.uniform(45, 70)
     alt = rng.uniform(120, 280)
     miss_h = rng.uniform(0, 120) if conflict else rng.uniform(800, 1500)

@@ -27,7 +27,16 @@ class Volume:
 NMAC = Volume(NMAC_HORIZONTAL_M, NMAC_VERTICAL_M)
 
 # The per-encounter keys that describe separation alone (the no-avoidance ``baseline``).
-SEPARATION_KEYS = ("nmac", "collision", "min_horizontal_m", "min_vertical_m", "min_slant_m")
+SEPARATION_KEYS = (
+    "nmac",
+    "collision",
+    "min_horizontal_m",
+    "min_vertical_m",
+    "min_slant_m",
+    "nmac_equipped",
+    "collision_equipped",
+    "min_slant_equipped_m",
+)
 
 
 def pair_separations(run: Run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -68,7 +77,12 @@ def time_to_target(run: Run) -> np.ndarray:
 
 
 def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = None) -> list[dict]:
-    """One result dict per scenario, with SPEC §3's fixed keys and a few more."""
+    """One result dict per scenario, with SPEC §3's fixed keys and a few more.
+
+    ``nmac``, ``collision`` and ``min_slant_m`` take every pair (SPEC §3). The
+    ``*_equipped`` keys take only the pairs with at least one aircraft that avoids:
+    an NMAC between two aircraft that fly blind is outside any logic's reach, and
+    it must not count for or against one (the risk ratio, and the GA's fitness)."""
     horizontal, vertical, pair_active = pair_separations(run)
     limit = np.array([round(sc.duration_s / run.batch.dt_s) for sc in run.batch.scenarios])
     in_time = (np.arange(horizontal.shape[0])[:, None] <= limit[None, :])[..., None]
@@ -77,8 +91,15 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
     h = np.where(valid, horizontal, big)
     v = np.where(valid, vertical, big)
     slant = np.where(valid, np.hypot(horizontal, vertical), big)
-    coll = ((h < collision.horizontal_m) & (v < collision.vertical_m)).any(axis=(0, 2))
-    nmac = ((h < NMAC.horizontal_m) & (v < NMAC.vertical_m)).any(axis=(0, 2))
+    coll_t = (h < collision.horizontal_m) & (v < collision.vertical_m)  # (T, E, P)
+    nmac_t = (h < NMAC.horizontal_m) & (v < NMAC.vertical_m)
+    coll, nmac = coll_t.any(axis=(0, 2)), nmac_t.any(axis=(0, 2))
+    i, j = np.triu_indices(run.batch.active.shape[1], k=1)
+    avoids = run.batch.avoidance & run.batch.active
+    equipped = (avoids[:, i] | avoids[:, j])[None]  # (1, E, P)
+    coll_eq = (coll_t & equipped).any(axis=(0, 2))
+    nmac_eq = (nmac_t & equipped).any(axis=(0, 2))
+    slant_eq = np.where(equipped, slant, big)
     lengths = path_lengths(run)
     avoid_time = run.avoiding.sum(axis=0) * run.batch.dt_s
     ttt = time_to_target(run)
@@ -96,6 +117,9 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
                 "min_slant_m": _finite(slant[:, e].min()),
                 "collision": bool(coll[e]),
                 "nmac": bool(nmac[e]),
+                "nmac_equipped": bool(nmac_eq[e]),
+                "collision_equipped": bool(coll_eq[e]),
+                "min_slant_equipped_m": _finite(slant_eq[:, e].min()),
                 "alerted": {i: bool(a) for i, a in zip(ids, alert, strict=True)},
                 "path_length_m": _per(ids, lengths[e, :k]),
                 "path_cost_m": _per(ids, cost[e, :k]),

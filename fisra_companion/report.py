@@ -2,6 +2,9 @@
 
 Definitions (docs/evaluation.md):
 
+- NMACs and collisions are those of the pairs with at least one aircraft that
+  avoids (``*_equipped`` result keys): an NMAC between two aircraft that fly
+  blind is outside any logic's reach. Those are counted apart (``nmac_blind``);
 - a *conflict* is an encounter with an NMAC when flown without avoidance
   (each result carries that run under ``baseline``);
 - NMAC risk ratio = NMACs with the logic / NMACs without, on the same
@@ -49,6 +52,13 @@ def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def scoped(result: dict, key: str):
+    """``nmac``, ``collision`` or ``min_slant_m`` of the pairs with an aircraft that
+    avoids; the all-pairs figure in files of earlier versions, which lack them."""
+    name = "min_slant_equipped_m" if key == "min_slant_m" else f"{key}_equipped"
+    return result.get(name, result[key])
+
+
 def classify(result: dict) -> tuple[str, str, bool]:
     """(class, equipage, non-conflict) from the generator's description, else
     ("other", "other", unmitigated slant >= 1000 ft)."""
@@ -57,7 +67,7 @@ def classify(result: dict) -> tuple[str, str, bool]:
         parts = [p.strip() for p in desc.removeprefix("generated: ").split(",")]
         if len(parts) == 3 and parts[0] in CLASSES and parts[1] in EQUIPAGE:
             return parts[0], parts[1], parts[2] == "no conflict"
-    slant = result["baseline"]["min_slant_m"]
+    slant = scoped(result["baseline"], "min_slant_m")
     return "other", "other", slant is not None and slant >= NON_CONFLICT_SLANT_M
 
 
@@ -67,6 +77,7 @@ class Summary:
     conflicts: int  # NMACs without avoidance
     nmac: int
     nmac_unalerted: int  # NMACs in which no aircraft alerted: what sensing, not the logic, missed
+    nmac_blind: int  # encounters whose only NMACs are between aircraft that do not avoid
     induced_nmac: int
     collisions: int
     collisions_without: int
@@ -112,12 +123,13 @@ def summarise(results: list[dict]) -> Summary:
             false_alerts += any(r["alerted"].values())
     return Summary(
         encounters=len(results),
-        conflicts=sum(r["baseline"]["nmac"] for r in results),
-        nmac=sum(r["nmac"] for r in results),
-        nmac_unalerted=sum(r["nmac"] and not any(r["alerted"].values()) for r in results),
-        induced_nmac=sum(r["nmac"] and not r["baseline"]["nmac"] for r in results),
-        collisions=sum(r["collision"] for r in results),
-        collisions_without=sum(r["baseline"]["collision"] for r in results),
+        conflicts=sum(scoped(r["baseline"], "nmac") for r in results),
+        nmac=sum(scoped(r, "nmac") for r in results),
+        nmac_unalerted=sum(scoped(r, "nmac") and not any(r["alerted"].values()) for r in results),
+        nmac_blind=sum(r["nmac"] and not scoped(r, "nmac") for r in results),
+        induced_nmac=sum(scoped(r, "nmac") and not scoped(r["baseline"], "nmac") for r in results),
+        collisions=sum(scoped(r, "collision") for r in results),
+        collisions_without=sum(scoped(r["baseline"], "collision") for r in results),
         non_conflicts=non_conflicts,
         false_alerts=false_alerts,
         extra_path_pct=tuple(extra),
@@ -199,7 +211,8 @@ def _rr(s: Summary) -> str:
 
 
 def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list[str]]]:
-    head = ["logic", "encounters", "NMAC / conflicts", "risk ratio [95 % CI]", "NMAC unalerted", "collisions",
+    head = ["logic", "encounters", "NMAC / conflicts", "risk ratio [95 % CI]", "NMAC unalerted",
+            "NMAC between blind aircraft only", "collisions",
             "collision ratio", "induced NMAC", "alert rate (non-conflicts)",
             "extra path median", "extra path p95", "time avoiding (mean)"]  # fmt: skip
     rows = []
@@ -212,6 +225,7 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
                 f"{s.nmac} / {s.conflicts}",
                 _rr(s),
                 "-" if label == "none" else str(s.nmac_unalerted),
+                str(s.nmac_blind),
                 f"{s.collisions} (without: {s.collisions_without})",
                 _num(s.collision_ratio),
                 f"{s.induced_nmac} ({_pct(s.induced_rate, 2)})",
@@ -252,12 +266,13 @@ def _plots(by_logic: dict[str, list[dict]], out: Path) -> list[Path]:
     paths = []
     fig, ax = plt.subplots(figsize=(7, 4.2))
     curves = {
-        label: [r["min_slant_m"] for r in results if r["baseline"]["nmac"]]
+        label: [scoped(r, "min_slant_m") for r in results if scoped(r["baseline"], "nmac")]
         for label, results in by_logic.items()
     }
     if "none" not in curves:  # the unmitigated curve, from the first file's baselines
         first = next(iter(by_logic.values()))
-        curves = {"none": [r["baseline"]["min_slant_m"] for r in first if r["baseline"]["nmac"]],
+        curves = {"none": [scoped(r["baseline"], "min_slant_m") for r in first
+                           if scoped(r["baseline"], "nmac")],
                   **curves}  # fmt: skip
     for label, miss in curves.items():
         miss = np.sort(np.maximum([m or 0.0 for m in miss], 1.0))  # log axis: 1 m floor
@@ -325,7 +340,9 @@ def write(by_logic: dict[str, list[dict]], out: Path, title: str) -> list[Path]:
     ]
     note = (
         "A conflict is an encounter with an NMAC (500 ft horizontally and 100 ft "
-        "vertically at once) when flown without avoidance. Risk ratio = NMACs with the "
+        "vertically at once) when flown without avoidance. NMACs count in the pairs "
+        "with at least one aircraft that avoids; NMACs between two blind aircraft are "
+        "outside any logic's reach and are counted apart. Risk ratio = NMACs with the "
         "logic / NMACs without; the interval is the 95 % Wilson score interval. Extra path "
         "is per aircraft that manoeuvred."
     )

@@ -18,6 +18,11 @@ population at once (each individual is a parameter lane of one FIS):
   therefore costs more than any detour;
 - ``paper``: eq. 30-31 as printed, sum of path lengths [m] + 30 / d_CPA [m].
 
+Separations, NMACs and collisions are those of the pairs with an aircraft that
+avoids (``metrics``' ``*_equipped`` keys): two blind intruders that collide
+with each other cost every individual the same, and would hide the ownship's
+own result from the GA.
+
 Training is deterministic: DEAP draws from a ``random.Random(seed)`` of its
 own; fitness is a pure function of the genome (a lane's result does not
 depend on the other lanes in its batch), so distributing it on Dask changes
@@ -167,19 +172,18 @@ def model_with_genes(model: FisModel, reals: np.ndarray, ints: np.ndarray) -> Fi
 
 
 def encounter_cost(result: dict, baseline: dict, fitness: str) -> float:
+    slant = result["min_slant_equipped_m"]
+    slant = math.inf if slant is None else slant
     if fitness == "paper":  # eq. 30-31 as printed: path lengths [m] + rho_x / d_CPA
-        return sum(result["path_length_m"].values()) + 30.0 / max(
-            result["min_slant_m"] or 1e-3, 1e-3
-        )
+        return sum(result["path_length_m"].values()) + 30.0 / max(slant, 1e-3)
     detour = 0.0
     for a, c in result["path_cost_m"].items():
         b = baseline["path_cost_m"][a]
         detour += (c - b) / b if b > 0 else 0.0
-    slant = result["min_slant_m"] if result["min_slant_m"] is not None else math.inf
     shortfall = max(0.0, 1.0 - slant / (2 * metrics.NMAC_HORIZONTAL_M))
     return (
         min(max(detour, 0.0), DETOUR_CAP)
-        + NMAC_PENALTY * (result["nmac"] + result["collision"])
+        + NMAC_PENALTY * (result["nmac_equipped"] + result["collision_equipped"])
         + 2.0 * shortfall
     )
 
@@ -222,10 +226,14 @@ def baseline_results(scenarios: list[Scenario]) -> list[dict]:
 
 
 def summary(results: list[dict], baseline: list[dict]) -> dict:
-    """Validation figures: NMAC risk ratio, induced NMACs, collisions, median extra path."""
-    nmac = sum(r["nmac"] for r in results)
-    nmac0 = sum(b["nmac"] for b in baseline)
-    induced = sum(r["nmac"] and not b["nmac"] for r, b in zip(results, baseline, strict=True))
+    """Validation figures: NMAC risk ratio, induced NMACs, collisions, median extra
+    path; NMACs and collisions of the pairs with an aircraft that avoids."""
+    nmac = sum(r["nmac_equipped"] for r in results)
+    nmac0 = sum(b["nmac_equipped"] for b in baseline)
+    induced = sum(
+        r["nmac_equipped"] and not b["nmac_equipped"]
+        for r, b in zip(results, baseline, strict=True)
+    )
     extra = [
         100.0 * (c - b["path_cost_m"][a]) / b["path_cost_m"][a]
         for r, b in zip(results, baseline, strict=True)
@@ -238,7 +246,7 @@ def summary(results: list[dict], baseline: list[dict]) -> dict:
         "nmac_without": nmac0,
         "risk_ratio": nmac / nmac0 if nmac0 else 0.0,
         "induced_nmac": induced,
-        "collisions": sum(r["collision"] for r in results),
+        "collisions": sum(r["collision_equipped"] for r in results),
         "median_extra_path_pct": float(np.median(extra)) if extra else 0.0,
     }
 

@@ -80,6 +80,15 @@ def test_relative_headings_by_class(docs):
     assert ks_uniform(head_on, 170, 180) > ALPHA  # |180 +- U(0, 10)| folds onto U(170, 180)
     over = [d for d in docs if label(d, 0) == "overtaking"]
     assert max(heading_difference_deg(d) for d in over) <= 10 + 0.01
+    n_conv = Counter(len(d["aircraft"]) for d in docs if label(d, 0) == "converging")
+    assert set(n_conv) == {3, 4} and stats.binomtest(n_conv[3], n_conv.total()).pvalue > ALPHA
+
+
+def test_overtaking_speed_ratio_is_drawn_uniform():
+    """The drawing law, before the start-separation rule redraws slow overtakes
+    (which leans the accepted ratios high: see the next test)."""
+    rng = np.random.default_rng(5)
+    over = [generate.geometry("o", rng, "overtaking", "cooperative", True) for _ in range(400)]
     # The faster flies 1.3-1.8 x the slower, capped at 34 m/s: test the ratio where
     # the cap cannot bite (slower <= 34 / 1.8), and the cap where it can.
     v = np.array([[a["start"]["airspeed_mps"] for a in d["aircraft"]] for d in over])
@@ -87,8 +96,15 @@ def test_relative_headings_by_class(docs):
     ratio = v[uncapped, 1] / v[uncapped, 0]
     assert uncapped.sum() > 50 and v[:, 1].max() <= 34.0
     assert ks_uniform(ratio, 1.3, 1.8) > ALPHA
-    n_conv = Counter(len(d["aircraft"]) for d in docs if label(d, 0) == "converging")
-    assert set(n_conv) == {3, 4} and stats.binomtest(n_conv[3], n_conv.total()).pvalue > ALPHA
+
+
+def test_every_pair_starts_apart(docs):
+    """No encounter begins in, or seconds from, an NMAC. Without the rule a quarter
+    of the overtakes start closer than 1000 ft, some inside the NMAC cylinder."""
+    assert min(generate.min_start_separation(d) for d in docs) >= generate.MIN_START_M
+    rng = np.random.default_rng(5)
+    raw = [generate.geometry("o", rng, "overtaking", "cooperative", True) for _ in range(400)]
+    assert sum(generate.min_start_separation(d) < generate.MIN_START_M for d in raw) > 40
 
 
 def test_flown_miss_distances_match_the_drawn_ones():
@@ -102,7 +118,7 @@ def test_flown_miss_distances_match_the_drawn_ones():
     miss = np.array([r["min_horizontal_m"] for r in results])
     conflict = np.array([label(d, 2) == "conflict" for d in docs])
     assert ks_uniform(miss[conflict], 0, 120) > ALPHA
-    assert miss[conflict].max() < 125
+    assert miss[conflict].max() < 140  # up to ~15 m of heading and speed loop lag
     assert ks_uniform(miss[~conflict], 800, 1500) > ALPHA
     vertical = np.array([r["min_vertical_m"] for r in results])
     # The vertical miss U(-25, 25) m holds for the whole flight of level encounters.

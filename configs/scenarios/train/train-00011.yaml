@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: train-00011
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 109.3
+description: 'generated: crossing, radar-only, conflict'
+duration_s: 106.5
 aircraft:
 - id: uav1
   start:
-    north_m: 275.9
-    east_m: 1054.74
-    alt_m: 165.67
-    airspeed_mps: 18.202
-    heading_deg: 255.341
+    north_m: 216.16
+    east_m: -1035.27
+    alt_m: 237.18
+    airspeed_mps: 18.903
+    heading_deg: 101.794
   target:
-    north_m: -505.88
-    east_m: -1933.96
-    alt_m: 165.67
+    north_m: -314.76
+    east_m: 1507.5
+    alt_m: 237.18
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 283.51
-    east_m: -1109.57
-    alt_m: 162.81
-    airspeed_mps: 21.642
-    heading_deg: 108.641
+    north_m: -998.5
+    east_m: -1001.42
+    alt_m: 226.56
+    airspeed_mps: 29.554
+    heading_deg: 46.616
   target:
-    north_m: -493.16
-    east_m: 1192.82
-    alt_m: 162.81
+    north_m: 1233.22
+    east_m: 1359.91
+    alt_m: 226.56
   sensors:
   - radar
-  - adsb

@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: train-00018
-description: 'generated: crossing, radar-only, conflict'
-duration_s: 89.2
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 100.5
 aircraft:
 - id: uav1
   start:
-    north_m: -960.77
-    east_m: 6.12
-    alt_m: 164.34
-    airspeed_mps: 24.908
-    heading_deg: 359.635
+    north_m: -566.81
+    east_m: -768.42
+    alt_m: 160.0
+    airspeed_mps: 18.784
+    heading_deg: 53.586
   target:
-    north_m: 1458.05
-    east_m: -9.29
-    alt_m: 164.34
+    north_m: 719.1
+    east_m: 974.87
+    alt_m: 160.0
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: -149.14
-    east_m: 1097.3
-    alt_m: 167.21
-    airspeed_mps: 29.6
-    heading_deg: 280.21
+    north_m: 580.6
+    east_m: 752.63
+    alt_m: 182.35
+    airspeed_mps: 18.626
+    heading_deg: 235.241
   target:
-    north_m: 380.78
-    east_m: -1844.82
-    alt_m: 167.21
+    north_m: -609.73
+    east_m: -962.67
+    alt_m: 182.35
   sensors:
   - radar
+  avoidance: false
+  adsb_out: false

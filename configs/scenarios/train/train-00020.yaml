@@ -1,47 +1,33 @@
 format: fisra-scenario/1
 name: train-00020
-description: 'generated: converging, cooperative, conflict'
-duration_s: 86.5
+description: 'generated: crossing, noncooperative, conflict'
+duration_s: 104.5
 aircraft:
 - id: uav1
   start:
-    north_m: 715.36
-    east_m: 419.89
-    alt_m: 215.42
-    airspeed_mps: 21.398
-    heading_deg: 210.529
+    north_m: -393.62
+    east_m: 1122.34
+    alt_m: 164.46
+    airspeed_mps: 23.822
+    heading_deg: 289.326
   target:
-    north_m: -1570.73
-    east_m: -928.29
-    alt_m: 215.42
+    north_m: 537.16
+    east_m: -1531.63
+    alt_m: 164.46
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -881.16
-    east_m: 423.23
-    alt_m: 231.59
-    airspeed_mps: 27.975
-    heading_deg: 334.416
+    north_m: 475.03
+    east_m: 917.02
+    alt_m: 165.21
+    airspeed_mps: 22.516
+    heading_deg: 244.913
   target:
-    north_m: 1061.34
-    east_m: -506.8
-    alt_m: 231.59
+    north_m: -640.85
+    east_m: -1466.48
+    alt_m: 165.21
   sensors:
   - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 25.44
-    east_m: -888.94
-    alt_m: 214.71
-    airspeed_mps: 23.928
-    heading_deg: 91.689
-  target:
-    north_m: -45.67
-    east_m: 1523.04
-    alt_m: 214.71
-  sensors:
-  - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

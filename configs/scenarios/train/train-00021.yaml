@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: train-00021
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 104.5
+description: 'generated: head-on, radar-only, conflict'
+duration_s: 105.7
 aircraft:
 - id: uav1
   start:
-    north_m: -393.62
-    east_m: 1122.34
-    alt_m: 164.46
-    airspeed_mps: 23.822
-    heading_deg: 289.326
+    north_m: 623.04
+    east_m: 990.3
+    alt_m: 250.04
+    airspeed_mps: 23.273
+    heading_deg: 237.825
   target:
-    north_m: 537.16
-    east_m: -1531.63
-    alt_m: 164.46
+    north_m: -735.48
+    east_m: -1169.02
+    alt_m: 250.04
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 475.03
-    east_m: 917.02
-    alt_m: 165.21
-    airspeed_mps: 22.516
-    heading_deg: 244.913
+    north_m: -797.97
+    east_m: -1012.58
+    alt_m: 258.26
+    airspeed_mps: 25.588
+    heading_deg: 56.693
   target:
-    north_m: -640.85
-    east_m: -1466.48
-    alt_m: 165.21
+    north_m: 826.89
+    east_m: 1460.4
+    alt_m: 258.26
   sensors:
   - radar
-  - adsb

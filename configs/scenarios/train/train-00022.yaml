@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: train-00022
-description: 'generated: head-on, radar-only, conflict'
-duration_s: 105.7
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 95.7
 aircraft:
 - id: uav1
   start:
-    north_m: 623.04
-    east_m: 990.3
-    alt_m: 250.04
-    airspeed_mps: 23.273
-    heading_deg: 237.825
+    north_m: 640.68
+    east_m: -1114.51
+    alt_m: 139.6
+    airspeed_mps: 29.339
+    heading_deg: 119.893
   target:
-    north_m: -735.48
-    east_m: -1169.02
-    alt_m: 250.04
+    north_m: -986.54
+    east_m: 1716.15
+    alt_m: 139.6
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: -797.97
-    east_m: -1012.58
-    alt_m: 258.26
-    airspeed_mps: 25.588
-    heading_deg: 56.693
+    north_m: -413.71
+    east_m: 1062.09
+    alt_m: 149.17
+    airspeed_mps: 27.749
+    heading_deg: 297.116
   target:
-    north_m: 826.89
-    east_m: 1460.4
-    alt_m: 258.26
+    north_m: 647.5
+    east_m: -1010.26
+    alt_m: 149.17
   sensors:
   - radar
+  avoidance: false
+  adsb_out: false

@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: train-00024
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 91.3
+description: 'generated: crossing, adsb-only, conflict'
+duration_s: 101.2
 aircraft:
 - id: uav1
   start:
-    north_m: -665.6
-    east_m: 594.16
-    alt_m: 136.08
-    airspeed_mps: 21.598
-    heading_deg: 318.246
+    north_m: -492.0
+    east_m: 1010.96
+    alt_m: 164.6
+    airspeed_mps: 22.814
+    heading_deg: 295.95
   target:
-    north_m: 1094.16
-    east_m: -976.73
-    alt_m: 136.08
+    north_m: 863.87
+    east_m: -1775.09
+    alt_m: 164.6
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -929.57
-    east_m: -609.23
-    alt_m: 143.05
-    airspeed_mps: 27.767
-    heading_deg: 35.084
+    north_m: -974.1
+    east_m: -529.27
+    alt_m: 150.44
+    airspeed_mps: 22.212
+    heading_deg: 31.794
   target:
-    north_m: 984.81
-    east_m: 735.41
-    alt_m: 143.05
+    north_m: 912.61
+    east_m: 640.25
+    alt_m: 150.44
   sensors:
-  - radar
   - adsb

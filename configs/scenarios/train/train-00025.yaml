@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: train-00025
-description: 'generated: crossing, adsb-only, conflict'
-duration_s: 101.2
+description: 'generated: overtaking, cooperative, conflict'
+duration_s: 90.2
 aircraft:
 - id: uav1
   start:
-    north_m: -492.0
-    east_m: 1010.96
-    alt_m: 164.6
-    airspeed_mps: 22.814
-    heading_deg: 295.95
+    north_m: 794.27
+    east_m: 255.23
+    alt_m: 278.67
+    airspeed_mps: 19.76
+    heading_deg: 197.814
   target:
-    north_m: 863.87
-    east_m: -1775.09
-    alt_m: 164.6
+    north_m: -1626.35
+    east_m: -522.61
+    alt_m: 278.67
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -974.1
-    east_m: -529.27
-    alt_m: 150.44
-    airspeed_mps: 22.212
-    heading_deg: 31.794
+    north_m: 1117.18
+    east_m: 364.96
+    alt_m: 297.07
+    airspeed_mps: 29.802
+    heading_deg: 201.349
   target:
-    north_m: 912.61
-    east_m: 640.25
-    alt_m: 150.44
+    north_m: -1142.06
+    east_m: -518.1
+    alt_m: 297.07
   sensors:
+  - radar
   - adsb

@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: train-00028
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 99.3
+description: 'generated: head-on, radar-only, conflict'
+duration_s: 94.0
 aircraft:
 - id: uav1
   start:
-    north_m: -1068.25
-    east_m: 559.76
-    alt_m: 141.05
-    airspeed_mps: 28.271
-    heading_deg: 332.346
+    north_m: 526.72
+    east_m: 856.96
+    alt_m: 208.6
+    airspeed_mps: 22.734
+    heading_deg: 238.423
   target:
-    north_m: 1033.32
-    east_m: -541.46
-    alt_m: 141.05
+    north_m: -1027.85
+    east_m: -1672.27
+    alt_m: 208.6
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 458.68
-    east_m: -931.18
-    alt_m: 143.88
-    airspeed_mps: 20.652
-    heading_deg: 120.793
+    north_m: -519.02
+    east_m: -763.96
+    alt_m: 183.7
+    airspeed_mps: 21.454
+    heading_deg: 62.713
   target:
-    north_m: -1039.71
-    east_m: 1583.09
-    alt_m: 143.88
+    north_m: 482.71
+    east_m: 1177.98
+    alt_m: 183.7
   sensors:
   - radar
-  - adsb

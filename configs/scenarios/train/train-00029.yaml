@@ -1,31 +1,32 @@
 format: fisra-scenario/1
 name: train-00029
-description: 'generated: head-on, radar-only, conflict'
-duration_s: 94.0
+description: 'generated: vertical, adsb-only, conflict'
+duration_s: 102.7
 aircraft:
 - id: uav1
   start:
-    north_m: 526.72
-    east_m: 856.96
-    alt_m: 208.6
-    airspeed_mps: 22.734
-    heading_deg: 238.423
+    north_m: -917.31
+    east_m: -936.96
+    alt_m: 235.71
+    airspeed_mps: 28.659
+    heading_deg: 45.607
   target:
-    north_m: -1027.85
-    east_m: -1672.27
-    alt_m: 208.6
+    north_m: 962.9
+    east_m: 983.53
+    alt_m: 235.71
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -519.02
-    east_m: -763.96
-    alt_m: 183.7
-    airspeed_mps: 21.454
-    heading_deg: 62.713
+    north_m: 1220.57
+    east_m: -665.55
+    alt_m: 299.26
+    airspeed_mps: 28.87
+    heading_deg: 154.646
   target:
-    north_m: 482.71
-    east_m: 1177.98
-    alt_m: 183.7
+    north_m: -1299.3
+    east_m: 528.48
+    alt_m: 187.9
+  climb_max_mps: 1.195
   sensors:
-  - radar
+  - adsb

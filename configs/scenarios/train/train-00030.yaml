@@ -1,32 +1,63 @@
 format: fisra-scenario/1
 name: train-00030
-description: 'generated: vertical, adsb-only, conflict'
-duration_s: 102.7
+description: 'generated: converging, noncooperative, conflict'
+duration_s: 85.5
 aircraft:
 - id: uav1
   start:
-    north_m: -917.31
-    east_m: -936.96
-    alt_m: 235.71
-    airspeed_mps: 28.659
-    heading_deg: 45.607
+    north_m: 564.12
+    east_m: 802.39
+    alt_m: 162.09
+    airspeed_mps: 28.592
+    heading_deg: 235.066
   target:
-    north_m: 962.9
-    east_m: 983.53
-    alt_m: 235.71
+    north_m: -688.87
+    east_m: -991.43
+    alt_m: 162.09
   sensors:
-  - adsb
+  - radar
 - id: uav2
   start:
-    north_m: 1220.57
-    east_m: -665.55
-    alt_m: 299.26
-    airspeed_mps: 28.87
-    heading_deg: 154.646
+    north_m: -822.11
+    east_m: 458.53
+    alt_m: 179.09
+    airspeed_mps: 28.482
+    heading_deg: 330.81
   target:
-    north_m: -1299.3
-    east_m: 528.48
-    alt_m: 187.9
-  climb_max_mps: 1.195
+    north_m: 1013.72
+    east_m: -567.05
+    alt_m: 179.09
   sensors:
-  - adsb
+  - radar
+  avoidance: false
+  adsb_out: false
+- id: uav3
+  start:
+    north_m: -275.79
+    east_m: -662.17
+    alt_m: 163.85
+    airspeed_mps: 18.307
+    heading_deg: 66.085
+  target:
+    north_m: 487.61
+    east_m: 1059.35
+    alt_m: 163.85
+  sensors:
+  - radar
+  avoidance: false
+  adsb_out: false
+- id: uav4
+  start:
+    north_m: 691.99
+    east_m: -316.71
+    alt_m: 160.58
+    airspeed_mps: 21.063
+    heading_deg: 155.115
+  target:
+    north_m: -1617.53
+    east_m: 754.6
+    alt_m: 160.58
+  sensors:
+  - radar
+  avoidance: false
+  adsb_out: false

@@ -1,61 +1,33 @@
 format: fisra-scenario/1
 name: train-00031
-description: 'generated: converging, cooperative, conflict'
-duration_s: 85.5
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 93.2
 aircraft:
 - id: uav1
   start:
-    north_m: 564.12
-    east_m: 802.39
-    alt_m: 162.09
-    airspeed_mps: 28.592
-    heading_deg: 235.066
+    north_m: -934.39
+    east_m: -231.13
+    alt_m: 234.72
+    airspeed_mps: 22.895
+    heading_deg: 13.894
   target:
-    north_m: -688.87
-    east_m: -991.43
-    alt_m: 162.09
+    north_m: 1428.34
+    east_m: 353.32
+    alt_m: 234.72
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -822.11
-    east_m: 458.53
-    alt_m: 179.09
-    airspeed_mps: 28.482
-    heading_deg: 330.81
+    north_m: 734.97
+    east_m: -742.47
+    alt_m: 244.4
+    airspeed_mps: 23.819
+    heading_deg: 136.565
   target:
-    north_m: 1013.72
-    east_m: -567.05
-    alt_m: 179.09
-  sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: -275.79
-    east_m: -662.17
-    alt_m: 163.85
-    airspeed_mps: 18.307
-    heading_deg: 66.085
-  target:
-    north_m: 487.61
-    east_m: 1059.35
-    alt_m: 163.85
-  sensors:
-  - radar
-  - adsb
-- id: uav4
-  start:
-    north_m: 691.99
-    east_m: -316.71
-    alt_m: 160.58
-    airspeed_mps: 21.063
-    heading_deg: 155.115
-  target:
-    north_m: -1617.53
-    east_m: 754.6
-    alt_m: 160.58
+    north_m: -1369.2
+    east_m: 1249.77
+    alt_m: 244.4
   sensors:
   - radar
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00032
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 93.2
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 95.9
 aircraft:
 - id: uav1
   start:
-    north_m: -934.39
-    east_m: -231.13
-    alt_m: 234.72
-    airspeed_mps: 22.895
-    heading_deg: 13.894
+    north_m: -406.02
+    east_m: -968.37
+    alt_m: 215.68
+    airspeed_mps: 25.283
+    heading_deg: 67.253
   target:
-    north_m: 1428.34
-    east_m: 353.32
-    alt_m: 234.72
+    north_m: 437.18
+    east_m: 1042.7
+    alt_m: 215.68
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 734.97
-    east_m: -742.47
-    alt_m: 244.4
-    airspeed_mps: 23.819
-    heading_deg: 136.565
+    north_m: 546.45
+    east_m: 980.67
+    alt_m: 211.37
+    airspeed_mps: 26.743
+    heading_deg: 243.928
   target:
-    north_m: -1369.2
-    east_m: 1249.77
-    alt_m: 244.4
+    north_m: -528.47
+    east_m: -1216.21
+    alt_m: 211.37
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

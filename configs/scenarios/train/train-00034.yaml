@@ -1,57 +1,63 @@
 format: fisra-scenario/1
 name: train-00034
-description: 'generated: converging, adsb-only, conflict'
-duration_s: 86.1
+description: 'generated: converging, noncooperative, conflict'
+duration_s: 98.1
 aircraft:
 - id: uav1
   start:
-    north_m: -172.35
-    east_m: -975.63
-    alt_m: 254.49
-    airspeed_mps: 27.461
-    heading_deg: 81.404
+    north_m: -886.36
+    east_m: 437.97
+    alt_m: 219.73
+    airspeed_mps: 20.794
+    heading_deg: 333.719
   target:
-    north_m: 200.44
-    east_m: 1490.44
-    alt_m: 254.49
+    north_m: 1547.24
+    east_m: -763.8
+    alt_m: 219.73
   sensors:
-  - adsb
+  - radar
 - id: uav2
   start:
-    north_m: 935.95
-    east_m: -315.22
-    alt_m: 264.49
-    airspeed_mps: 27.059
-    heading_deg: 161.098
+    north_m: -434.88
+    east_m: -977.08
+    alt_m: 202.61
+    airspeed_mps: 24.508
+    heading_deg: 66.013
   target:
-    north_m: -1069.33
-    east_m: 371.42
-    alt_m: 264.49
+    north_m: 563.11
+    east_m: 1265.81
+    alt_m: 202.61
   sensors:
-  - adsb
+  - radar
+  avoidance: false
+  adsb_out: false
 - id: uav3
   start:
-    north_m: 96.01
-    east_m: 804.94
-    alt_m: 256.31
-    airspeed_mps: 22.274
-    heading_deg: 264.769
+    north_m: 1284.5
+    east_m: -324.25
+    alt_m: 210.78
+    airspeed_mps: 29.772
+    heading_deg: 164.775
   target:
-    north_m: -88.83
-    east_m: -1214.0
-    alt_m: 256.31
+    north_m: -1661.36
+    east_m: 477.51
+    alt_m: 210.78
   sensors:
-  - adsb
+  - radar
+  avoidance: false
+  adsb_out: false
 - id: uav4
   start:
-    north_m: -640.11
-    east_m: 240.32
-    alt_m: 239.47
-    airspeed_mps: 18.829
-    heading_deg: 339.944
+    north_m: 361.79
+    east_m: 1246.84
+    alt_m: 199.98
+    airspeed_mps: 29.84
+    heading_deg: 253.956
   target:
-    north_m: 1070.82
-    east_m: -384.29
-    alt_m: 239.47
+    north_m: -374.85
+    east_m: -1314.71
+    alt_m: 199.98
   sensors:
-  - adsb
+  - radar
+  avoidance: false
+  adsb_out: false

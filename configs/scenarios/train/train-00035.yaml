@@ -1,61 +1,33 @@
 format: fisra-scenario/1
 name: train-00035
-description: 'generated: converging, cooperative, conflict'
-duration_s: 98.1
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 93.4
 aircraft:
 - id: uav1
   start:
-    north_m: -886.36
-    east_m: 437.97
-    alt_m: 219.73
-    airspeed_mps: 20.794
-    heading_deg: 333.719
+    north_m: -637.14
+    east_m: 567.12
+    alt_m: 230.3
+    airspeed_mps: 18.421
+    heading_deg: 318.328
   target:
-    north_m: 1547.24
-    east_m: -763.8
-    alt_m: 219.73
+    north_m: 1456.84
+    east_m: -1296.72
+    alt_m: 230.3
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -434.88
-    east_m: -977.08
-    alt_m: 202.61
-    airspeed_mps: 24.508
-    heading_deg: 66.013
+    north_m: -1083.77
+    east_m: -207.66
+    alt_m: 222.86
+    airspeed_mps: 27.243
+    heading_deg: 11.455
   target:
-    north_m: 563.11
-    east_m: 1265.81
-    alt_m: 202.61
-  sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 1284.5
-    east_m: -324.25
-    alt_m: 210.78
-    airspeed_mps: 29.772
-    heading_deg: 164.775
-  target:
-    north_m: -1661.36
-    east_m: 477.51
-    alt_m: 210.78
-  sensors:
-  - radar
-  - adsb
-- id: uav4
-  start:
-    north_m: 361.79
-    east_m: 1246.84
-    alt_m: 199.98
-    airspeed_mps: 29.84
-    heading_deg: 253.956
-  target:
-    north_m: -374.85
-    east_m: -1314.71
-    alt_m: 199.98
+    north_m: 1176.52
+    east_m: 250.37
+    alt_m: 222.86
   sensors:
   - radar
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00036
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 93.4
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 101.2
 aircraft:
 - id: uav1
   start:
-    north_m: -637.14
-    east_m: 567.12
-    alt_m: 230.3
-    airspeed_mps: 18.421
-    heading_deg: 318.328
+    north_m: 855.39
+    east_m: -1013.34
+    alt_m: 178.97
+    airspeed_mps: 29.221
+    heading_deg: 130.169
   target:
-    north_m: 1456.84
-    east_m: -1296.72
-    alt_m: 230.3
+    north_m: -969.04
+    east_m: 1147.98
+    alt_m: 178.97
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -1083.77
-    east_m: -207.66
-    alt_m: 222.86
-    airspeed_mps: 27.243
-    heading_deg: 11.455
+    north_m: -790.96
+    east_m: 792.71
+    alt_m: 199.26
+    airspeed_mps: 25.078
+    heading_deg: 318.383
   target:
-    north_m: 1176.52
-    east_m: 250.37
-    alt_m: 222.86
+    north_m: 824.11
+    east_m: -642.07
+    alt_m: 199.26
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

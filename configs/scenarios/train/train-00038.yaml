@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00038
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 95.8
+description: 'generated: overtaking, noncooperative, conflict'
+duration_s: 99.5
 aircraft:
 - id: uav1
   start:
-    north_m: 532.68
-    east_m: 821.22
-    alt_m: 120.6
-    airspeed_mps: 21.426
-    heading_deg: 237.03
+    north_m: 824.91
+    east_m: 583.02
+    alt_m: 250.26
+    airspeed_mps: 21.164
+    heading_deg: 215.251
   target:
-    north_m: -999.36
-    east_m: -1540.67
-    alt_m: 120.6
+    north_m: -1205.09
+    east_m: -851.72
+    alt_m: 250.26
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -684.48
-    east_m: -810.06
-    alt_m: 133.6
-    airspeed_mps: 25.311
-    heading_deg: 51.178
+    north_m: 1178.83
+    east_m: 809.13
+    alt_m: 250.12
+    airspeed_mps: 34.0
+    heading_deg: 215.509
   target:
-    north_m: 743.49
-    east_m: 964.58
-    alt_m: 133.6
+    north_m: -1039.12
+    east_m: -773.46
+    alt_m: 250.12
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

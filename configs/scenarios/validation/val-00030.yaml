@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00030
 description: 'generated: overtaking, cooperative, conflict'
-duration_s: 86.1
+duration_s: 98.0
 aircraft:
 - id: uav1
   start:
-    north_m: 831.74
-    east_m: 80.53
-    alt_m: 225.18
-    airspeed_mps: 21.582
-    heading_deg: 185.53
+    north_m: -743.59
+    east_m: -619.7
+    alt_m: 195.34
+    airspeed_mps: 20.488
+    heading_deg: 39.807
   target:
-    north_m: -1913.51
-    east_m: -185.26
-    alt_m: 225.18
+    north_m: 1163.99
+    east_m: 970.06
+    alt_m: 195.34
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 1108.35
-    east_m: 187.15
-    alt_m: 202.19
-    airspeed_mps: 29.962
-    heading_deg: 193.164
+    north_m: -993.62
+    east_m: -1067.91
+    alt_m: 214.55
+    airspeed_mps: 34.0
+    heading_deg: 48.232
   target:
-    north_m: -1291.34
-    east_m: -374.11
-    alt_m: 202.19
+    north_m: 942.25
+    east_m: 1099.69
+    alt_m: 214.55
   sensors:
   - radar
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00031
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 107.1
+description: 'generated: overtaking, cooperative, conflict'
+duration_s: 88.5
 aircraft:
 - id: uav1
   start:
-    north_m: 1047.18
-    east_m: -534.74
-    alt_m: 217.69
-    airspeed_mps: 23.699
-    heading_deg: 152.949
+    north_m: 89.14
+    east_m: -759.87
+    alt_m: 271.03
+    airspeed_mps: 18.383
+    heading_deg: 96.691
   target:
-    north_m: -895.87
-    east_m: 457.48
-    alt_m: 217.69
+    north_m: -153.94
+    east_m: 1312.22
+    alt_m: 271.03
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 647.99
-    east_m: 1203.44
-    alt_m: 223.8
-    airspeed_mps: 24.856
-    heading_deg: 245.08
+    north_m: 142.19
+    east_m: -1120.16
+    alt_m: 281.44
+    airspeed_mps: 31.357
+    heading_deg: 97.502
   target:
-    north_m: -639.02
-    east_m: -1566.61
-    alt_m: 223.8
+    north_m: -173.3
+    east_m: 1275.61
+    alt_m: 281.44
   sensors:
   - radar
   - adsb

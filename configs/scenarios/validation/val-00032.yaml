@@ -1,31 +1,32 @@
 format: fisra-scenario/1
 name: val-00032
-description: 'generated: head-on, adsb-only, conflict'
-duration_s: 102.7
+description: 'generated: vertical, adsb-only, conflict'
+duration_s: 95.9
 aircraft:
 - id: uav1
   start:
-    north_m: 413.05
-    east_m: -1015.12
-    alt_m: 242.97
-    airspeed_mps: 21.456
-    heading_deg: 112.141
+    north_m: -743.89
+    east_m: -560.72
+    alt_m: 227.74
+    airspeed_mps: 19.857
+    heading_deg: 37.007
   target:
-    north_m: -743.16
-    east_m: 1826.42
-    alt_m: 242.97
+    north_m: 1525.45
+    east_m: 1149.82
+    alt_m: 227.74
   sensors:
   - adsb
 - id: uav2
   start:
-    north_m: -320.12
-    east_m: 1151.09
-    alt_m: 222.76
-    airspeed_mps: 26.309
-    heading_deg: 288.658
+    north_m: 417.67
+    east_m: 790.75
+    alt_m: 142.09
+    airspeed_mps: 19.719
+    heading_deg: 244.227
   target:
-    north_m: 411.61
-    east_m: -1015.88
-    alt_m: 222.76
+    north_m: -457.94
+    east_m: -1022.72
+    alt_m: 304.22
+  climb_max_mps: 1.912
   sensors:
   - adsb

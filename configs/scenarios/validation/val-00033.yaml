@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00033
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 108.1
+description: 'generated: head-on, cooperative, conflict'
+duration_s: 95.8
 aircraft:
 - id: uav1
   start:
-    north_m: 674.21
-    east_m: 849.78
-    alt_m: 216.45
-    airspeed_mps: 19.347
-    heading_deg: 231.572
+    north_m: -869.18
+    east_m: 112.86
+    alt_m: 186.93
+    airspeed_mps: 18.361
+    heading_deg: 352.602
   target:
-    north_m: -753.13
-    east_m: -949.25
-    alt_m: 216.45
+    north_m: 1357.02
+    east_m: -176.2
+    alt_m: 186.93
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -121.65
-    east_m: -1099.16
-    alt_m: 199.19
-    airspeed_mps: 19.816
-    heading_deg: 84.136
+    north_m: 1052.4
+    east_m: -22.39
+    alt_m: 203.14
+    airspeed_mps: 23.492
+    heading_deg: 179.726
   target:
-    north_m: 152.33
-    east_m: 1568.28
-    alt_m: 199.19
+    north_m: -1842.46
+    east_m: -8.56
+    alt_m: 203.14
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,33 +1,61 @@
 format: fisra-scenario/1
 name: val-00037
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 94.2
+description: 'generated: converging, cooperative, conflict'
+duration_s: 89.5
 aircraft:
 - id: uav1
   start:
-    north_m: 957.22
-    east_m: 425.62
-    alt_m: 142.71
-    airspeed_mps: 26.104
-    heading_deg: 203.972
+    north_m: -60.7
+    east_m: -884.05
+    alt_m: 157.83
+    airspeed_mps: 22.155
+    heading_deg: 88.054
   target:
-    north_m: -1046.9
-    east_m: -465.49
-    alt_m: 142.71
+    north_m: 20.11
+    east_m: 1493.74
+    alt_m: 157.83
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -898.83
-    east_m: -452.61
-    alt_m: 143.44
-    airspeed_mps: 23.293
-    heading_deg: 33.186
+    north_m: 937.06
+    east_m: -45.31
+    alt_m: 143.36
+    airspeed_mps: 23.384
+    heading_deg: 177.296
   target:
-    north_m: 1362.85
-    east_m: 1026.61
-    alt_m: 143.44
+    north_m: -1863.78
+    east_m: 86.97
+    alt_m: 143.36
+  sensors:
+  - radar
+  - adsb
+- id: uav3
+  start:
+    north_m: -136.74
+    east_m: 1072.31
+    alt_m: 141.11
+    airspeed_mps: 27.86
+    heading_deg: 276.664
+  target:
+    north_m: 176.56
+    east_m: -1609.2
+    alt_m: 141.11
+  sensors:
+  - radar
+  - adsb
+- id: uav4
+  start:
+    north_m: -1000.02
+    east_m: -227.96
+    alt_m: 165.71
+    airspeed_mps: 24.413
+    heading_deg: 13.323
+  target:
+    north_m: 1673.77
+    east_m: 405.25
+    alt_m: 165.71
   sensors:
   - radar
   - adsb

@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: val-00040
-description: 'generated: overtaking, adsb-only, conflict'
-duration_s: 108.3
+description: 'generated: overtaking, cooperative, conflict'
+duration_s: 94.4
 aircraft:
 - id: uav1
   start:
-    north_m: 1082.02
-    east_m: 312.49
-    alt_m: 205.51
-    airspeed_mps: 20.693
-    heading_deg: 196.109
+    north_m: 697.95
+    east_m: 509.94
+    alt_m: 161.47
+    airspeed_mps: 18.606
+    heading_deg: 216.152
   target:
-    north_m: -1253.18
-    east_m: -361.92
-    alt_m: 205.51
+    north_m: -1254.94
+    east_m: -916.88
+    alt_m: 161.47
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 1611.2
-    east_m: 575.04
-    alt_m: 185.59
-    airspeed_mps: 34.0
-    heading_deg: 201.686
+    north_m: 1015.88
+    east_m: 551.22
+    alt_m: 157.9
+    airspeed_mps: 30.044
+    heading_deg: 210.838
   target:
-    north_m: -1302.21
-    east_m: -583.51
-    alt_m: 185.59
+    north_m: -1222.05
+    east_m: -784.84
+    alt_m: 157.9
   sensors:
+  - radar
   - adsb

@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: val-00041
-description: 'generated: vertical, noncooperative, conflict'
-duration_s: 94.9
+description: 'generated: crossing, noncooperative, conflict'
+duration_s: 86.4
 aircraft:
 - id: uav1
   start:
-    north_m: -769.2
-    east_m: 574.16
-    alt_m: 255.23
-    airspeed_mps: 21.709
-    heading_deg: 323.261
+    north_m: -218.95
+    east_m: -739.74
+    alt_m: 273.95
+    airspeed_mps: 19.483
+    heading_deg: 73.512
   target:
-    north_m: 1276.11
-    east_m: -952.54
-    alt_m: 255.23
+    north_m: 526.7
+    east_m: 1779.51
+    alt_m: 273.95
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: 281.28
-    east_m: -1049.3
-    alt_m: 149.78
-    airspeed_mps: 25.127
-    heading_deg: 110.24
+    north_m: -56.76
+    east_m: 817.79
+    alt_m: 261.04
+    airspeed_mps: 22.829
+    heading_deg: 275.498
   target:
-    north_m: -553.65
-    east_m: 1215.11
-    alt_m: 346.79
-  climb_max_mps: 2.289
+    north_m: 126.11
+    east_m: -1082.06
+    alt_m: 261.04
   sensors:
   - radar
   avoidance: false

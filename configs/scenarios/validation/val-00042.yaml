@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00042
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 98.5
+description: 'generated: crossing, noncooperative, conflict'
+duration_s: 87.6
 aircraft:
 - id: uav1
   start:
-    north_m: -736.91
-    east_m: -686.36
-    alt_m: 170.95
-    airspeed_mps: 22.055
-    heading_deg: 42.966
+    north_m: -781.63
+    east_m: -177.51
+    alt_m: 186.62
+    airspeed_mps: 20.524
+    heading_deg: 12.795
   target:
-    north_m: 906.37
-    east_m: 844.19
-    alt_m: 170.95
+    north_m: 1365.28
+    east_m: 310.06
+    alt_m: 186.62
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -69.21
-    east_m: -1212.65
-    alt_m: 195.32
-    airspeed_mps: 25.802
-    heading_deg: 87.205
+    north_m: 792.55
+    east_m: -202.29
+    alt_m: 188.97
+    airspeed_mps: 21.068
+    heading_deg: 170.572
   target:
-    north_m: 81.42
-    east_m: 1873.0
-    alt_m: 195.32
+    north_m: -1084.01
+    east_m: 109.33
+    alt_m: 188.97
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,32 +1,32 @@
 format: fisra-scenario/1
 name: val-00043
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 89.0
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 92.3
 aircraft:
 - id: uav1
   start:
-    north_m: -810.82
-    east_m: -378.83
-    alt_m: 269.14
-    airspeed_mps: 22.503
-    heading_deg: 25.043
+    north_m: 1153.18
+    east_m: 98.74
+    alt_m: 151.75
+    airspeed_mps: 28.533
+    heading_deg: 184.894
   target:
-    north_m: 1477.99
-    east_m: 690.54
-    alt_m: 269.14
+    north_m: -1635.43
+    east_m: -140.03
+    alt_m: 151.75
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: -559.61
-    east_m: 509.85
-    alt_m: 251.44
-    airspeed_mps: 21.11
-    heading_deg: 321.701
+    north_m: -846.52
+    east_m: 118.56
+    alt_m: 141.63
+    airspeed_mps: 19.305
+    heading_deg: 356.979
   target:
-    north_m: 1221.97
-    east_m: -897.14
-    alt_m: 251.44
+    north_m: 1415.26
+    east_m: -0.8
+    alt_m: 141.63
   sensors:
   - radar
   avoidance: false

@@ -1,32 +1,33 @@
 format: fisra-scenario/1
 name: val-00045
-description: 'generated: vertical, adsb-only, conflict'
-duration_s: 95.1
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 88.3
 aircraft:
 - id: uav1
   start:
-    north_m: -672.14
-    east_m: -583.02
-    alt_m: 256.93
-    airspeed_mps: 19.232
-    heading_deg: 40.938
+    north_m: -976.12
+    east_m: 301.87
+    alt_m: 161.37
+    airspeed_mps: 26.416
+    heading_deg: 342.815
   target:
-    north_m: 1168.66
-    east_m: 1013.7
-    alt_m: 256.93
+    north_m: 1658.56
+    east_m: -512.92
+    alt_m: 161.37
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 939.14
-    east_m: -361.19
-    alt_m: 124.18
-    airspeed_mps: 22.996
-    heading_deg: 159.462
+    north_m: 739.84
+    east_m: 599.66
+    alt_m: 180.23
+    airspeed_mps: 26.324
+    heading_deg: 224.729
   target:
-    north_m: -1436.14
-    east_m: 528.68
-    alt_m: 344.3
-  climb_max_mps: 2.184
+    north_m: -1104.87
+    east_m: -1227.69
+    alt_m: 180.23
   sensors:
+  - radar
   - adsb

@@ -1,31 +1,31 @@
 format: fisra-scenario/1
 name: val-00048
-description: 'generated: crossing, adsb-only, conflict'
-duration_s: 96.3
+description: 'generated: overtaking, adsb-only, conflict'
+duration_s: 93.8
 aircraft:
 - id: uav1
   start:
-    north_m: -384.48
-    east_m: -1040.35
-    alt_m: 207.97
-    airspeed_mps: 25.092
-    heading_deg: 69.717
+    north_m: -672.18
+    east_m: 525.6
+    alt_m: 179.18
+    airspeed_mps: 18.607
+    heading_deg: 321.977
   target:
-    north_m: 584.78
-    east_m: 1582.33
-    alt_m: 207.97
+    north_m: 1143.86
+    east_m: -894.42
+    alt_m: 179.18
   sensors:
   - adsb
 - id: uav2
   start:
-    north_m: 954.97
-    east_m: 140.7
-    alt_m: 218.03
-    airspeed_mps: 19.595
-    heading_deg: 192.766
+    north_m: -730.83
+    east_m: 842.9
+    alt_m: 180.22
+    airspeed_mps: 28.059
+    heading_deg: 315.275
   target:
-    north_m: -1572.11
-    east_m: -431.87
-    alt_m: 218.03
+    north_m: 1393.05
+    east_m: -1260.66
+    alt_m: 180.22
   sensors:
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00049
 description: 'generated: head-on, cooperative, conflict'
-duration_s: 94.6
+duration_s: 91.3
 aircraft:
 - id: uav1
   start:
-    north_m: -697.85
-    east_m: -614.34
-    alt_m: 249.73
-    airspeed_mps: 21.341
-    heading_deg: 41.358
+    north_m: 457.46
+    east_m: 887.43
+    alt_m: 198.9
+    airspeed_mps: 24.327
+    heading_deg: 242.729
   target:
-    north_m: 977.23
-    east_m: 860.28
-    alt_m: 249.73
+    north_m: -770.23
+    east_m: -1494.16
+    alt_m: 198.9
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 802.9
-    east_m: 496.99
-    alt_m: 258.04
-    airspeed_mps: 22.241
-    heading_deg: 213.772
+    north_m: -426.21
+    east_m: -725.48
+    alt_m: 180.52
+    airspeed_mps: 19.052
+    heading_deg: 66.746
   target:
-    north_m: -886.62
-    east_m: -632.84
-    alt_m: 258.04
+    north_m: 678.01
+    east_m: 1844.2
+    alt_m: 180.52
   sensors:
   - radar
   - adsb

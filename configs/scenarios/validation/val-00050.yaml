@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: val-00050
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 100.9
+description: 'generated: vertical, adsb-only, conflict'
+duration_s: 93.2
 aircraft:
 - id: uav1
   start:
-    north_m: 314.35
-    east_m: -1345.86
-    alt_m: 186.41
-    airspeed_mps: 29.333
-    heading_deg: 103.147
+    north_m: -665.69
+    east_m: 780.09
+    alt_m: 248.06
+    airspeed_mps: 25.859
+    heading_deg: 310.476
   target:
-    north_m: -442.21
-    east_m: 1893.29
-    alt_m: 186.41
+    north_m: 751.9
+    east_m: -881.11
+    alt_m: 248.06
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -46.22
-    east_m: 1174.65
-    alt_m: 171.75
-    airspeed_mps: 25.072
-    heading_deg: 274.915
+    north_m: 283.44
+    east_m: -919.52
+    alt_m: 353.57
+    airspeed_mps: 22.439
+    heading_deg: 111.135
   target:
-    north_m: 186.79
-    east_m: -1534.67
-    alt_m: 171.75
+    north_m: -585.22
+    east_m: 1327.57
+    alt_m: 153.4
+  climb_max_mps: 2.366
   sensors:
-  - radar
   - adsb

@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: val-00052
-description: 'generated: crossing, radar-only, conflict'
-duration_s: 89.4
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 108.2
 aircraft:
 - id: uav1
   start:
-    north_m: -443.55
-    east_m: -958.24
-    alt_m: 232.99
-    airspeed_mps: 26.859
-    heading_deg: 65.161
+    north_m: 1082.93
+    east_m: -125.42
+    alt_m: 188.78
+    airspeed_mps: 19.393
+    heading_deg: 173.394
   target:
-    north_m: 732.09
-    east_m: 1581.57
-    alt_m: 232.99
+    north_m: -1328.68
+    east_m: 153.88
+    alt_m: 188.78
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 42.66
-    east_m: 1095.18
-    alt_m: 212.38
-    airspeed_mps: 29.958
-    heading_deg: 270.992
+    north_m: -1056.67
+    east_m: 829.76
+    alt_m: 189.35
+    airspeed_mps: 26.892
+    heading_deg: 322.84
   target:
-    north_m: 84.88
-    east_m: -1341.97
-    alt_m: 212.38
+    north_m: 1092.9
+    east_m: -799.48
+    alt_m: 189.35
   sensors:
   - radar
+  - adsb

@@ -1,48 +1,33 @@
 format: fisra-scenario/1
 name: val-00053
-description: 'generated: converging, noncooperative, conflict'
-duration_s: 94.1
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 92.4
 aircraft:
 - id: uav1
   start:
-    north_m: -337.04
-    east_m: -810.89
-    alt_m: 280.58
-    airspeed_mps: 19.396
-    heading_deg: 67.231
+    north_m: -1010.31
+    east_m: -389.73
+    alt_m: 193.83
+    airspeed_mps: 28.248
+    heading_deg: 21.094
   target:
-    north_m: 601.95
-    east_m: 1426.24
-    alt_m: 280.58
+    north_m: 1074.92
+    east_m: 414.65
+    alt_m: 193.83
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 991.71
-    east_m: 103.49
-    alt_m: 279.4
-    airspeed_mps: 22.292
-    heading_deg: 186.326
+    north_m: -746.7
+    east_m: -802.32
+    alt_m: 199.96
+    airspeed_mps: 25.711
+    heading_deg: 47.731
   target:
-    north_m: -1794.22
-    east_m: -205.38
-    alt_m: 279.4
+    north_m: 962.67
+    east_m: 1078.31
+    alt_m: 199.96
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
-- id: uav3
-  start:
-    north_m: -799.43
-    east_m: 659.2
-    alt_m: 260.92
-    airspeed_mps: 23.426
-    heading_deg: 320.244
-  target:
-    north_m: 1433.66
-    east_m: -1198.46
-    alt_m: 260.92
-  sensors:
-  - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00055
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 92.5
+description: 'generated: overtaking, cooperative, conflict'
+duration_s: 88.1
 aircraft:
 - id: uav1
   start:
-    north_m: 390.07
-    east_m: 1169.44
-    alt_m: 141.15
-    airspeed_mps: 29.78
-    heading_deg: 251.554
+    north_m: -685.47
+    east_m: 408.5
+    alt_m: 266.62
+    airspeed_mps: 19.91
+    heading_deg: 329.208
   target:
-    north_m: -608.97
-    east_m: -1825.73
-    alt_m: 141.15
+    north_m: 1272.14
+    east_m: -758.12
+    alt_m: 266.62
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -428.28
-    east_m: -945.33
-    alt_m: 137.65
-    airspeed_mps: 26.675
-    heading_deg: 71.779
+    north_m: -996.78
+    east_m: 795.03
+    alt_m: 251.16
+    airspeed_mps: 34.0
+    heading_deg: 324.839
   target:
-    north_m: 243.43
-    east_m: 1095.16
-    alt_m: 137.65
+    north_m: 1679.18
+    east_m: -1089.93
+    alt_m: 251.16
   sensors:
   - radar
   - adsb

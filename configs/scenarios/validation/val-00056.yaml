@@ -1,34 +1,61 @@
 format: fisra-scenario/1
 name: val-00056
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 96.4
+description: 'generated: converging, cooperative, conflict'
+duration_s: 102.1
 aircraft:
 - id: uav1
   start:
-    north_m: -1108.14
-    east_m: 273.67
-    alt_m: 194.04
-    airspeed_mps: 25.471
-    heading_deg: 346.128
+    north_m: -1167.31
+    east_m: -491.48
+    alt_m: 179.1
+    airspeed_mps: 27.591
+    heading_deg: 22.924
   target:
-    north_m: 1799.9
-    east_m: -444.51
-    alt_m: 194.04
+    north_m: 1299.78
+    east_m: 551.86
+    alt_m: 179.1
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -781.22
-    east_m: 620.38
-    alt_m: 122.06
-    airspeed_mps: 24.703
-    heading_deg: 322.058
+    north_m: 599.18
+    east_m: -1111.73
+    alt_m: 188.05
+    airspeed_mps: 29.031
+    heading_deg: 118.324
   target:
-    north_m: 1375.38
-    east_m: -1061.04
-    alt_m: 237.83
-  climb_max_mps: 1.095
+    north_m: -470.23
+    east_m: 872.41
+    alt_m: 188.05
+  sensors:
+  - radar
+  - adsb
+- id: uav3
+  start:
+    north_m: 1018.49
+    east_m: 707.21
+    alt_m: 188.36
+    airspeed_mps: 27.594
+    heading_deg: 214.082
+  target:
+    north_m: -1013.7
+    east_m: -667.77
+    alt_m: 188.36
+  sensors:
+  - radar
+  - adsb
+- id: uav4
+  start:
+    north_m: -814.41
+    east_m: 987.57
+    alt_m: 188.32
+    airspeed_mps: 27.34
+    heading_deg: 309.476
+  target:
+    north_m: 1023.38
+    east_m: -1243.77
+    alt_m: 188.32
   sensors:
   - radar
   - adsb

@@ -1,33 +1,44 @@
 format: fisra-scenario/1
 name: val-00057
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 107.1
+description: 'generated: converging, adsb-only, conflict'
+duration_s: 96.8
 aircraft:
 - id: uav1
   start:
-    north_m: -108.34
-    east_m: -1161.25
-    alt_m: 184.58
-    airspeed_mps: 22.907
-    heading_deg: 84.67
+    north_m: 167.16
+    east_m: 924.07
+    alt_m: 263.08
+    airspeed_mps: 20.659
+    heading_deg: 259.115
   target:
-    north_m: 110.81
-    east_m: 1187.74
-    alt_m: 184.58
+    north_m: -230.04
+    east_m: -1141.55
+    alt_m: 263.08
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 82.62
-    east_m: 1440.33
-    alt_m: 207.18
-    airspeed_mps: 28.383
-    heading_deg: 267.852
+    north_m: -1010.46
+    east_m: -338.65
+    alt_m: 259.79
+    airspeed_mps: 22.761
+    heading_deg: 18.958
   target:
-    north_m: -39.99
-    east_m: -1828.58
-    alt_m: 207.18
+    north_m: 1819.46
+    east_m: 633.45
+    alt_m: 259.79
   sensors:
-  - radar
+  - adsb
+- id: uav3
+  start:
+    north_m: 783.75
+    east_m: -659.16
+    alt_m: 277.21
+    airspeed_mps: 23.33
+    heading_deg: 139.79
+  target:
+    north_m: -969.23
+    east_m: 822.77
+    alt_m: 277.21
+  sensors:
   - adsb

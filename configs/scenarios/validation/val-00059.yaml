@@ -1,34 +1,33 @@
 format: fisra-scenario/1
 name: val-00059
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 108.1
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 87.0
 aircraft:
 - id: uav1
   start:
-    north_m: -1171.64
-    east_m: -383.81
-    alt_m: 212.55
-    airspeed_mps: 22.947
-    heading_deg: 18.138
+    north_m: -1098.08
+    east_m: 202.24
+    alt_m: 277.35
+    airspeed_mps: 29.837
+    heading_deg: 349.564
   target:
-    north_m: 1756.89
-    east_m: 575.52
-    alt_m: 212.55
+    north_m: 1805.21
+    east_m: -332.47
+    alt_m: 277.35
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 742.62
-    east_m: -1071.35
-    alt_m: 304.59
-    airspeed_mps: 24.05
-    heading_deg: 125.872
+    north_m: 783.57
+    east_m: -338.54
+    alt_m: 270.41
+    airspeed_mps: 21.61
+    heading_deg: 163.812
   target:
-    north_m: -1134.59
-    east_m: 1524.55
-    alt_m: 160.37
-  climb_max_mps: 1.304
+    north_m: -1702.2
+    east_m: 383.09
+    alt_m: 270.41
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: val-00060
-description: 'generated: head-on, radar-only, conflict'
-duration_s: 106.5
+description: 'generated: head-on, cooperative, conflict'
+duration_s: 85.8
 aircraft:
 - id: uav1
   start:
-    north_m: -982.22
-    east_m: 1004.27
-    alt_m: 247.92
-    airspeed_mps: 27.34
-    heading_deg: 314.364
+    north_m: -255.91
+    east_m: 698.74
+    alt_m: 266.93
+    airspeed_mps: 19.631
+    heading_deg: 290.115
   target:
-    north_m: 1373.95
-    east_m: -1404.79
-    alt_m: 247.92
+    north_m: 398.02
+    east_m: -1086.74
+    alt_m: 266.93
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 1008.77
-    east_m: -840.24
-    alt_m: 272.46
-    airspeed_mps: 25.281
-    heading_deg: 141.333
+    north_m: 108.89
+    east_m: -884.13
+    alt_m: 272.57
+    airspeed_mps: 24.802
+    heading_deg: 104.523
   target:
-    north_m: -1545.68
-    east_m: 1203.82
-    alt_m: 272.46
+    north_m: -417.01
+    east_m: 1146.0
+    alt_m: 272.57
   sensors:
   - radar
+  - adsb

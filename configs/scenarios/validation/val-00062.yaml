@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00062
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 95.4
+description: 'generated: overtaking, noncooperative, conflict'
+duration_s: 86.2
 aircraft:
 - id: uav1
   start:
-    north_m: -192.07
-    east_m: 1186.91
-    alt_m: 214.54
-    airspeed_mps: 27.896
-    heading_deg: 279.192
+    north_m: -747.3
+    east_m: 64.54
+    alt_m: 249.46
+    airspeed_mps: 18.874
+    heading_deg: 355.064
   target:
-    north_m: 277.53
-    east_m: -1715.02
-    alt_m: 214.54
+    north_m: 1782.43
+    east_m: -153.93
+    alt_m: 249.46
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 877.94
-    east_m: -85.06
-    alt_m: 211.75
-    airspeed_mps: 21.408
-    heading_deg: 179.777
+    north_m: -1091.19
+    east_m: 8.13
+    alt_m: 251.48
+    airspeed_mps: 31.123
+    heading_deg: 0.164
   target:
-    north_m: -1556.62
-    east_m: -75.59
-    alt_m: 211.75
+    north_m: 1337.81
+    east_m: 15.07
+    alt_m: 251.48
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

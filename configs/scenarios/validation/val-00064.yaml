@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00064
 description: 'generated: overtaking, cooperative, conflict'
-duration_s: 90.9
+duration_s: 86.4
 aircraft:
 - id: uav1
   start:
-    north_m: 774.75
-    east_m: 429.58
-    alt_m: 132.32
-    airspeed_mps: 21.561
-    heading_deg: 209.007
+    north_m: -679.86
+    east_m: 426.17
+    alt_m: 181.65
+    airspeed_mps: 20.557
+    heading_deg: 327.919
   target:
-    north_m: -1286.49
-    east_m: -713.32
-    alt_m: 132.32
+    north_m: 1553.79
+    east_m: -973.99
+    alt_m: 181.65
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 993.72
-    east_m: 744.32
-    alt_m: 117.14
-    airspeed_mps: 31.922
-    heading_deg: 218.425
+    north_m: -1099.29
+    east_m: 634.64
+    alt_m: 173.9
+    airspeed_mps: 34.0
+    heading_deg: 333.823
   target:
-    north_m: -872.98
-    east_m: -736.53
-    alt_m: 117.14
+    north_m: 1757.63
+    east_m: -769.74
+    alt_m: 173.9
   sensors:
   - radar
   - adsb

@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: val-00068
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 88.5
+description: 'generated: head-on, adsb-only, conflict'
+duration_s: 95.9
 aircraft:
 - id: uav1
   start:
-    north_m: -566.81
-    east_m: 833.98
-    alt_m: 128.95
-    airspeed_mps: 25.671
-    heading_deg: 304.202
+    north_m: 880.62
+    east_m: -278.81
+    alt_m: 181.21
+    airspeed_mps: 19.931
+    heading_deg: 162.432
   target:
-    north_m: 1030.81
-    east_m: -1516.69
-    alt_m: 128.95
+    north_m: -1524.49
+    east_m: 482.66
+    alt_m: 181.21
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 1119.63
-    east_m: -205.15
-    alt_m: 140.43
-    airspeed_mps: 29.801
-    heading_deg: 171.771
+    north_m: -1175.08
+    east_m: 315.77
+    alt_m: 178.84
+    airspeed_mps: 27.372
+    heading_deg: 347.506
   target:
-    north_m: -1942.96
-    east_m: 237.75
-    alt_m: 140.43
+    north_m: 1958.43
+    east_m: -378.57
+    alt_m: 178.84
   sensors:
-  - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

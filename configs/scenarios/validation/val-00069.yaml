@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: val-00069
-description: 'generated: crossing, radar-only, conflict'
-duration_s: 85.3
+description: 'generated: crossing, noncooperative, conflict'
+duration_s: 90.6
 aircraft:
 - id: uav1
   start:
-    north_m: 648.36
-    east_m: 308.07
-    alt_m: 195.11
-    airspeed_mps: 18.782
-    heading_deg: 205.415
+    north_m: -15.78
+    east_m: 863.18
+    alt_m: 139.13
+    airspeed_mps: 21.489
+    heading_deg: 271.047
   target:
-    north_m: -948.67
-    east_m: -450.77
-    alt_m: 195.11
+    north_m: 21.53
+    east_m: -1177.68
+    alt_m: 139.13
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: 236.39
-    east_m: -660.84
-    alt_m: 181.66
-    airspeed_mps: 19.894
-    heading_deg: 114.866
+    north_m: -1077.01
+    east_m: 126.81
+    alt_m: 114.96
+    airspeed_mps: 24.64
+    heading_deg: 357.282
   target:
-    north_m: -811.82
-    east_m: 1600.8
-    alt_m: 181.66
+    north_m: 1703.18
+    east_m: -5.16
+    alt_m: 114.96
   sensors:
   - radar
+  avoidance: false
+  adsb_out: false

@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: val-00070
-description: 'generated: head-on, adsb-only, conflict'
-duration_s: 95.0
+description: 'generated: overtaking, noncooperative, conflict'
+duration_s: 89.2
 aircraft:
 - id: uav1
   start:
-    north_m: 576.25
-    east_m: -656.38
-    alt_m: 143.58
-    airspeed_mps: 18.23
-    heading_deg: 131.281
+    north_m: -791.98
+    east_m: -12.98
+    alt_m: 194.7
+    airspeed_mps: 18.733
+    heading_deg: 0.939
   target:
-    north_m: -1311.0
-    east_m: 1493.29
-    alt_m: 143.58
+    north_m: 1727.8
+    east_m: 28.31
+    alt_m: 194.7
   sensors:
-  - adsb
+  - radar
 - id: uav2
   start:
-    north_m: -805.93
-    east_m: 983.11
-    alt_m: 131.31
-    airspeed_mps: 29.239
-    heading_deg: 311.468
+    north_m: -1191.2
+    east_m: -107.88
+    alt_m: 184.67
+    airspeed_mps: 31.955
+    heading_deg: 5.989
   target:
-    north_m: 1354.82
-    east_m: -1461.92
-    alt_m: 131.31
+    north_m: 1457.57
+    east_m: 170.0
+    alt_m: 184.67
   sensors:
-  - adsb
+  - radar
+  avoidance: false
+  adsb_out: false

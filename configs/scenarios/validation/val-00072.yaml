@@ -1,61 +1,61 @@
 format: fisra-scenario/1
 name: val-00072
 description: 'generated: converging, cooperative, conflict'
-duration_s: 107.2
+duration_s: 105.6
 aircraft:
 - id: uav1
   start:
-    north_m: 931.21
-    east_m: -547.74
-    alt_m: 172.58
-    airspeed_mps: 19.711
-    heading_deg: 149.076
+    north_m: 830.9
+    east_m: 1070.81
+    alt_m: 227.74
+    airspeed_mps: 26.932
+    heading_deg: 232.023
   target:
-    north_m: -1077.75
-    east_m: 655.74
-    alt_m: 172.58
+    north_m: -1126.05
+    east_m: -1436.04
+    alt_m: 227.74
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 406.28
-    east_m: 1286.9
-    alt_m: 169.56
-    airspeed_mps: 28.422
-    heading_deg: 252.433
+    north_m: -778.72
+    east_m: 808.8
+    alt_m: 240.79
+    airspeed_mps: 21.562
+    heading_deg: 313.909
   target:
-    north_m: -379.21
-    east_m: -1194.15
-    alt_m: 169.56
+    north_m: 1032.28
+    east_m: -1072.53
+    alt_m: 240.79
   sensors:
   - radar
   - adsb
 - id: uav3
   start:
-    north_m: -1315.5
-    east_m: 344.96
-    alt_m: 180.14
-    airspeed_mps: 26.728
-    heading_deg: 345.815
+    north_m: -1104.62
+    east_m: -748.67
+    alt_m: 242.67
+    airspeed_mps: 26.756
+    heading_deg: 34.205
   target:
-    north_m: 1675.08
-    east_m: -410.92
-    alt_m: 180.14
+    north_m: 1418.42
+    east_m: 966.3
+    alt_m: 242.67
   sensors:
   - radar
   - adsb
 - id: uav4
   start:
-    north_m: -473.4
-    east_m: -1216.81
-    alt_m: 161.99
-    airspeed_mps: 26.81
-    heading_deg: 68.779
+    north_m: 982.54
+    east_m: -911.84
+    alt_m: 221.14
+    airspeed_mps: 29.43
+    heading_deg: 137.134
   target:
-    north_m: 396.62
-    east_m: 1023.76
-    alt_m: 161.99
+    north_m: -816.68
+    east_m: 758.14
+    alt_m: 221.14
   sensors:
   - radar
   - adsb

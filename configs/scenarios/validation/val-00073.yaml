@@ -1,32 +1,34 @@
 format: fisra-scenario/1
 name: val-00073
-description: 'generated: vertical, adsb-only, conflict'
-duration_s: 91.1
+description: 'generated: vertical, cooperative, conflict'
+duration_s: 88.6
 aircraft:
 - id: uav1
   start:
-    north_m: -718.48
-    east_m: 653.44
-    alt_m: 264.08
-    airspeed_mps: 23.432
-    heading_deg: 317.714
+    north_m: 186.14
+    east_m: -769.14
+    alt_m: 136.89
+    airspeed_mps: 19.655
+    heading_deg: 103.605
   target:
-    north_m: 1317.56
-    east_m: -1198.29
-    alt_m: 264.08
+    north_m: -290.32
+    east_m: 1199.59
+    alt_m: 136.89
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -519.28
-    east_m: 966.76
-    alt_m: 328.54
-    airspeed_mps: 29.414
-    heading_deg: 300.084
+    north_m: -127.31
+    east_m: 833.67
+    alt_m: 38.17
+    airspeed_mps: 20.997
+    heading_deg: 283.131
   target:
-    north_m: 863.31
-    east_m: -1419.86
-    alt_m: 211.21
-  climb_max_mps: 1.322
+    north_m: 429.34
+    east_m: -1552.63
+    alt_m: 208.12
+  climb_max_mps: 1.781
   sensors:
+  - radar
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00076
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 98.6
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 85.5
 aircraft:
 - id: uav1
   start:
-    north_m: 811.68
-    east_m: -510.63
-    alt_m: 139.1
-    airspeed_mps: 19.365
-    heading_deg: 147.826
+    north_m: 212.63
+    east_m: -775.92
+    alt_m: 255.82
+    airspeed_mps: 21.34
+    heading_deg: 105.324
   target:
-    north_m: -1639.68
-    east_m: 1031.53
-    alt_m: 139.1
+    north_m: -444.48
+    east_m: 1622.03
+    alt_m: 255.82
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -1010.94
-    east_m: 695.12
-    alt_m: 129.35
-    airspeed_mps: 27.074
-    heading_deg: 327.194
+    north_m: -378.79
+    east_m: -735.78
+    alt_m: 257.59
+    airspeed_mps: 25.404
+    heading_deg: 66.068
   target:
-    north_m: 1459.51
-    east_m: -897.35
-    alt_m: 129.35
+    north_m: 647.93
+    east_m: 1577.62
+    alt_m: 257.59
   sensors:
   - radar
   - adsb

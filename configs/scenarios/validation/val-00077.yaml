@@ -1,31 +1,31 @@
 format: fisra-scenario/1
 name: val-00077
-description: 'generated: head-on, radar-only, conflict'
-duration_s: 105.5
+description: 'generated: head-on, adsb-only, conflict'
+duration_s: 102.1
 aircraft:
 - id: uav1
   start:
-    north_m: -896.93
-    east_m: 969.06
-    alt_m: 251.59
-    airspeed_mps: 27.357
-    heading_deg: 312.786
+    north_m: -932.32
+    east_m: -850.56
+    alt_m: 257.95
+    airspeed_mps: 26.488
+    heading_deg: 42.374
   target:
-    north_m: 980.68
-    east_m: -1059.54
-    alt_m: 251.59
+    north_m: 1253.0
+    east_m: 1143.12
+    alt_m: 257.95
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 543.05
-    east_m: -901.92
-    alt_m: 230.43
-    airspeed_mps: 18.819
-    heading_deg: 125.514
+    north_m: 701.81
+    east_m: 869.9
+    alt_m: 255.88
+    airspeed_mps: 23.165
+    heading_deg: 231.918
   target:
-    north_m: -1076.94
-    east_m: 1368.02
-    alt_m: 230.43
+    north_m: -922.71
+    east_m: -1203.29
+    alt_m: 255.88
   sensors:
-  - radar
+  - adsb

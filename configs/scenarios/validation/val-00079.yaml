@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00079
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 94.4
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 92.6
 aircraft:
 - id: uav1
   start:
-    north_m: 454.48
-    east_m: 924.45
-    alt_m: 203.36
-    airspeed_mps: 23.677
-    heading_deg: 243.821
+    north_m: -128.85
+    east_m: -943.36
+    alt_m: 254.16
+    airspeed_mps: 23.779
+    heading_deg: 82.222
   target:
-    north_m: -766.34
-    east_m: -1558.82
-    alt_m: 203.36
+    north_m: 151.5
+    east_m: 1109.18
+    alt_m: 254.16
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 599.58
-    east_m: -532.64
-    alt_m: 221.44
-    airspeed_mps: 18.4
-    heading_deg: 144.038
+    north_m: 233.86
+    east_m: 815.2
+    alt_m: 268.27
+    airspeed_mps: 19.148
+    heading_deg: 258.363
   target:
-    north_m: -1550.1
-    east_m: 1027.03
-    alt_m: 221.44
+    north_m: -195.8
+    east_m: -1271.02
+    alt_m: 268.27
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

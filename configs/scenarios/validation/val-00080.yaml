@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: val-00080
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 86.6
+description: 'generated: vertical, cooperative, conflict'
+duration_s: 85.7
 aircraft:
 - id: uav1
   start:
-    north_m: 792.93
-    east_m: -68.94
-    alt_m: 130.18
-    airspeed_mps: 20.178
-    heading_deg: 175.031
+    north_m: 1063.41
+    east_m: 158.9
+    alt_m: 162.76
+    airspeed_mps: 29.503
+    heading_deg: 188.499
   target:
-    north_m: -1866.39
-    east_m: 162.27
-    alt_m: 130.18
+    north_m: -1766.07
+    east_m: -263.89
+    alt_m: 162.76
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 359.85
-    east_m: -691.92
-    alt_m: 127.01
-    airspeed_mps: 21.874
-    heading_deg: 119.823
+    north_m: 97.28
+    east_m: 1115.87
+    alt_m: 286.27
+    airspeed_mps: 29.574
+    heading_deg: 267.132
   target:
-    north_m: -901.71
-    east_m: 1508.81
-    alt_m: 127.01
+    north_m: -40.25
+    east_m: -1629.55
+    alt_m: 75.13
+  climb_max_mps: 2.191
   sensors:
   - radar
   - adsb

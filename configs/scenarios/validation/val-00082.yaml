@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: val-00082
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 100.1
+description: 'generated: head-on, adsb-only, conflict'
+duration_s: 107.6
 aircraft:
 - id: uav1
   start:
-    north_m: -453.49
-    east_m: -1042.02
-    alt_m: 134.64
-    airspeed_mps: 23.504
-    heading_deg: 66.481
+    north_m: 1263.48
+    east_m: 733.02
+    alt_m: 198.67
+    airspeed_mps: 28.53
+    heading_deg: 210.121
   target:
-    north_m: 794.08
-    east_m: 1824.62
-    alt_m: 134.64
+    north_m: -1589.13
+    east_m: -921.94
+    alt_m: 198.67
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -972.63
-    east_m: -473.09
-    alt_m: 122.15
-    airspeed_mps: 25.412
-    heading_deg: 27.898
+    north_m: -980.66
+    east_m: -680.15
+    alt_m: 184.08
+    airspeed_mps: 23.44
+    heading_deg: 35.087
   target:
-    north_m: 1584.99
-    east_m: 880.97
-    alt_m: 122.15
+    north_m: 991.43
+    east_m: 705.17
+    alt_m: 184.08
   sensors:
-  - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

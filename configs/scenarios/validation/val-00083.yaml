@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00083
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 87.8
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 85.7
 aircraft:
 - id: uav1
   start:
-    north_m: -701.38
-    east_m: 285.04
-    alt_m: 154.99
-    airspeed_mps: 18.681
-    heading_deg: 337.883
+    north_m: -775.35
+    east_m: 107.13
+    alt_m: 147.24
+    airspeed_mps: 20.45
+    heading_deg: 352.134
   target:
-    north_m: 1111.63
-    east_m: -451.77
-    alt_m: 154.99
+    north_m: 1667.72
+    east_m: -230.42
+    alt_m: 147.24
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -923.76
-    east_m: -580.23
-    alt_m: 163.76
-    airspeed_mps: 26.982
-    heading_deg: 34.364
+    north_m: 137.42
+    east_m: -749.57
+    alt_m: 154.64
+    airspeed_mps: 19.268
+    heading_deg: 101.169
   target:
-    north_m: 1340.76
-    east_m: 968.23
-    alt_m: 163.76
+    north_m: -361.75
+    east_m: 1778.54
+    alt_m: 154.64
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,61 +1,57 @@
 format: fisra-scenario/1
 name: val-00085
-description: 'generated: converging, cooperative, conflict'
-duration_s: 91.7
+description: 'generated: converging, adsb-only, conflict'
+duration_s: 109.2
 aircraft:
 - id: uav1
   start:
-    north_m: -69.48
-    east_m: -1100.89
-    alt_m: 211.02
-    airspeed_mps: 27.428
-    heading_deg: 89.144
+    north_m: 342.96
+    east_m: -1401.04
+    alt_m: 183.55
+    airspeed_mps: 29.299
+    heading_deg: 105.426
   target:
-    north_m: -27.74
-    east_m: 1691.57
-    alt_m: 211.02
+    north_m: -386.74
+    east_m: 1243.44
+    alt_m: 183.55
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 790.02
-    east_m: -320.2
-    alt_m: 221.39
-    airspeed_mps: 19.202
-    heading_deg: 157.6
+    north_m: 1257.17
+    east_m: 454.36
+    alt_m: 198.16
+    airspeed_mps: 26.787
+    heading_deg: 199.873
   target:
-    north_m: -1047.1
-    east_m: 437.0
-    alt_m: 221.39
+    north_m: -1187.05
+    east_m: -429.11
+    alt_m: 198.16
   sensors:
-  - radar
   - adsb
 - id: uav3
   start:
-    north_m: 114.5
-    east_m: 1056.63
-    alt_m: 204.21
-    airspeed_mps: 25.214
-    heading_deg: 261.345
+    north_m: -548.17
+    east_m: 1236.28
+    alt_m: 198.27
+    airspeed_mps: 26.926
+    heading_deg: 292.245
   target:
-    north_m: -342.74
-    east_m: -1947.23
-    alt_m: 204.21
+    north_m: 466.49
+    east_m: -1244.52
+    alt_m: 198.27
   sensors:
-  - radar
   - adsb
 - id: uav4
   start:
-    north_m: -793.66
-    east_m: 42.78
-    alt_m: 213.45
-    airspeed_mps: 19.302
-    heading_deg: 356.366
+    north_m: -1201.8
+    east_m: -751.71
+    alt_m: 193.53
+    airspeed_mps: 27.652
+    heading_deg: 31.938
   target:
-    north_m: 2006.76
-    east_m: -135.06
-    alt_m: 213.45
+    north_m: 1443.81
+    east_m: 897.47
+    alt_m: 193.53
   sensors:
-  - radar
   - adsb

@@ -1,32 +1,33 @@
 format: fisra-scenario/1
 name: val-00086
-description: 'generated: vertical, adsb-only, conflict'
-duration_s: 86.5
+description: 'generated: head-on, cooperative, conflict'
+duration_s: 101.3
 aircraft:
 - id: uav1
   start:
-    north_m: 730.1
-    east_m: -707.48
-    alt_m: 153.29
-    airspeed_mps: 28.046
-    heading_deg: 135.901
+    north_m: 785.31
+    east_m: -731.36
+    alt_m: 255.3
+    airspeed_mps: 21.443
+    heading_deg: 137.037
   target:
-    north_m: -1070.21
-    east_m: 1037.06
-    alt_m: 153.29
+    north_m: -1437.99
+    east_m: 1339.19
+    alt_m: 255.3
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 371.76
-    east_m: -663.94
-    alt_m: 251.65
-    airspeed_mps: 20.595
-    heading_deg: 119.098
+    north_m: -954.68
+    east_m: 761.25
+    alt_m: 264.63
+    airspeed_mps: 28.002
+    heading_deg: 325.389
   target:
-    north_m: -503.79
-    east_m: 909.26
-    alt_m: 79.63
-  climb_max_mps: 1.842
+    north_m: 974.31
+    east_m: -570.03
+    alt_m: 264.63
   sensors:
+  - radar
   - adsb

@@ -1,47 +1,33 @@
 format: fisra-scenario/1
 name: val-00088
-description: 'generated: converging, cooperative, conflict'
-duration_s: 106.8
+description: 'generated: overtaking, cooperative, conflict'
+duration_s: 85.8
 aircraft:
 - id: uav1
   start:
-    north_m: -196.43
-    east_m: 1487.65
-    alt_m: 226.49
-    airspeed_mps: 29.966
-    heading_deg: 277.567
+    north_m: -747.44
+    east_m: -267.91
+    alt_m: 258.7
+    airspeed_mps: 20.888
+    heading_deg: 19.719
   target:
-    north_m: 237.44
-    east_m: -1778.59
-    alt_m: 226.49
+    north_m: 1552.53
+    east_m: 556.48
+    alt_m: 258.7
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -784.3
-    east_m: -1003.91
-    alt_m: 230.07
-    airspeed_mps: 24.55
-    heading_deg: 52.007
+    north_m: -1129.91
+    east_m: -212.71
+    alt_m: 244.7
+    airspeed_mps: 33.9
+    heading_deg: 11.274
   target:
-    north_m: 1115.11
-    east_m: 1427.87
-    alt_m: 230.07
-  sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 1258.97
-    east_m: -601.91
-    alt_m: 213.87
-    airspeed_mps: 29.299
-    heading_deg: 154.425
-  target:
-    north_m: -1177.64
-    east_m: 564.22
-    alt_m: 213.87
+    north_m: 1336.17
+    east_m: 278.9
+    alt_m: 244.7
   sensors:
   - radar
   - adsb

@@ -1,34 +1,33 @@
 format: fisra-scenario/1
 name: val-00090
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 104.5
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 87.0
 aircraft:
 - id: uav1
   start:
-    north_m: -560.35
-    east_m: -1332.63
-    alt_m: 224.42
-    airspeed_mps: 29.145
-    heading_deg: 67.194
+    north_m: 343.4
+    east_m: -651.41
+    alt_m: 131.65
+    airspeed_mps: 18.069
+    heading_deg: 117.796
   target:
-    north_m: 761.66
-    east_m: 1811.38
-    alt_m: 224.42
+    north_m: -596.85
+    east_m: 1132.21
+    alt_m: 131.65
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 1058.07
-    east_m: 373.59
-    alt_m: 62.53
-    airspeed_mps: 21.443
-    heading_deg: 204.231
+    north_m: -799.09
+    east_m: -379.66
+    alt_m: 150.64
+    airspeed_mps: 25.289
+    heading_deg: 26.637
   target:
-    north_m: -946.68
-    east_m: -528.7
-    alt_m: 331.1
-  climb_max_mps: 2.667
+    north_m: 1020.13
+    east_m: 532.79
+    alt_m: 150.64
   sensors:
   - radar
   - adsb

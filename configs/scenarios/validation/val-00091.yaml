@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00091
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 106.7
+description: 'generated: crossing, noncooperative, conflict'
+duration_s: 103.5
 aircraft:
 - id: uav1
   start:
-    north_m: -214.55
-    east_m: 1342.01
-    alt_m: 121.24
-    airspeed_mps: 29.509
-    heading_deg: 279.083
+    north_m: 181.04
+    east_m: -1195.29
+    alt_m: 219.87
+    airspeed_mps: 26.024
+    heading_deg: 98.613
   target:
-    north_m: 168.79
-    east_m: -1055.79
-    alt_m: 121.24
+    north_m: -181.96
+    east_m: 1201.37
+    alt_m: 219.87
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -956.42
-    east_m: 822.49
-    alt_m: 135.36
-    airspeed_mps: 23.919
-    heading_deg: 319.431
+    north_m: 991.21
+    east_m: 603.38
+    alt_m: 222.49
+    airspeed_mps: 22.118
+    heading_deg: 214.28
   target:
-    north_m: 1444.03
-    east_m: -1232.72
-    alt_m: 135.36
+    north_m: -1404.13
+    east_m: -1029.38
+    alt_m: 222.49
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: val-00092
-description: 'generated: overtaking, cooperative, conflict'
-duration_s: 85.8
+description: 'generated: overtaking, radar-only, conflict'
+duration_s: 92.6
 aircraft:
 - id: uav1
   start:
-    north_m: -747.44
-    east_m: -267.91
-    alt_m: 258.7
-    airspeed_mps: 20.888
-    heading_deg: 19.719
+    north_m: -804.01
+    east_m: -192.06
+    alt_m: 207.79
+    airspeed_mps: 18.315
+    heading_deg: 13.435
   target:
-    north_m: 1552.53
-    east_m: 556.48
-    alt_m: 258.7
+    north_m: 1250.57
+    east_m: 298.73
+    alt_m: 207.79
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -1129.91
-    east_m: -212.71
-    alt_m: 244.7
-    airspeed_mps: 33.9
-    heading_deg: 11.274
+    north_m: -1102.38
+    east_m: -107.5
+    alt_m: 216.72
+    airspeed_mps: 30.927
+    heading_deg: 6.343
   target:
-    north_m: 1336.17
-    east_m: 278.9
-    alt_m: 244.7
+    north_m: 1203.13
+    east_m: 148.79
+    alt_m: 216.72
   sensors:
   - radar
-  - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00095
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 103.5
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 89.5
 aircraft:
 - id: uav1
   start:
-    north_m: 181.04
-    east_m: -1195.29
-    alt_m: 219.87
-    airspeed_mps: 26.024
-    heading_deg: 98.613
+    north_m: 266.48
+    east_m: -735.35
+    alt_m: 174.46
+    airspeed_mps: 18.64
+    heading_deg: 109.92
   target:
-    north_m: -181.96
-    east_m: 1201.37
-    alt_m: 219.87
+    north_m: -397.1
+    east_m: 1095.77
+    alt_m: 174.46
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 991.21
-    east_m: 603.38
-    alt_m: 222.49
-    airspeed_mps: 22.118
-    heading_deg: 214.28
+    north_m: -630.53
+    east_m: -589.24
+    alt_m: 181.32
+    airspeed_mps: 22.182
+    heading_deg: 43.165
   target:
-    north_m: -1404.13
-    east_m: -1029.38
-    alt_m: 222.49
+    north_m: 885.17
+    east_m: 832.36
+    alt_m: 181.32
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00098
-description: 'generated: overtaking, cooperative, conflict'
-duration_s: 108.2
+description: 'generated: crossing, noncooperative, conflict'
+duration_s: 106.6
 aircraft:
 - id: uav1
   start:
-    north_m: -397.22
-    east_m: 1070.25
-    alt_m: 198.04
-    airspeed_mps: 21.283
-    heading_deg: 290.362
+    north_m: -610.59
+    east_m: 1057.27
+    alt_m: 217.82
+    airspeed_mps: 24.262
+    heading_deg: 300.007
   target:
-    north_m: 450.33
-    east_m: -1213.33
-    alt_m: 198.04
+    north_m: 702.32
+    east_m: -1216.11
+    alt_m: 217.82
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -395.06
-    east_m: 1403.82
-    alt_m: 207.49
-    airspeed_mps: 30.146
-    heading_deg: 285.743
+    north_m: -1088.59
+    east_m: -565.92
+    alt_m: 204.12
+    airspeed_mps: 24.633
+    heading_deg: 28.058
   target:
-    north_m: 394.71
-    east_m: -1397.74
-    alt_m: 207.49
+    north_m: 1038.7
+    east_m: 567.96
+    alt_m: 204.12
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false
