@@ -15,6 +15,12 @@ Threat handling for several intruders (docs/avoidance.md):
    max(HMD/DMOD, VMD/ZTHR) is largest is flown.
 With one threat this is the paper's logic exactly. ``multi_threat:
 nearest`` keeps the paper's choice (the nearest threat) for comparison.
+
+4. ``escape: vertical`` (the default) adds a vertical escape to the FIS: when
+   the flown candidate is predicted to stay inside the RA volume (worst
+   normalised miss < 1) and the ``vertical`` baseline's climb or descent
+   against the same threat is predicted to do better, the escape is flown,
+   and held until clear of conflict. ``escape: none`` is the paper's FIS alone.
 """
 
 from __future__ import annotations
@@ -32,6 +38,11 @@ from fisra_companion.core.resolution import ca_command, command_velocity, fis_in
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.fis import FIS
 
+# The escape starts when the FIS's command is predicted to miss by less than half
+# the RA volume (DMOD, ZTHR): tuned on a 500-encounter set of its own (seed 3),
+# 1.0 escaped often enough to cost more NMACs in converging encounters than it saved.
+ESCAPE_BELOW = 0.5
+
 
 @dataclass(frozen=True)
 class AvoidanceConfig:
@@ -46,6 +57,7 @@ class AvoidanceConfig:
     # (the service's traffic table, and the simulated sensors, alike).
     track_timeout_s: float = 5.0
     multi_threat: str = "best-miss"  # best-miss | nearest
+    escape: str = "vertical"  # vertical | none: the FIS's vertical escape (step 4 above)
     logic: str = (
         "fis"  # fis | vertical | perpendicular | geometric (fisra_companion.core.baselines)
     )
@@ -77,6 +89,7 @@ class _Situation:
     int_pos: np.ndarray
     int_vel: np.ndarray
     fis_lane: np.ndarray | None
+    cooperative: np.ndarray
 
     @property
     def climb_max(self) -> np.ndarray:
@@ -98,6 +111,7 @@ class Avoidance:
         self.avoiding = np.zeros(n, bool)
         self.clear_timer = np.zeros(n)
         self.alerted = np.zeros(n, bool)
+        self.escaping = np.zeros(n, bool)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
         self.lane = np.arange(n)
 
@@ -112,10 +126,12 @@ class Avoidance:
         int_vel: np.ndarray,
         seen: np.ndarray,
         fis_lane: np.ndarray | None = None,
+        cooperative: np.ndarray | None = None,
     ) -> Decision:
         """One decision cycle. Shapes: own fields (N,), intruders (N, K, 3), seen (N, K).
         ``fis_lane`` (N,) maps each ownship to its parameter lane when the FIS has
-        per-lane parameters of shape (L,)."""
+        per-lane parameters of shape (L,). ``cooperative`` (N, K) marks intruders
+        known by ADS-B (default: none), which the vertical escape leaves to the FIS."""
         own_pos = np.stack([own.p_n, own.p_e, own.p_d], -1)
         own_vel = own.velocity_ned()
         rel = relative(own_pos[:, None], own_vel[:, None], int_pos, int_vel)  # (N, K)
@@ -139,12 +155,14 @@ class Avoidance:
                 int_pos,
                 int_vel,
                 fis_lane,
+                np.zeros_like(ra) if cooperative is None else cooperative,
             )
             raw, chosen = self._resolve(sit)
 
         onset = threatened & ~self.avoiding
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.cfg.decision_period_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.cfg.clear_s)
+        self.escaping &= self.avoiding
         # Smooth the command; on onset the filter starts from the follower's command.
         a = self.cfg.decision_period_s / (self.cfg.smoothing_s + self.cfg.decision_period_s)
         start = lambda f, d: np.where(onset, d, f)  # noqa: E731
@@ -170,10 +188,10 @@ class Avoidance:
         )
         return Decision(out, self.avoiding.copy(), level, chosen)
 
-    def _candidates(self, sit: _Situation, rows, cols) -> Command:
+    def _candidates(self, sit: _Situation, rows, cols, logic: str) -> Command:
         """One candidate command per RA pair (rows, cols), from the FIS or a baseline."""
         own = sit.own
-        if self.cfg.logic == "fis":
+        if logic == "fis":
             rel = sit.rel
             pair_rel = type(rel)(
                 **{f: getattr(rel, f)[rows, cols] for f in rel.__dataclass_fields__}
@@ -184,11 +202,11 @@ class Avoidance:
             )
             fis = self.fis if sit.fis_lane is None else self.fis.take_lanes(sit.fis_lane[rows])
             return ca_command(pair_rel, own.psi[rows], own.h[rows], int_vel, fis.evaluate(inputs))
-        logic = getattr(baselines, self.cfg.logic)
+        baseline = getattr(baselines, logic)
         d = sit.desired
         wanted = Command(d.psi_c[rows], d.h_c[rows], d.va_c[rows])
         vol = self.detector.ra
-        return logic(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows, cols],
+        return baseline(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows, cols],
                      sit.int_vel[rows, cols], sit.climb_max[rows], wanted, self.gains.k_h, vol.dmod_m, vol.zthr_m)  # fmt: skip
 
     def _geometric(self, sit: _Situation):
@@ -207,13 +225,10 @@ class Avoidance:
     def _resolve(self, sit: _Situation):
         if self.cfg.logic == "geometric":
             return self._geometric(sit)
-        own, own_pos, rel, ra, seen, desired, limits = (
-            sit.own, sit.own_pos, sit.rel, sit.ra, sit.seen, sit.desired, sit.limits,
-        )  # fmt: skip
-        int_pos, int_vel = sit.int_pos, sit.int_vel
+        rel, ra, desired = sit.rel, sit.ra, sit.desired
         n, k = ra.shape
         rows, cols = np.nonzero(ra)
-        cand = self._candidates(sit, rows, cols)
+        cand = self._candidates(sit, rows, cols, self.cfg.logic)
         # Candidate commands per ownship, (N, K); non-threats cannot be chosen.
         cand_psi, cand_h, cand_v = (np.zeros((n, k)) for _ in range(3))
         cand_psi[rows, cols], cand_h[rows, cols], cand_v[rows, cols] = (
@@ -233,20 +248,9 @@ class Avoidance:
                 # Only the candidates (C of them) against every intruder: (C, K), never (K, K).
                 mr, mc = np.nonzero(ra[multi])
                 r = multi[mr]
-                per = lambda x: np.broadcast_to(np.asarray(x), (n,))[r]  # noqa: E731
-                cand_cmd = Command(
-                    cand_psi[r, mc],
-                    cand_h[r, mc],
-                    np.clip(cand_v[r, mc], per(limits.v_min_mps), per(limits.v_max_mps)),
-                )
-                vel = command_velocity(
-                    cand_cmd, own.h[r], self.gains.k_h, per(limits.climb_max_mps)
-                )
-                ra_vol = self.detector.ra
-                miss = predicted_miss(own_pos[r, None], vel[:, None], int_pos[r], int_vel[r],
-                                      ra_vol.dmod_m, ra_vol.zthr_m)  # fmt: skip
+                cand_cmd = Command(cand_psi[r, mc], cand_h[r, mc], cand_v[r, mc])
                 score = np.full((multi.size, k), -np.inf)
-                score[mr, mc] = np.where(seen[r], miss, np.inf).min(-1)  # worst miss per candidate
+                score[mr, mc] = self._worst_miss(sit, r, cand_cmd)
                 chosen[multi] = np.argmax(score, axis=-1)
         threatened = ra.any(-1)
         lane = self.lane
@@ -255,4 +259,38 @@ class Avoidance:
             h_c=np.where(threatened, cand_h[lane, chosen], desired.h_c),
             va_c=np.where(threatened, cand_v[lane, chosen], desired.va_c),
         )
+        if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
+            raw = self._escape(sit, raw, chosen)
         return raw, np.where(threatened, chosen, -1)
+
+    def _worst_miss(self, sit: _Situation, r, cmd: Command, dz_max_m=None) -> np.ndarray:
+        """(C,) worst normalised straight-line miss of candidate commands of ownships
+        ``r`` (C,) against everything each of them perceives: (C, K), never (K, K)."""
+        lim = sit.limits
+        per = lambda x: np.broadcast_to(np.asarray(x), sit.own.p_n.shape)[r]  # noqa: E731
+        cmd = Command(cmd.psi_c, cmd.h_c, np.clip(cmd.va_c, per(lim.v_min_mps), per(lim.v_max_mps)))
+        vel = command_velocity(cmd, sit.own.h[r], self.gains.k_h, per(lim.climb_max_mps))
+        vol = self.detector.ra
+        dz = None if dz_max_m is None else np.asarray(dz_max_m)[:, None]
+        miss = predicted_miss(sit.own_pos[r, None], vel[:, None], sit.int_pos[r], sit.int_vel[r],
+                              vol.dmod_m, vol.zthr_m, dz)  # fmt: skip
+        return np.where(sit.seen[r], miss, np.inf).min(-1)
+
+    def _escape(self, sit: _Situation, raw: Command, chosen: np.ndarray) -> Command:
+        """Step 4 of the module docstring: the vertical escape, per threatened ownship."""
+        r = np.nonzero(sit.ra.any(-1))[0]
+        c = chosen[r]
+        vert = self._candidates(sit, r, c, "vertical")
+        fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
+        # Climbs level off at the commanded height, so a small W_v step is not
+        # credited with an endless climb.
+        h = sit.own.h[r]
+        fis_miss = self._worst_miss(sit, r, fis, np.abs(fis.h_c - h))
+        vert_miss = self._worst_miss(sit, r, vert, np.abs(vert.h_c - h))
+        blind = ~sit.cooperative[r, c]
+        self.escaping[r] |= blind & (fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss)
+        e = self.escaping[r]
+        out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
+        for f in ("psi_c", "h_c", "va_c"):
+            getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))
+        return out

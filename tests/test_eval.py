@@ -57,7 +57,7 @@ def test_intruder_outside_radar_fov_is_seen_only_by_adsb():
     for radar, adsb, expect in [(True, False, False), (False, True, True), (True, True, True)]:
         sensors = SimulatedSensors(np.full((1, 2), radar), np.full((1, 2), adsb), active, active,
                                    RadarConfig(), AdsbConfig(), seed=0)  # fmt: skip
-        _, _, seen = sensors.perceive(0.0, state(400.0))
+        _, _, seen, _ = sensors.perceive(0.0, state(400.0))
         assert bool(seen[0, 0, 1]) is expect, (radar, adsb)
     # And straight ahead the radar alone sees it.
     sensors = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0)
@@ -79,7 +79,7 @@ def test_tracks_coast_for_the_timeout_then_are_dropped():
     radar = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0,
                              track_timeout_s=5.0)  # fmt: skip
     assert radar.perceive(0.0, state(400.0, 0.0))[2][0, 0, 1]  # dead ahead, coming south
-    pos, _, seen = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
+    pos, _, seen, _ = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
     assert seen[0, 0, 1]
     assert pos[0, 0, 1, :2] == pytest.approx([340.0, 0.0])  # where it would be by now
     assert not radar.perceive(5.5, state(290.0, 600.0))[2][0, 0, 1]  # 5.5 s unseen: dropped
@@ -100,7 +100,8 @@ def test_adsb_reports_arrive_late_and_are_extrapolated():
         p_n=[[0.0, 1000.0]], p_e=0.0, p_d=-300.0, v_a=20.0, psi=0.0, gamma=0.0, phi=0.0, phi_dot=0.0
     )
     assert not sensors.perceive(0.0, s)[2][0, 0, 1]  # the t=0 report has not arrived yet
-    pos, _vel, seen = sensors.perceive(0.6, s)  # it has now, 0.6 s old: extrapolated 12 m north
+    pos, _vel, seen, cooperative = sensors.perceive(0.6, s)  # 0.6 s old: extrapolated 12 m north
+    assert cooperative[0, 0, 1]  # an ADS-B track: the FIS's vertical escape leaves it alone
     assert seen[0, 0, 1] and pos[0, 0, 1, 0] == pytest.approx(1012.0)
 
 
@@ -167,3 +168,28 @@ def test_paper_command_writes_figures_and_table(tmp_path):
     assert "no collision avoidance" in table and "manual FIS" in table
     assert (tmp_path / "fig5-7-8-trajectories-none.png").read_bytes()[:4] == b"\x89PNG"
     assert (tmp_path / "fig6-9-uav2-states-manual.png").exists()
+
+
+def test_nmac_between_blind_aircraft_is_counted_apart(tmp_path):
+    """Two aircraft that neither avoid nor broadcast collide head-on; the equipped
+    third flies 2 km away. ``nmac`` (every pair, SPEC §3) is true; the
+    ``*_equipped`` keys, which the risk ratio and the GA use, see only the third's
+    pairs."""
+    blind = "avoidance: false, adsb_out: false, sensors: [radar]"
+    path = tmp_path / "blind-pair.yaml"
+    path.write_text(f"""format: fisra-scenario/1
+name: blind-pair
+duration_s: 120
+aircraft:
+  - {{id: a, start: {{north_m: 0, east_m: 0, alt_m: 300, airspeed_mps: 25, heading_deg: 0}},
+     target: {{north_m: 4000, east_m: 0, alt_m: 300}}, {blind}}}
+  - {{id: b, start: {{north_m: 4000, east_m: 0, alt_m: 300, airspeed_mps: 25, heading_deg: 180}},
+     target: {{north_m: 0, east_m: 0, alt_m: 300}}, {blind}}}
+  - {{id: own, start: {{north_m: 0, east_m: 2000, alt_m: 300, airspeed_mps: 25, heading_deg: 0}},
+     target: {{north_m: 4000, east_m: 2000, alt_m: 300}}}}
+""")
+    r = evaluate(path, "--fis", MANUAL)[0]
+    assert r["nmac"] and r["collision"] and r["min_slant_m"] < 30
+    assert not r["nmac_equipped"] and not r["collision_equipped"]
+    assert r["min_slant_equipped_m"] > 1900
+    assert r["baseline"]["nmac"] and not r["baseline"]["nmac_equipped"]

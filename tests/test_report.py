@@ -17,17 +17,29 @@ VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))
 
 def result(name, nmac, base_nmac, *, collision=False, base_collision=False, alerted=False,
            desc="generated: head-on, cooperative, conflict", avoid=(0.0, 0.0), extra=(0.0, 0.0),
-           slant=10.0, base_slant=5.0):  # fmt: skip
+           slant=10.0, base_slant=5.0, blind=False):  # fmt: skip
+    """One result; ``blind``: its NMACs and collisions are between aircraft that
+    do not avoid only (in the logic's run and the baseline alike)."""
     return {
         "scenario": name,
         "description": desc,
         "nmac": nmac,
         "collision": collision,
         "min_slant_m": slant,
+        "nmac_equipped": nmac and not blind,
+        "collision_equipped": collision and not blind,
+        "min_slant_equipped_m": 500.0 if blind else slant,
         "alerted": {"uav1": alerted, "uav2": False},
         "time_avoiding_s": {"uav1": avoid[0], "uav2": avoid[1]},
         "extra_path_pct": {"uav1": extra[0], "uav2": extra[1]},
-        "baseline": {"nmac": base_nmac, "collision": base_collision, "min_slant_m": base_slant},
+        "baseline": {
+            "nmac": base_nmac,
+            "collision": base_collision,
+            "min_slant_m": base_slant,
+            "nmac_equipped": base_nmac and not blind,
+            "collision_equipped": base_collision and not blind,
+            "min_slant_equipped_m": 500.0 if blind else base_slant,
+        },
     }
 
 
@@ -58,15 +70,17 @@ def test_risk_ratio_and_rates_match_a_hand_counted_set():
         result("e", nmac=False, base_nmac=False, alerted=True, desc=hc, base_slant=900.0),
         result("f", nmac=False, base_nmac=False, desc=hc, base_slant=900.0),
         result("g", nmac=False, base_nmac=False, desc="hand-made", base_slant=400.0),  # 1312 ft
+        # Two blind intruders collide, with and without the logic: not a conflict of its own.
+        result("h", nmac=True, base_nmac=True, collision=True, base_collision=True, blind=True),
     ]
     s = report.summarise(results)
     # Conflicts a, b, c; NMACs with the logic b and d: 2 / 3.
-    assert (s.conflicts, s.nmac, s.induced_nmac) == (3, 2, 1)
+    assert (s.conflicts, s.nmac, s.induced_nmac, s.nmac_blind) == (3, 2, 1, 1)
     assert s.nmac_unalerted == 2  # b and d: nobody alerted
     assert s.risk_ratio == pytest.approx(2 / 3)
     assert s.risk_ratio_ci == pytest.approx(report.wilson(2, 3))
     assert (s.collisions, s.collisions_without) == (1, 2) and s.collision_ratio == 0.5
-    assert s.induced_rate == pytest.approx(1 / 7)
+    assert s.induced_rate == pytest.approx(1 / 8)
     # Non-conflicts: e and f (labelled) and g (unlabelled, 400 m >= 1000 ft); e alerted.
     assert (s.non_conflicts, s.false_alerts) == (3, 1)
     # Manoeuvring aircraft: a/uav1, b/uav1, b/uav2, d/uav1 -> extra 4, 10, 2, 1.
