@@ -42,6 +42,7 @@ from fisra_companion.fis import FIS
 # the RA volume (DMOD, ZTHR): tuned on a 500-encounter set of its own (seed 3),
 # 1.0 escaped often enough to cost more NMACs in converging encounters than it saved.
 ESCAPE_BELOW = 0.5
+ESCAPES = ("vertical", "none")
 
 
 @dataclass(frozen=True)

@@ -74,17 +74,19 @@ def run_scenarios(
 
 @dataclass(frozen=True)
 class Logic:
-    """A resolution logic to evaluate: a name of ``LOGICS``, and the FIS for ``fis``."""
+    """A resolution logic to evaluate: a name of ``LOGICS``, and for ``fis`` the FIS
+    and its vertical escape (``AvoidanceConfig.escape``)."""
 
     name: str
     fis: FisModel | None = None
     label: str = ""
+    escape: str = AvoidanceConfig.escape
 
     def factory(self, seed) -> ControllerFactory | None:
         if self.name == "none":
             return None
         if self.name == "fis":
-            return fis_controller(FIS(self.fis), seed=seed)
+            return fis_controller(FIS(self.fis), AvoidanceConfig(escape=self.escape), seed=seed)
         return fis_controller(None, AvoidanceConfig(logic=self.name), seed=seed)
 
 
@@ -148,14 +150,18 @@ def write_trajectories(run: simulate.Run, out_dir: Path) -> None:
         )
 
 
-def resolve_logic(logic: str, fis_path: str | None) -> Logic:
-    """``--logic`` and ``--fis`` -> a ``Logic``; ``fis`` defaults to the shipped trained FIS."""
+def resolve_logic(logic: str, fis_path: str | None, escape: str | None = None) -> Logic:
+    """``--logic``, ``--fis`` and ``--escape`` -> a ``Logic``; ``fis`` defaults to the
+    shipped trained FIS. The label names a FIS flown without its escape."""
     if logic != "fis":
-        if fis_path:
-            raise UsageError(f"--fis: only with --logic fis, not --logic {logic}")
+        for flag, value in (("--fis", fis_path), ("--escape", escape)):
+            if value:
+                raise UsageError(f"{flag}: only with --logic fis, not --logic {logic}")
         return Logic(logic, label=logic)
     path = fis_path or str(shipped_fis())
-    return Logic("fis", load_model(path), f"fis:{Path(path).name}")
+    escape = escape or AvoidanceConfig.escape
+    label = f"fis:{Path(path).name}" + ("" if escape == "vertical" else f" (escape {escape})")
+    return Logic("fis", load_model(path), label, escape)
 
 
 def evaluate_files(

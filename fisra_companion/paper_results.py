@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from fisra_companion import metrics
+from fisra_companion.avoidance import AvoidanceConfig
 from fisra_companion.core.detection import detector
 from fisra_companion.evaluate import fis_controller, run_scenarios
 from fisra_companion.fis import load_fis
@@ -42,7 +43,8 @@ def reproduce(out_dir: Path, scenario: Path | None = None, fis: Path | None = No
     baseline = None
     rows, written, report = [], [], {}
     for key, label, path in _sets(manual, trained):
-        factory = fis_controller(load_fis(path)) if path else None
+        # The paper's method: the FIS alone, without the vertical escape.
+        factory = fis_controller(load_fis(path), AvoidanceConfig(escape="none")) if path else None
         results, runs = run_scenarios([sc], factory)
         if baseline is None:
             baseline = results

@@ -5,7 +5,7 @@ import json
 
 import numpy as np
 import pytest
-from conftest import CONFIGS, SCENARIOS, run_cli
+from conftest import CONFIGS, DATA, SCENARIOS, run_cli
 
 from fisra_companion.core.dynamics import State
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig, frd_to_ned, ned_to_frd, radar_sees
@@ -193,3 +193,24 @@ aircraft:
     assert not r["nmac_equipped"] and not r["collision_equipped"]
     assert r["min_slant_equipped_m"] > 1900
     assert r["baseline"]["nmac"] and not r["baseline"]["nmac_equipped"]
+
+
+def test_vertical_escape_saves_a_late_noncooperative_head_on(tmp_path):
+    """The manual FIS alone turns too little against a blind intruder seen late;
+    its vertical escape resolves the same encounter. Against ADS-B traffic the
+    escape never acts: with or without it, cooperative encounters fly the same."""
+    late = DATA / "noncoop-head-on-late.yaml"
+    alone = evaluate(late, "--fis", MANUAL, "--escape", "none", "--trajectories", tmp_path / "a")
+    escaped = evaluate(late, "--fis", MANUAL, "--trajectories", tmp_path / "e")
+    assert alone[0]["nmac_equipped"] and not escaped[0]["nmac_equipped"]
+
+    def height_change(folder) -> float:
+        with open(tmp_path / folder / "noncoop-head-on-late.csv") as f:
+            alt = [float(r["alt_m"]) for r in csv.DictReader(f) if r["id"] == "uav1"]
+        return max(abs(a - alt[0]) for a in alt)
+
+    assert height_change("e") > height_change("a") + 20  # it escaped vertically
+    cooperative = [SCENARIOS / f"{n}.yaml" for n in ("converging-4", "head-on", "crossing-90")]
+    assert evaluate(*cooperative, "--fis", MANUAL) == evaluate(
+        *cooperative, "--fis", MANUAL, "--escape", "none"
+    )

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from fisra_companion import __version__
+from fisra_companion.avoidance import ESCAPES
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
 from fisra_companion.cli.common import Parser, UsageError, expand_folders, run_cli
 from fisra_companion.evaluate import LOGICS
@@ -17,7 +18,8 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from fisra_companion import evaluate
     from fisra_companion.distributed import dask_client
 
-    logic = evaluate.resolve_logic("none" if args.no_avoidance else (args.logic or "fis"), args.fis)
+    name = "none" if args.no_avoidance else (args.logic or "fis")
+    logic = evaluate.resolve_logic(name, args.fis, args.escape)
     with dask_client(args.workers, args.dask) as client:
         # A missing file is left to the scenario loader's one-line error.
         paths = expand_folders(args.scenarios, "*.yaml")
@@ -79,6 +81,8 @@ def build_parser() -> Parser:
     g.add_argument("--logic", choices=LOGICS,
                    help="resolution logic (default fis); the baselines need no FIS file")  # fmt: skip
     e.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
+    e.add_argument("--escape", choices=ESCAPES,
+                   help="the FIS's vertical escape (default vertical; none: the FIS alone)")  # fmt: skip
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")

@@ -102,7 +102,7 @@ class Service:
         )
         acfg = AvoidanceConfig(thresholds=cfg.thresholds, decision_period_s=1.0 / cfg.decision_rate_hz,
                                clear_s=cfg.clear_s, smoothing_s=cfg.smoothing_s, min_alt_m=cfg.min_alt_m,
-                               track_timeout_s=cfg.track_timeout_s)  # fmt: skip
+                               track_timeout_s=cfg.track_timeout_s, escape=cfg.escape)  # fmt: skip
         self.avoidance = Avoidance(fis, 1, acfg)
         self.limits = Limits(
             v_min_mps=cfg.v_min_mps, v_max_mps=cfg.v_max_mps, climb_max_mps=cfg.climb_max_mps

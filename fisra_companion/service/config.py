@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+from fisra_companion.avoidance import ESCAPES
 from fisra_companion.core.detection import DETECTORS
 from fisra_companion.schema import Node, load_yaml
 
@@ -13,6 +14,7 @@ from fisra_companion.schema import Node, load_yaml
 @dataclass(frozen=True)
 class ServiceConfig:
     thresholds: str = "paper"  # detection thresholds (fisra_companion.core.detection)
+    escape: str = "vertical"  # vertical | none: the FIS's vertical escape (docs/avoidance.md)
     decision_rate_hz: float = 10.0  # decision cycle, in vehicle time
     profile: str = "arduplane"  # arduplane | px4
     command_rate_hz: float = 5.0  # most commands per second per kind
@@ -47,7 +49,11 @@ class ServiceConfig:
     px4_offboard_mode: int = 6 << 16  # PX4 custom mode: main mode OFFBOARD
 
 
-_CHOICES = {"thresholds": sorted(DETECTORS), "profile": ["arduplane", "px4"]}
+_CHOICES = {
+    "thresholds": sorted(DETECTORS),
+    "profile": ["arduplane", "px4"],
+    "escape": list(ESCAPES),
+}
 
 
 def load_config(path: str | Path | None) -> ServiceConfig:

@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00001
-description: 'generated: crossing, noncooperative, conflict'
+description: 'generated: crossing, cooperative, conflict'
 duration_s: 95.1
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 152.55
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -1242.13
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 165.07
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

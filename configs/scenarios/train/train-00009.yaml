@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00009
-description: 'generated: converging, noncooperative, conflict'
+description: 'generated: converging, cooperative, conflict'
 duration_s: 100.6
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 245.63
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -614.64
@@ -29,8 +30,7 @@ aircraft:
     alt_m: 227.42
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
 - id: uav3
   start:
     north_m: 985.12
@@ -44,8 +44,7 @@ aircraft:
     alt_m: 224.54
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
 - id: uav4
   start:
     north_m: 763.44
@@ -59,5 +58,4 @@ aircraft:
     alt_m: 216.48
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

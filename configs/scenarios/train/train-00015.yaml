@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00015
-description: 'generated: head-on, noncooperative, conflict'
+description: 'generated: head-on, cooperative, conflict'
 duration_s: 87.0
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 154.63
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -651.31
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 152.79
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

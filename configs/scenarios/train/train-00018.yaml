@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00018
-description: 'generated: head-on, noncooperative, conflict'
+description: 'generated: head-on, cooperative, conflict'
 duration_s: 100.5
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 160.0
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: 580.6
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 182.35
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

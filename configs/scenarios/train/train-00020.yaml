@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00020
-description: 'generated: crossing, noncooperative, conflict'
+description: 'generated: crossing, cooperative, conflict'
 duration_s: 104.5
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 164.46
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: 475.03
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 165.21
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00022
-description: 'generated: head-on, noncooperative, conflict'
+description: 'generated: head-on, cooperative, conflict'
 duration_s: 95.7
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 139.6
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -413.71
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 149.17
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

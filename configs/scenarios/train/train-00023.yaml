@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00023
-description: 'generated: crossing, noncooperative, conflict'
+description: 'generated: crossing, cooperative, conflict'
 duration_s: 91.3
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 136.08
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -929.57
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 143.05
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

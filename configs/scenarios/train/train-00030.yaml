@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00030
-description: 'generated: converging, noncooperative, conflict'
+description: 'generated: converging, cooperative, conflict'
 duration_s: 85.5
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 162.09
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -822.11
@@ -29,8 +30,7 @@ aircraft:
     alt_m: 179.09
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
 - id: uav3
   start:
     north_m: -275.79
@@ -44,8 +44,7 @@ aircraft:
     alt_m: 163.85
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
 - id: uav4
   start:
     north_m: 691.99
@@ -59,5 +58,4 @@ aircraft:
     alt_m: 160.58
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00032
-description: 'generated: head-on, noncooperative, conflict'
+description: 'generated: head-on, cooperative, conflict'
 duration_s: 95.9
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 215.68
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: 546.45
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 211.37
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00034
-description: 'generated: converging, noncooperative, conflict'
+description: 'generated: converging, cooperative, conflict'
 duration_s: 98.1
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 219.73
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -434.88
@@ -29,8 +30,7 @@ aircraft:
     alt_m: 202.61
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
 - id: uav3
   start:
     north_m: 1284.5
@@ -44,8 +44,7 @@ aircraft:
     alt_m: 210.78
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
 - id: uav4
   start:
     north_m: 361.79
@@ -59,5 +58,4 @@ aircraft:
     alt_m: 199.98
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

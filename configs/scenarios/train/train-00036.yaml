@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00036
-description: 'generated: head-on, noncooperative, conflict'
+description: 'generated: head-on, cooperative, conflict'
 duration_s: 101.2
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 178.97
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -790.96
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 199.26
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00037
-description: 'generated: head-on, noncooperative, conflict'
+description: 'generated: head-on, cooperative, conflict'
 duration_s: 95.8
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 120.6
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: -684.48
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 133.6
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

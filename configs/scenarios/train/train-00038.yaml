@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00038
-description: 'generated: overtaking, noncooperative, conflict'
+description: 'generated: overtaking, cooperative, conflict'
 duration_s: 99.5
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 250.26
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: 1178.83
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 250.12
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

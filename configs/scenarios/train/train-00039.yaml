@@ -1,6 +1,6 @@
 format: fisra-scenario/1
 name: train-00039
-description: 'generated: overtaking, noncooperative, conflict'
+description: 'generated: overtaking, cooperative, conflict'
 duration_s: 106.2
 aircraft:
 - id: uav1
@@ -16,6 +16,7 @@ aircraft:
     alt_m: 233.88
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
     north_m: 822.72
@@ -29,5 +30,4 @@ aircraft:
     alt_m: 240.47
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
