@@ -12,8 +12,8 @@ Fitness (lower is better) is the mean over the training encounters of a
 per-encounter cost, evaluated by the lock-step simulator for the whole
 population at once (each individual is a parameter lane of one FIS):
 
-- ``normalised`` (default, SPEC §6 erratum 6): sum over aircraft of the extra
-  path fraction versus no avoidance (capped at 5), + 10 per NMAC, + 10 per
+- ``normalised`` (default, SPEC §6 erratum 6): 5 x the sum over aircraft of the
+  extra path fraction versus no avoidance (capped at 5), + 10 per NMAC, + 10 per
   collision, + 2 x max(0, 1 - min slant / 304.8 m). Any NMAC or collision
   therefore costs more than any detour;
 - ``paper``: eq. 30-31 as printed, sum of path lengths [m] + 30 / d_CPA [m].
@@ -55,6 +55,9 @@ from fisra_companion.scenario import Scenario
 FITNESSES = ("normalised", "paper")
 NMAC_PENALTY = 10.0
 DETOUR_CAP = 5.0
+# A 10 % detour of both aircraft costs 1: at weight 1 the GA bought one training
+# NMAC with 13 % more path on every encounter, which validation did not reward.
+DETOUR_WEIGHT = 5.0
 
 
 @dataclass(frozen=True)
@@ -182,7 +185,7 @@ def encounter_cost(result: dict, baseline: dict, fitness: str) -> float:
         detour += (c - b) / b if b > 0 else 0.0
     shortfall = max(0.0, 1.0 - slant / (2 * metrics.NMAC_HORIZONTAL_M))
     return (
-        min(max(detour, 0.0), DETOUR_CAP)
+        min(DETOUR_WEIGHT * max(detour, 0.0), DETOUR_CAP)
         + NMAC_PENALTY * (result["nmac_equipped"] + result["collision_equipped"])
         + 2.0 * shortfall
     )

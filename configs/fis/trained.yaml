@@ -20,18 +20,18 @@ provenance:
     fitness: normalised
     validate_every: 5
     seed_output: w_h
-  fitness: {name: normalised, start: 2.526876, best: 2.044841}
-  training_scenarios: {count: 40, sha256: 75d48d5a65e514c3e12115828bc7778edb0854d6f00101bea774ea1ca08204e9}
+  fitness: {name: normalised, start: 1.502096, best: 0.953965}
+  training_scenarios: {count: 40, sha256: 566b8a80c2d1009058a94d5798e81f2e37131ae6064be9867777ee7a5fd683b2}
   validation:
     generation: 30
     encounters: 100
-    nmac: 8
+    nmac: 5
     nmac_without: 100
-    risk_ratio: 0.08
+    risk_ratio: 0.05
     induced_nmac: 0
-    collisions: 9
-    median_extra_path_pct: 4.302476235085235
-    fitness: 2.015104680364401
+    collisions: 7
+    median_extra_path_pct: 10.04614738922093
+    fitness: 1.7336245132350674
   command: fisra train --scenarios configs/scenarios/train --validation configs/scenarios/validation --seed 1 --generations
     30 --population 24 --workers 2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
@@ -56,26 +56,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-178.92854668752966, -141.16802121716307, -50.52409911841462, 0]
+      params: [-195.5732329508878, -151.09992659982902, -60, -7.201260909101379]
     - name: Ahead
       type: triangle
-      params: [-39.72606409379111, 0, 26.514552267538164]
+      params: [-6.840083372945156, 0, 70.33289399881825]
     - name: Right
       type: trapezoid
-      params: [0, 56.00457002098183, 180, 199.33159686330984]
+      params: [-6.4692389021568735, 86.46873206555475, 154.09150587484493, 169.17187122409464]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -160.0212710966573, -58.57209886524539, 9.911624895709224]
+      params: [-180, -180, -90, 14.582121068071913]
     - name: Zero
       type: triangle
-      params: [-27.827122103244363, 10.727143624783533, 90]
+      params: [-90, 0, 90]
     - name: Positive
       type: trapezoid
-      params: [-18.542005788603173, 121.1942484078652, 180, 182.1315035938103]
+      params: [0, 90, 158.99739800130044, 180]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -83,30 +83,30 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.4261589975396833, -1.1299299292400224, -0.48051440101565335, 0]
+      params: [-1, -1, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.5, -0.000137149246407559, 0.5]
+      params: [-0.5172656314738102, 0.08977188444290934, 0.5811553262732345]
     - name: Right
       type: trapezoid
-      params: [0, 0.5, 1, 1.1984483074858985]
+      params: [0, 0.5, 0.9764163609549749, 1.1441932746021457]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
     then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
@@ -120,26 +120,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-182.58346417619376, -180, -84.28535651075066, -22.533234318412074]
+      params: [-192.05117882710363, -180, -90, 14.17965879011896]
     - name: Zero
       type: triangle
-      params: [-68.30276654910507, 0, 84.07483676390066]
+      params: [-90, -20.457718732119982, 90]
     - name: Positive
       type: trapezoid
-      params: [-8.76032947933484, 117.69265194460885, 167.83789874664328, 180]
+      params: [-24.901292400205964, 90, 180, 180]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-40.52297849250792, 0, 200.1689656256985, 639.3294505183637]
+      params: [-186.4003681094336, 0, 300, 608.2747327535659]
     - name: Medium
       type: triangle
-      params: [358.0336248210749, 636.6739410096927, 802.1774570502829]
+      params: [300, 600, 900]
     - name: High
       type: trapezoid
-      params: [453.6836177592271, 900, 1200, 1228.8033250778533]
+      params: [600, 900, 1200, 1200]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -147,26 +147,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.09472137152491997, 0.25, 0.39227167048477174]
+      params: [-0.06747647412737535, 0, 0.25, 0.5600914467257702]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.8432440459325619]
+      params: [0.25, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 1, 1.0714960282997443]
+      params: [0.4834715169511095, 0.75, 1, 1.0900724437782041]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {rel_heading_deg: Negative, d_h_m: Low}
-    then: {a_threat: High}
-  - if: {rel_heading_deg: Negative, d_h_m: Medium}
     then: {a_threat: Low}
+  - if: {rel_heading_deg: Negative, d_h_m: Medium}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Negative, d_h_m: High}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
-    then: {a_threat: Low}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: High}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
@@ -174,7 +174,7 @@ systems:
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Positive, d_h_m: High}
-    then: {a_threat: High}
+    then: {a_threat: Low}
 - name: A5
   description: geometry decides the sense; with none, turn the way the target lies
   inputs:
@@ -183,26 +183,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1171843006881257, -0.8800551218532627, -0.698760741041409, 0]
+      params: [-1, -0.9673767831024824, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.5397385039191763, 0.19482136969075198, 0.5]
+      params: [-0.5, 0, 0.5]
     - name: Right
       type: trapezoid
-      params: [0.29308848477944816, 0.5932132685638478, 0.8364712287771683, 1]
+      params: [-0.17551132283553705, 0.6016803414168569, 0.9710617350920141, 1.039292716122252]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-214.43124129559843, -180, -118.64344655342963, -12.08870430125656]
+      params: [-180, -180, -60.213763587153416, 0]
     - name: Zero
       type: triangle
-      params: [-83.8866543028043, -1.4282101038507546, 90]
+      params: [-83.8866543028043, 17.62302859171265, 104.50276183857243]
     - name: Positive
       type: trapezoid
-      params: [10.475695028135153, 114.82414193126016, 180, 198.93927441795472]
+      params: [-18.08985968406562, 90, 151.82150579546462, 155.03108277904454]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -210,13 +210,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0267527603358102, -1, -0.4911173318549397, 0.08939020355107725]
+      params: [-1.0579283306509384, -1, -0.3675707185879076, 0.07818349620280633]
     - name: Zero
       type: triangle
-      params: [-0.5, 0.06745484591728727, 0.7374938358212477]
+      params: [-0.3932685980445567, 0, 0.47960185548429307]
     - name: Right
       type: trapezoid
-      params: [0.0025918495541890803, 0.5730855616732283, 0.9890856473798233, 1.0322410031520939]
+      params: [0, 0.8775100490468128, 0.9488003815069307, 1.1508551868154522]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -227,13 +227,13 @@ systems:
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
-    then: {a_sense: Left}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
     then: {a_sense: Right}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
-    then: {a_sense: Left}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Right, desired_turn_deg: Zero}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Positive}
@@ -246,26 +246,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1488405616387758, -0.7769124720169412, -0.5, 0]
+      params: [-1, -1, -0.5, 0.037498366894719595]
     - name: Zero
       type: triangle
-      params: [-0.41747484403665863, 0.010192465009516358, 0.40906604187867807]
+      params: [-0.7690283090097414, 0, 0.31653770381231483]
     - name: Right
       type: trapezoid
-      params: [0.3596034671914219, 0.37367347372826787, 1, 1]
+      params: [0.13020906600546606, 0.5696014289967029, 0.9995657886717861, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 51.3087310604283, 257.8669521686562, 661.0647059640189]
+      params: [-74.74323023645964, 0, 300, 600]
     - name: Medium
       type: triangle
-      params: [418.37059018595403, 600, 900]
+      params: [238.00801987478798, 600, 737.5741058479346]
     - name: High
       type: trapezoid
-      params: [600, 900, 1200, 1200]
+      params: [647.5653511060445, 950.7594753712824, 1200, 1211.0413288983218]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -274,13 +274,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-88.99190492120717, -88.99190492120717, -45, 0]
+      params: [-90, -90, -45, 8.084028993544559]
     - name: Zero
       type: triangle
-      params: [-45, 0.8135880535189384, 34.77300946341088]
+      params: [-42.11309144318287, -9.16122903776806, 45]
     - name: Right
       type: trapezoid
-      params: [18.764544517179196, 61.444657270605255, 82.65419203194526, 94.91970911415571]
+      params: [-8.540711823444248, 62.56581417931528, 90, 103.17556346336326]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -310,26 +310,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 0.25, 0.5069053579844345]
+      params: [-0.09812532248455452, 0, 0.2725902584038836, 0.38364537458431924]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.8047779514709709]
+      params: [0.25, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5517693371848282, 0.75, 1, 1]
+      params: [0.5, 0.75, 0.9209965881376972, 1]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-60, -58.936684010090076, -12.12089026534836, 0]
+      params: [-60, -39.45309730016635, -20, 8.29707475780525]
     - name: Zero
       type: triangle
-      params: [-20, 0, 20]
+      params: [-31.259847855074376, 0, 20]
     - name: Positive
       type: trapezoid
-      params: [-27.551458289202582, 2.9875833565227357, 60, 61.74430568097367]
+      params: [0, 28.71888113273375, 60, 69.12690999384128]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -338,24 +338,24 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-10, -9.97417922566459, -5, 3.5113351058107334]
+      params: [-10.132048445949863, -10.07780457067805, -5, 0]
     - name: Zero
       type: triangle
-      params: [-5.929559815393849, -1.5958078290602946, 5.848004092359064]
+      params: [-5, -0.5977567544345592, 5.259240797328839]
     - name: Increase
       type: trapezoid
-      params: [3.2978876099583787, 5, 9.850608856155826, 10]
+      params: [0, 5, 9.771613711539484, 10.061715814548863]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_threat: Low, v_x_mps: Negative}
-    then: {dvx_ca_mps: Decrease}
-  - if: {a_threat: Low, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
+  - if: {a_threat: Low, v_x_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Low, v_x_mps: Positive}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: Medium, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Positive}
@@ -375,26 +375,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-271.39389045227784, -271.39389045227784, -58.84473555584369, 11.688885749876533]
+      params: [-319.62982039360077, -294.27938636447044, -60, 5.127938706728826]
     - name: Level
       type: triangle
-      params: [-60, -5.23547387080373, 82.26714450485446]
+      params: [-60, 0, 60]
     - name: Below
       type: trapezoid
-      params: [0, 52.25343733710009, 293.4678879016024, 300]
+      params: [-27.420610142516995, 62.14439809889372, 300, 300]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-200, -200, -56.803067101367766, -29.879158612083096]
+      params: [-219.63271358448577, -200, -50.34332183417431, 0]
     - name: Zero
       type: triangle
-      params: [-50, 0, 87.72449638191495]
+      params: [-34.417180469431834, 0, 55.11960513235813]
     - name: Positive
       type: trapezoid
-      params: [0, 50, 197.65093619439108, 221.4122703161045]
+      params: [-43.24181627589024, 37.05229879558442, 200, 200]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -402,18 +402,18 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.2123301459899698, -1, -0.5, 0]
+      params: [-1, -1, -0.5, 0.06921265910765068]
     - name: Zero
       type: triangle
-      params: [-0.3236255078407053, 0, 0.5]
+      params: [-0.5, 0, 0.40775920998184445]
     - name: Climb
       type: trapezoid
-      params: [0.05153411241085494, 0.5, 1.0360728495888587, 1.1837407512006504]
+      params: [0, 0.5, 1, 1.2460155158745772]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_v_m: Above, dh_target_m: Negative}
-    then: {b_sense: Climb}
+    then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Zero}
     then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Positive}
@@ -439,26 +439,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-30.203301425000145, 0, 75, 138.3604444565876]
+      params: [0, 15.856969576202712, 72.84594498842452, 150]
     - name: Medium
       type: triangle
-      params: [75, 133.76949548246674, 225]
+      params: [75, 150, 225]
     - name: High
       type: trapezoid
-      params: [131.62675864965655, 225, 293.11778231122236, 320.896681050011]
+      params: [150, 224.9746512202937, 298.7178741807376, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10, -8.967645320251755, -3, 0.8977285127251788]
+      params: [-10, -10, -0.6280030913788308, 0]
     - name: Zero
       type: triangle
-      params: [-3, 0, 3.2486777663360824]
+      params: [-3, 0, 3]
     - name: Positive
       type: trapezoid
-      params: [1.772370462594022, 5.650121058685842, 10.389977236207846, 10.389977236207846]
+      params: [-1.0241179572323045, 3.613668791028405, 10, 10]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -466,13 +466,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.13639498537273653, 0.17708399048877144, 0.5]
+      params: [0.04545217653267931, 0.061422871236510176, 0.2910203723824087, 0.5078328932744537]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.7007663128122431]
+      params: [0.40002609752779184, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.6438746743613046, 1, 1]
+      params: [0.449246693446985, 0.75, 0.9936162223796151, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -483,7 +483,7 @@ systems:
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {b_threat: High}
+    then: {b_threat: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
@@ -493,7 +493,7 @@ systems:
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {b_threat: Low}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {b_threat: High}
+    then: {b_threat: Medium}
 - name: B3
   description: 'altitude change: the sense, scaled by the threat'
   inputs:
@@ -502,25 +502,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.2194924046102145, -1.0657725300194107, -0.4440046308218156, -0.19082022253964945]
+      params: [-1.0556499298699213, -1, -0.4404602293847353, -0.1659784107171823]
     - name: Zero
       type: triangle
-      params: [-0.6109432783447868, 0.03872945647411582, 0.5]
+      params: [-0.5341226022331984, 0, 0.5618849608663022]
     - name: Climb
       type: trapezoid
-      params: [0.010336728084915797, 0.5, 0.902125035106692, 1.118827805353568]
+      params: [0, 0.4139671497121662, 0.6714905891804888, 0.9915482010396208]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.164489276113146, 0.04510275449407115, 0.09945663821625686, 0.6922510845834764]
+      params: [-0.07503389340910498, 0.013490386246072473, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.274440128590212, 0.5, 0.7424150017367358]
+      params: [0.13543211281710146, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7256592370640531, 1, 1]
+      params: [0.5, 0.75, 0.9344006304597822, 1.0846868282922313]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -529,20 +529,20 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-153.66787059757706, -151.39345817443686, -138.6179573575481, 2.672767431014176]
+      params: [-150, -150, -47.50223067911125, 0]
     - name: Zero
       type: triangle
-      params: [-63.852995126193, 0, 76.55305121608885]
+      params: [-68.95745689985962, 53.50180500153044, 90.52767605804893]
     - name: Up
       type: trapezoid
-      params: [16.975236067723873, 75, 159.58787788735904, 169.83269173488608]
+      params: [-13.946444605266127, 75, 150, 165.5096679314074]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_sense: Descend, b_threat: Low}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Descend, b_threat: Medium}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: High}
     then: {dh_ca_m: Down}
   - if: {b_sense: Zero, b_threat: Low}
@@ -550,13 +550,13 @@ systems:
   - if: {b_sense: Zero, b_threat: Medium}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Zero, b_threat: High}
-    then: {dh_ca_m: Zero}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: Low}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: High}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Zero}
 - name: B4
   description: slow the vertical closure when threatening
   inputs:
@@ -565,26 +565,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.17862970089082547, 0.06954325670999727, 0.3263989216261452, 0.5433551621758717]
+      params: [0, 0.04353119939264601, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.3519064423036248, 0.4758277795039417, 0.75]
+      params: [0.25, 0.5, 0.7794922795747078]
     - name: High
       type: trapezoid
-      params: [0.5299321233568289, 0.746417130649714, 1, 1.0818981190496295]
+      params: [0.4660515705520866, 0.7726704284966849, 1, 1]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.842080370741552, -9.216209624035988, -4.0904436752907385, -1.66139080597668]
+      params: [-11.348350019818561, -10, -2.110720557249432, 0]
     - name: Zero
       type: triangle
-      params: [-4.598592964810918, 0.9905672234611974, 3.30515149371858]
+      params: [-3.3399481728546165, 0, 1.50923110726785]
     - name: Positive
       type: trapezoid
-      params: [-2.024776780982962, 0.5834380638147683, 10, 10]
+      params: [2.9450996807779335, 3.398827551176627, 9.296512422133558, 10]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -593,32 +593,32 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-5, -5, -2.5, -0.281087049726178]
+      params: [-5, -4.287860527647068, -2.5, 0.7622974497258682]
     - name: Zero
       type: triangle
-      params: [-2.5, -0.13837619303419024, 2.2259864058452115]
+      params: [-2.5, 0, 2.5]
     - name: Increase
       type: trapezoid
-      params: [0.8538041556017129, 1.6735510643794005, 4.887997093267823, 5.545601673073775]
+      params: [0, 2.5312302437154908, 5, 5.106451064117147]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_threat: Low, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Negative}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Zero}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Positive}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Zero}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
 - name: C1
@@ -630,26 +630,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-63.329821658148774, 0, 300, 600]
+      params: [0, 81.28165072332355, 300, 600]
     - name: Medium
       type: triangle
-      params: [300, 885.9398920513828, 900]
+      params: [232.92792620945488, 624.3714750284803, 1044.336342147017]
     - name: High
       type: trapezoid
-      params: [479.0624233895298, 900, 1200, 1249.989419721839]
+      params: [441.1538094597841, 943.827636122781, 1200, 1200]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-72.51346330931494, -60, -20, 5.192962682243993]
+      params: [-60, -49.37132507315831, -20, 0]
     - name: Zero
       type: triangle
-      params: [-28.931459364629305, 0, 20]
+      params: [-20, 6.420543690678345, 17.55520814227945]
     - name: Positive
       type: trapezoid
-      params: [0, 14.68911057861793, 60, 60]
+      params: [0, 23.683344251210688, 62.9733051430777, 67.47815912229181]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -657,13 +657,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.1311305238899185, 0, 0.25, 0.476868728801662]
+      params: [-0.06574147366798178, 0.09109094660746933, 0.23620140121057384, 0.6098020135337389]
     - name: Medium
       type: triangle
-      params: [0.302068818472711, 0.4913763633159714, 0.72167037327219]
+      params: [0.2174683676652607, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7707845096205156, 1.0090318559335933, 1.1536460241893958]
+      params: [0.5, 0.75, 0.9231587606874349, 1.0628258174582679]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -682,9 +682,9 @@ systems:
   - if: {d_h_m: High, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Zero}
-    then: {c_h_urgency: Low}
+    then: {c_h_urgency: Medium}
   - if: {d_h_m: High, v_x_mps: Positive}
-    then: {c_h_urgency: Low}
+    then: {c_h_urgency: Medium}
 - name: C2
   description: 'vertical dominance: already apart vertically and not closing'
   inputs:
@@ -694,26 +694,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-3.7862937891240067, 7.188753329062547, 97.40832357071511, 172.69973094071491]
+      params: [0, 0, 61.731878348732906, 150]
     - name: Medium
       type: triangle
-      params: [75, 150.44338137527586, 206.2919025705132]
+      params: [82.18629801648092, 150, 225]
     - name: High
       type: trapezoid
-      params: [177.43609323365777, 225, 283.1773292774401, 321.75428920805655]
+      params: [150, 208.7343333284894, 285.4761729680248, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10, -10, -4.8289487880539195, -0.5038636770403604]
+      params: [-10, -9.688671212119635, -3.7547209749728983, 0]
     - name: Zero
       type: triangle
-      params: [-4.573406161358961, -0.255205454123168, 3]
+      params: [-4.114708302529776, 0, 2.397948589675913]
     - name: Positive
       type: trapezoid
-      params: [-0.35285783797151143, 2.6623978654701035, 8.225949325740869, 9.239559825720367]
+      params: [0, 3.710854296859152, 10, 10]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -721,24 +721,24 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.03293611964239725, 0.03293611964239725, 0.24706801722060073, 0.619921049292415]
+      params: [0, 0, 0.4202495891326033, 0.43041081402483544]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.6816939648346176]
+      params: [0.25, 0.5, 0.8613009961671321]
     - name: High
       type: trapezoid
-      params: [0.5435133256367909, 0.75, 0.9546472041042459, 1]
+      params: [0.5, 0.75, 0.920704237333671, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
@@ -757,25 +757,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.01580033998880277, 0, 0.22896496391936874, 0.5]
+      params: [-0.004830701835336648, 0, 0.25, 0.5569352214780351]
     - name: Medium
       type: triangle
-      params: [0.267913846394898, 0.5, 0.6913382898765194]
+      params: [0.25, 0.5, 0.7113008547835391]
     - name: High
       type: trapezoid
-      params: [0.30332467917968264, 0.75, 1, 1.0221198055883134]
+      params: [0.5, 0.75, 0.9382232872485237, 0.9972279405145785]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.011684350549264162, 0.25, 0.5]
+      params: [-0.1007262866224086, 0, 0.35629226008818027, 0.4331702429210459]
     - name: Medium
       type: triangle
-      params: [0.34346900606612923, 0.612345772691192, 0.7521304148667013]
+      params: [0.32674255424517207, 0.4719897137491562, 0.7163610441083934]
     - name: High
       type: trapezoid
-      params: [0.5006315316761829, 0.75, 1, 1]
+      params: [0.5, 0.75, 0.9389411081531086, 1]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -783,31 +783,31 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.029698614785389356, 0.06131996529557214, 0.19523914797620717, 0.42456446313739415]
+      params: [0.032151150460086576, 0.0786202376512695, 0.31891224671980223, 0.5]
     - name: Medium
       type: triangle
-      params: [0.34551902373764376, 0.517897059784166, 0.7855285609386967]
+      params: [0.25775347739336185, 0.5, 0.7409771817665661]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 1, 1]
+      params: [0.5, 0.6954505897649504, 0.9877126748353018, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: High}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: Medium}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: High}
-    then: {w_h: Low}
+    then: {w_h: High}
