@@ -20,18 +20,18 @@ provenance:
     fitness: normalised
     validate_every: 5
     seed_output: w_h
-  fitness: {name: normalised, start: 1.502096, best: 0.953965}
+  fitness: {name: normalised, start: 3.076902, best: 1.242698}
   training_scenarios: {count: 40, sha256: 566b8a80c2d1009058a94d5798e81f2e37131ae6064be9867777ee7a5fd683b2}
   validation:
     generation: 30
     encounters: 100
-    nmac: 5
+    nmac: 6
     nmac_without: 100
-    risk_ratio: 0.05
+    risk_ratio: 0.06
     induced_nmac: 0
-    collisions: 7
-    median_extra_path_pct: 10.04614738922093
-    fitness: 1.7336245132350674
+    collisions: 8
+    median_extra_path_pct: 3.6925668182715725
+    fitness: 2.2065038624996207
   command: fisra train --scenarios configs/scenarios/train --validation configs/scenarios/validation --seed 1 --generations
     30 --population 24 --workers 2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
@@ -56,26 +56,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-195.5732329508878, -151.09992659982902, -60, -7.201260909101379]
+      params: [-203.5699980457177, -129.9309932676053, -60, 21.437940406961527]
     - name: Ahead
       type: triangle
-      params: [-6.840083372945156, 0, 70.33289399881825]
+      params: [-62.69184423963438, 0, 64.71856800850908]
     - name: Right
       type: trapezoid
-      params: [-6.4692389021568735, 86.46873206555475, 154.09150587484493, 169.17187122409464]
+      params: [0, 92.30245182720938, 149.3559861067356, 192.5119923750356]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -180, -90, 14.582121068071913]
+      params: [-225.95536913551427, -180, -90, -7.850729121315216]
     - name: Zero
       type: triangle
-      params: [-90, 0, 90]
+      params: [-90, 1.5950298320297394, 90]
     - name: Positive
       type: trapezoid
-      params: [0, 90, 158.99739800130044, 180]
+      params: [1.67651156328446, 89.86880572350015, 125.75549180727009, 180]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -83,34 +83,34 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -1, -0.5, 0]
+      params: [-1.0286262999356468, -1, -0.5259100071036177, -0.031034697844847865]
     - name: Zero
       type: triangle
-      params: [-0.5172656314738102, 0.08977188444290934, 0.5811553262732345]
+      params: [-0.4729287794982355, 0, 0.48093272157579625]
     - name: Right
       type: trapezoid
-      params: [0, 0.5, 0.9764163609549749, 1.1441932746021457]
+      params: [0, 0.4405365676900985, 1.1323972047857642, 1.1927602527792278]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
     then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Zero}
 - name: A2
   description: 'the paper''s Table 1: horizontal threat from relative heading and distance'
   inputs:
@@ -120,26 +120,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-192.05117882710363, -180, -90, 14.17965879011896]
+      params: [-180, -180, -90, 0]
     - name: Zero
       type: triangle
       params: [-90, -20.457718732119982, 90]
     - name: Positive
       type: trapezoid
-      params: [-24.901292400205964, 90, 180, 180]
+      params: [-24.901292400205964, 98.68882566945884, 180, 180]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-186.4003681094336, 0, 300, 608.2747327535659]
+      params: [-98.07483160166248, 0, 300, 600]
     - name: Medium
       type: triangle
-      params: [300, 600, 900]
+      params: [302.8060692278727, 600, 900]
     - name: High
       type: trapezoid
-      params: [600, 900, 1200, 1200]
+      params: [437.66499960385454, 900, 1182.995186793435, 1199.6379311305866]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -147,18 +147,18 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.06747647412737535, 0, 0.25, 0.5600914467257702]
+      params: [-0.08304099629486619, 0, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.75]
+      params: [0.1311552924626057, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.4834715169511095, 0.75, 1, 1.0900724437782041]
+      params: [0.5, 0.8006910409880356, 1, 1.0594230762320112]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {rel_heading_deg: Negative, d_h_m: Low}
-    then: {a_threat: Low}
+    then: {a_threat: High}
   - if: {rel_heading_deg: Negative, d_h_m: Medium}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Negative, d_h_m: High}
@@ -166,15 +166,15 @@ systems:
   - if: {rel_heading_deg: Zero, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
-    then: {a_threat: Medium}
-  - if: {rel_heading_deg: Zero, d_h_m: High}
     then: {a_threat: Low}
+  - if: {rel_heading_deg: Zero, d_h_m: High}
+    then: {a_threat: High}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
-    then: {a_threat: Medium}
+    then: {a_threat: High}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Positive, d_h_m: High}
-    then: {a_threat: Low}
+    then: {a_threat: High}
 - name: A5
   description: geometry decides the sense; with none, turn the way the target lies
   inputs:
@@ -183,26 +183,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -0.9673767831024824, -0.5, 0]
+      params: [-1, -0.904029923075139, -0.5, 0]
     - name: Zero
       type: triangle
       params: [-0.5, 0, 0.5]
     - name: Right
       type: trapezoid
-      params: [-0.17551132283553705, 0.6016803414168569, 0.9710617350920141, 1.039292716122252]
+      params: [0, 0.5, 0.9456725402635523, 1]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -180, -60.213763587153416, 0]
+      params: [-180, -180, -90, 0]
     - name: Zero
       type: triangle
-      params: [-83.8866543028043, 17.62302859171265, 104.50276183857243]
+      params: [-52.74728156519916, 17.62302859171265, 134.80962922002715]
     - name: Positive
       type: trapezoid
-      params: [-18.08985968406562, 90, 151.82150579546462, 155.03108277904454]
+      params: [-30.447036296322167, 90, 180, 180]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -210,13 +210,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0579283306509384, -1, -0.3675707185879076, 0.07818349620280633]
+      params: [-1, -0.9727288125740354, -0.27719845289235534, 0]
     - name: Zero
       type: triangle
-      params: [-0.3932685980445567, 0, 0.47960185548429307]
+      params: [-0.5, 0, 0.5]
     - name: Right
       type: trapezoid
-      params: [0, 0.8775100490468128, 0.9488003815069307, 1.1508551868154522]
+      params: [0, 0.5, 1.0721130055513317, 1.1173955377650697]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -227,7 +227,7 @@ systems:
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
-    then: {a_sense: Zero}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
     then: {a_sense: Right}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
@@ -246,26 +246,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -1, -0.5, 0.037498366894719595]
+      params: [-1, -0.9973549861153541, -0.5, 0.11460803466895284]
     - name: Zero
       type: triangle
-      params: [-0.7690283090097414, 0, 0.31653770381231483]
+      params: [-0.5, 0, 0.31653770381231483]
     - name: Right
       type: trapezoid
-      params: [0.13020906600546606, 0.5696014289967029, 0.9995657886717861, 1]
+      params: [0, 0.5, 0.9995657886717861, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-74.74323023645964, 0, 300, 600]
+      params: [-126.44306512311618, 49.153039677408245, 300, 600]
     - name: Medium
       type: triangle
-      params: [238.00801987478798, 600, 737.5741058479346]
+      params: [300, 695.17570286237, 900]
     - name: High
       type: trapezoid
-      params: [647.5653511060445, 950.7594753712824, 1200, 1211.0413288983218]
+      params: [600, 900, 1179.6323944594774, 1200]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -274,13 +274,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-90, -90, -45, 8.084028993544559]
+      params: [-90, -78.95808247356456, -45, -10.915640980147616]
     - name: Zero
       type: triangle
-      params: [-42.11309144318287, -9.16122903776806, 45]
+      params: [-42.11309144318287, 2.8836957891743253, 62.05686160032813]
     - name: Right
       type: trapezoid
-      params: [-8.540711823444248, 62.56581417931528, 90, 103.17556346336326]
+      params: [5.236057616624832, 49.576587963854024, 90, 90]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -301,7 +301,7 @@ systems:
   - if: {a_sense: Right, d_h_m: Medium}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
 - name: A4
   description: slow the closure when the threat is high and closing
   inputs:
@@ -310,26 +310,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.09812532248455452, 0, 0.2725902584038836, 0.38364537458431924]
+      params: [0, 0.051141593627552176, 0.18555660256347378, 0.49903902613441564]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.75]
+      params: [0.358690353373828, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9209965881376972, 1]
+      params: [0.5, 0.7904571956443949, 0.9704683368443128, 1]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-60, -39.45309730016635, -20, 8.29707475780525]
+      params: [-60, -60, -11.32395268797013, 5.792262067463231]
     - name: Zero
       type: triangle
-      params: [-31.259847855074376, 0, 20]
+      params: [-20, -7.114172091425496, 24.067152302643485]
     - name: Positive
       type: trapezoid
-      params: [0, 28.71888113273375, 60, 69.12690999384128]
+      params: [0, 20, 60, 60.01827027852679]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -338,24 +338,24 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-10.132048445949863, -10.07780457067805, -5, 0]
+      params: [-11.479966364267144, -10, -2.865800643588915, 0]
     - name: Zero
       type: triangle
-      params: [-5, -0.5977567544345592, 5.259240797328839]
+      params: [-4.532384632190625, -0.9766310272834599, 6.472517869057116]
     - name: Increase
       type: trapezoid
-      params: [0, 5, 9.771613711539484, 10.061715814548863]
+      params: [0, 3.422294804307133, 10, 11.177029606940895]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_threat: Low, v_x_mps: Negative}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Zero}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Negative}
-    then: {dvx_ca_mps: Increase}
+    then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Positive}
@@ -375,26 +375,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-319.62982039360077, -294.27938636447044, -60, 5.127938706728826]
+      params: [-322.44592060019386, -219.73896973797895, -60, 0]
     - name: Level
       type: triangle
-      params: [-60, 0, 60]
+      params: [-60, 0, 43.248324862223114]
     - name: Below
       type: trapezoid
-      params: [-27.420610142516995, 62.14439809889372, 300, 300]
+      params: [-1.4253676083948539, 60, 296.8246954739879, 304.19049320078113]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-219.63271358448577, -200, -50.34332183417431, 0]
+      params: [-207.58665883612102, -182.5436380836132, -39.91612376137208, 0]
     - name: Zero
       type: triangle
-      params: [-34.417180469431834, 0, 55.11960513235813]
+      params: [-50, 0, 55.95943847261467]
     - name: Positive
       type: trapezoid
-      params: [-43.24181627589024, 37.05229879558442, 200, 200]
+      params: [0, 50, 200, 200]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -402,13 +402,13 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1, -1, -0.5, 0.06921265910765068]
+      params: [-1, -1, -0.5, 0.12606770807980194]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.40775920998184445]
+      params: [-0.5, 0, 0.35293435854424815]
     - name: Climb
       type: trapezoid
-      params: [0, 0.5, 1, 1.2460155158745772]
+      params: [0, 0.5528577318751658, 0.9820726251916782, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -423,7 +423,7 @@ systems:
   - if: {d_v_m: Level, dh_target_m: Zero}
     then: {b_sense: Zero}
   - if: {d_v_m: Level, dh_target_m: Positive}
-    then: {b_sense: Climb}
+    then: {b_sense: Descend}
   - if: {d_v_m: Below, dh_target_m: Negative}
     then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Zero}
@@ -439,26 +439,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 15.856969576202712, 72.84594498842452, 150]
+      params: [0, 0, 75, 150]
     - name: Medium
       type: triangle
-      params: [75, 150, 225]
+      params: [82.14135723203053, 150, 213.84198713733957]
     - name: High
       type: trapezoid
-      params: [150, 224.9746512202937, 298.7178741807376, 300]
+      params: [150, 225, 300, 303.30274640773763]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10, -10, -0.6280030913788308, 0]
+      params: [-10, -10, -3, 0]
     - name: Zero
       type: triangle
-      params: [-3, 0, 3]
+      params: [-3, 0.10586153113880668, 3]
     - name: Positive
       type: trapezoid
-      params: [-1.0241179572323045, 3.613668791028405, 10, 10]
+      params: [0, 3, 10, 10]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -466,20 +466,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.04545217653267931, 0.061422871236510176, 0.2910203723824087, 0.5078328932744537]
+      params: [-0.07101637492050762, 0.03693438478765674, 0.25, 0.45795013249054595]
     - name: Medium
       type: triangle
-      params: [0.40002609752779184, 0.5, 0.75]
+      params: [0.20829560588353252, 0.47140389249029035, 0.75]
     - name: High
       type: trapezoid
-      params: [0.449246693446985, 0.75, 0.9936162223796151, 1]
+      params: [0.5, 0.7431080160532839, 1, 1.01601974915139]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
-    then: {b_threat: High}
+    then: {b_threat: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
@@ -502,25 +502,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.0556499298699213, -1, -0.4404602293847353, -0.1659784107171823]
+      params: [-1, -0.9897926620634793, -0.5, -0.08321607812304395]
     - name: Zero
       type: triangle
-      params: [-0.5341226022331984, 0, 0.5618849608663022]
+      params: [-0.5, 0, 0.5]
     - name: Climb
       type: trapezoid
-      params: [0, 0.4139671497121662, 0.6714905891804888, 0.9915482010396208]
+      params: [-0.014812877313187716, 0.5, 1, 1]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07503389340910498, 0.013490386246072473, 0.25, 0.5]
+      params: [0, 0, 0.2283749473977937, 0.5]
     - name: Medium
       type: triangle
-      params: [0.13543211281710146, 0.5, 0.75]
+      params: [0.25, 0.5, 0.7302886192087168]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9344006304597822, 1.0846868282922313]
+      params: [0.5867214117655014, 0.75, 1, 1]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -529,13 +529,13 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-150, -150, -47.50223067911125, 0]
+      params: [-171.65315961899782, -150, -91.80111785245847, 0]
     - name: Zero
       type: triangle
-      params: [-68.95745689985962, 53.50180500153044, 90.52767605804893]
+      params: [-75, 0, 79.93441970401366]
     - name: Up
       type: trapezoid
-      params: [-13.946444605266127, 75, 150, 165.5096679314074]
+      params: [0, 75, 144.95843331269845, 165.5096679314074]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -550,13 +550,13 @@ systems:
   - if: {b_sense: Zero, b_threat: Medium}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Zero, b_threat: High}
-    then: {dh_ca_m: Down}
+    then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Low}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: High}
-    then: {dh_ca_m: Zero}
+    then: {dh_ca_m: Down}
 - name: B4
   description: slow the vertical closure when threatening
   inputs:
@@ -565,26 +565,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.04353119939264601, 0.25, 0.5]
+      params: [-0.040722047831900796, 0, 0.25, 0.4966556688857395]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.7794922795747078]
+      params: [0.21067991459015234, 0.5377881461626196, 0.75]
     - name: High
       type: trapezoid
-      params: [0.4660515705520866, 0.7726704284966849, 1, 1]
+      params: [0.5, 0.75, 1, 1.0818981190496295]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.348350019818561, -10, -2.110720557249432, 0]
+      params: [-11.048284964440995, -10.116626127884428, -2.2782957564478825, 0]
     - name: Zero
       type: triangle
-      params: [-3.3399481728546165, 0, 1.50923110726785]
+      params: [-0.6496043388803647, 0, 3]
     - name: Positive
       type: trapezoid
-      params: [2.9450996807779335, 3.398827551176627, 9.296512422133558, 10]
+      params: [0, 3.456658254025984, 10, 11.92485936427238]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -593,30 +593,30 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-5, -4.287860527647068, -2.5, 0.7622974497258682]
+      params: [-5, -4.297733085319323, -2.5, 0]
     - name: Zero
       type: triangle
-      params: [-2.5, 0, 2.5]
+      params: [-2.5, -0.31647473084647715, 2.5]
     - name: Increase
       type: trapezoid
-      params: [0, 2.5312302437154908, 5, 5.106451064117147]
+      params: [-0.45986381975088886, 3.148705788275177, 4.7525525307944285, 4.8223557019014605]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_threat: Low, v_z_mps: Negative}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Negative}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Zero}
   - if: {b_threat: High, v_z_mps: Zero}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Positive}
@@ -630,26 +630,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 81.28165072332355, 300, 600]
+      params: [0, 28.577107793663046, 300, 600]
     - name: Medium
       type: triangle
-      params: [232.92792620945488, 624.3714750284803, 1044.336342147017]
+      params: [270.1876781446157, 624.3714750284803, 873.9263464193275]
     - name: High
       type: trapezoid
-      params: [441.1538094597841, 943.827636122781, 1200, 1200]
+      params: [600, 887.6646526702655, 1230.3740825614436, 1363.1036872128639]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-60, -49.37132507315831, -20, 0]
+      params: [-60.81811698206148, -58.80669302207111, -19.689577730279176, 5.192962682243993]
     - name: Zero
       type: triangle
-      params: [-20, 6.420543690678345, 17.55520814227945]
+      params: [-20, 0, 20]
     - name: Positive
       type: trapezoid
-      params: [0, 23.683344251210688, 62.9733051430777, 67.47815912229181]
+      params: [2.265315710430527, 16.288410993112354, 49.09624674722155, 72.4784848608013]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -657,18 +657,18 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.06574147366798178, 0.09109094660746933, 0.23620140121057384, 0.6098020135337389]
+      params: [0, 0, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.2174683676652607, 0.5, 0.75]
+      params: [0.25, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9231587606874349, 1.0628258174582679]
+      params: [0.5, 0.5595359274698828, 1, 1.0346261490335507]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_h_m: Low, v_x_mps: Negative}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: Low}
   - if: {d_h_m: Low, v_x_mps: Zero}
     then: {c_h_urgency: High}
   - if: {d_h_m: Low, v_x_mps: Positive}
@@ -682,7 +682,7 @@ systems:
   - if: {d_h_m: High, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Zero}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Positive}
     then: {c_h_urgency: Medium}
 - name: C2
@@ -694,26 +694,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 61.731878348732906, 150]
+      params: [0, 6.605819241344017, 75, 150]
     - name: Medium
       type: triangle
-      params: [82.18629801648092, 150, 225]
+      params: [75, 178.63967159018057, 225]
     - name: High
       type: trapezoid
-      params: [150, 208.7343333284894, 285.4761729680248, 300]
+      params: [160.40187319297823, 225, 297.74953452717375, 306.5117575182735]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10, -9.688671212119635, -3.7547209749728983, 0]
+      params: [-10, -10, -3, 0]
     - name: Zero
       type: triangle
-      params: [-4.114708302529776, 0, 2.397948589675913]
+      params: [-4.4078946253686695, 0, 2.397948589675913]
     - name: Positive
       type: trapezoid
-      params: [0, 3.710854296859152, 10, 10]
+      params: [-0.023056720965680445, 3.710854296859152, 10, 10]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -721,18 +721,18 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 0.4202495891326033, 0.43041081402483544]
+      params: [-0.025819817114838866, 0, 0.31689697455595645, 0.47092860833414363]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.8613009961671321]
+      params: [0.4021613205023119, 0.5, 0.72246228278337]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.920704237333671, 1]
+      params: [0.5154064780883215, 0.75, 0.9449990992242704, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
@@ -757,25 +757,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.004830701835336648, 0, 0.25, 0.5569352214780351]
+      params: [0, 0, 0.22896496391936874, 0.48312431626202573]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.7113008547835391]
+      params: [0.3360437206638319, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9382232872485237, 0.9972279405145785]
+      params: [0.5, 0.7772724474201341, 0.9921778223955774, 0.9921778223955774]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.1007262866224086, 0, 0.35629226008818027, 0.4331702429210459]
+      params: [0, 0.02836926573258133, 0.25, 0.4811787037195931]
     - name: Medium
       type: triangle
-      params: [0.32674255424517207, 0.4719897137491562, 0.7163610441083934]
+      params: [0.25, 0.46993885324234885, 0.7841391567933973]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9389411081531086, 1]
+      params: [0.5237955374584777, 0.75, 1, 1.032684766284151]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -783,20 +783,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.032151150460086576, 0.0786202376512695, 0.31891224671980223, 0.5]
+      params: [0, 0.11075898944303272, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25775347739336185, 0.5, 0.7409771817665661]
+      params: [0.25775347739336185, 0.5192746420913479, 0.7388543553784314]
     - name: High
       type: trapezoid
-      params: [0.5, 0.6954505897649504, 0.9877126748353018, 1]
+      params: [0.4859528341186012, 0.75, 1, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: Low, c_v_dominance: High}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
@@ -804,10 +804,10 @@ systems:
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: High, c_v_dominance: Low}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: High, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: High}
-    then: {w_h: High}
+    then: {w_h: Medium}
