@@ -17,10 +17,11 @@ With one threat this is the paper's logic exactly. ``multi_threat:
 nearest`` keeps the paper's choice (the nearest threat) for comparison.
 
 4. ``escape: vertical`` (the default) adds a vertical escape to the FIS: when
-   the flown candidate is predicted to stay inside the RA volume (worst
-   normalised miss < 1) and the ``vertical`` baseline's climb or descent
-   against the same threat is predicted to do better, the escape is flown,
-   and held until clear of conflict. ``escape: none`` is the paper's FIS alone.
+   the threat has no ADS-B track, the flown candidate's worst normalised miss
+   is predicted under ESCAPE_BELOW, and the ``vertical`` baseline's climb or
+   descent against the same threat is predicted to do better, the escape is
+   flown, and held until clear of conflict. ``escape: none`` is the paper's
+   FIS alone.
 """
 
 from __future__ import annotations
