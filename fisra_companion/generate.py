@@ -19,9 +19,9 @@ Distributions (docs/generator.md):
   (no avoidance, no ADS-B out; the ownship has radar only), radar-only, ADS-B-only;
 - a fraction ``no_conflict`` of encounters have miss distances of 800-1500 m (false alerts);
   they are two-aircraft encounters (a converging draw is redrawn among the others);
-- every pair starts at least MIN_START_M apart horizontally: a draw that starts
-  closer (slow overtakes and climbs, whose closure is slow) is redrawn whole, so
-  no encounter begins in, or seconds from, an NMAC.
+- every pair starts at least MIN_START_M apart horizontally: the geometry of a
+  draw that starts closer (slow overtakes and climbs) is redrawn, its class,
+  equipage and conflict kept, so no encounter begins in, or seconds from, an NMAC.
 """
 
 from __future__ import annotations

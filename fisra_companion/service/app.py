@@ -299,7 +299,7 @@ class Service:
         va_d = own.airspeed_mps or float(state.v_a[0])
         desired = Command(np.array([psi_d]), np.array([h_d]), np.array([va_d]))
         seen = np.ones((1, len(keys)), bool)
-        cooperative = np.array([[k[0].startswith("adsb") for k in keys]], bool).reshape(1, -1)
+        cooperative = np.array([[k[0].startswith("adsb") for k in keys]], bool)  # (1, K)
         d = self.avoidance.decide(
             state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen,
             cooperative=cooperative,
