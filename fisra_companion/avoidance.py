@@ -282,6 +282,12 @@ class Avoidance:
         """Step 4 of the module docstring: the vertical escape, per threatened ownship."""
         r = np.nonzero(sit.ra.any(-1))[0]
         c = chosen[r]
+        blind = ~sit.cooperative[r, c]
+        # Only where an escape may fly: against a blind threat, or one already begun.
+        may = blind | self.escaping[r]
+        if not may.any():
+            return raw
+        r, c, blind = r[may], c[may], blind[may]
         vert = self._candidates(sit, r, c, "vertical")
         fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
         # Climbs level off at the commanded height, so a small W_v step is not
@@ -289,7 +295,6 @@ class Avoidance:
         h = sit.own.h[r]
         fis_miss = self._worst_miss(sit, r, fis, np.abs(fis.h_c - h))
         vert_miss = self._worst_miss(sit, r, vert, np.abs(vert.h_c - h))
-        blind = ~sit.cooperative[r, c]
         self.escaping[r] |= blind & (fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss)
         e = self.escaping[r]
         out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
