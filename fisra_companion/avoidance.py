@@ -44,6 +44,15 @@ from fisra_companion.fis import FIS
 # 1.0 escaped often enough to cost more NMACs in converging encounters than it saved.
 ESCAPE_BELOW = 0.5
 ESCAPES = ("vertical", "none")
+# An escape's sense is reversed when the other sense predicts a worst normalised miss
+# larger by this much (and the pair's tie-break gives it that sense). Tuned on the
+# same set: 0.0 gave 1 NMAC fewer than 0.1, but no margin at all lets sensor noise flip it.
+ESCAPE_REVERSE_BY = 0.1
+# The escape flies on measured tracks (the service's radar), so its sense tie-break
+# counts heights within 15 m, and north positions within 50 m, as equal
+# (baselines.coordinated_sense): the SITL's radar tracks, one aircraft's height seen
+# from the other's attitude, were off by about a metre and picked the same sense.
+ESCAPE_TIE_M = (15.0, 50.0)
 
 
 @dataclass(frozen=True)
@@ -114,6 +123,7 @@ class Avoidance:
         self.clear_timer = np.zeros(n)
         self.alerted = np.zeros(n, bool)
         self.escaping = np.zeros(n, bool)
+        self.escape_sense = np.zeros(n)  # +1 climb, -1 descend: chosen at onset, then held
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
         self.lane = np.arange(n)
 
@@ -165,6 +175,7 @@ class Avoidance:
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.cfg.decision_period_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.cfg.clear_s)
         self.escaping &= self.avoiding
+        self.escape_sense = np.where(self.escaping, self.escape_sense, 0.0)
         # Smooth the command; on onset the filter starts from the follower's command.
         a = self.cfg.decision_period_s / (self.cfg.smoothing_s + self.cfg.decision_period_s)
         start = lambda f, d: np.where(onset, d, f)  # noqa: E731
@@ -288,15 +299,40 @@ class Avoidance:
         if not may.any():
             return raw
         r, c, blind = r[may], c[may], blind[may]
-        vert = self._candidates(sit, r, c, "vertical")
+        h = sit.own.h[r]
         fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
         # Climbs level off at the commanded height, so a small W_v step is not
         # credited with an endless climb.
-        h = sit.own.h[r]
         fis_miss = self._worst_miss(sit, r, fis, np.abs(fis.h_c - h))
-        vert_miss = self._worst_miss(sit, r, vert, np.abs(vert.h_c - h))
+        d = sit.desired
+        wanted = Command(d.psi_c[r], d.h_c[r], d.va_c[r])
+        step = np.full(r.shape, baselines.VERTICAL_STEP_M)
+        up, down = (
+            self._worst_miss(sit, r, baselines.vertical_command(wanted, h, s), step)
+            for s in (1.0, -1.0)
+        )
+        # The sense is chosen at onset, against the threat, with the TCAS-like
+        # coordination of the ``vertical`` baseline, and then held: chosen anew each
+        # cycle, two aircraft that each see the other climb both reverse, in step, and
+        # meet (seen in the SITL, where radar velocities are estimated). It reverses
+        # when the other sense is clearly better against everything perceived (a new
+        # threat, or an intruder that moved), but only to the sense the pair's
+        # tie-break gives it: two aircraft that find themselves in the same sense
+        # would otherwise both reverse, in step, again.
+        held = self.escape_sense[r]
+        own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
+        vol = self.detector.ra
+        onset = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], wanted,
+                                         self.gains.k_h, vol.dmod_m, vol.zthr_m, ESCAPE_TIE_M)  # fmt: skip
+        worse = np.where(held > 0, down - up, up - down) > ESCAPE_REVERSE_BY
+        coordinated = baselines.coordinated_sense(own_pos, int_pos, ESCAPE_TIE_M) == -held
+        flip = (held != 0) & worse & coordinated
+        sense = np.where(held == 0, onset, np.where(flip, -held, held))
+        vert = baselines.vertical_command(wanted, h, sense)
+        vert_miss = np.where(sense > 0, up, down)
         self.escaping[r] |= blind & (fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss)
         e = self.escaping[r]
+        self.escape_sense[r] = np.where(e, sense, 0.0)
         out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
         for f in ("psi_c", "h_c", "va_c"):
             getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))

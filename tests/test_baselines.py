@@ -50,3 +50,28 @@ def test_logic_none_equals_no_avoidance():
     a = evaluate(SCENARIOS / "crossing-45.yaml", "--logic", "none")
     b = evaluate(SCENARIOS / "crossing-45.yaml", "--no-avoidance")
     assert a == b
+
+
+def test_sense_tie_break_survives_height_error_only_with_its_margin():
+    """Two nearly co-altitude aircraft, each measuring the other's height with a
+    metre-scale error (as the SITL's radar tracks do): with the escape's margin the
+    tie-break gives them opposite senses every time; the exact rule often gives both
+    the same one."""
+    import numpy as np
+
+    from fisra_companion.avoidance import ESCAPE_TIE_M
+    from fisra_companion.core.baselines import coordinated_sense
+
+    rng = np.random.default_rng(0)
+    n = 2000
+    a = np.column_stack([rng.uniform(-2000, 2000, (n, 2)), np.full(n, -300.0)])  # NED
+    b = np.column_stack([rng.uniform(-2000, 2000, (n, 2)), -300.0 + rng.uniform(-1, 1, n)])
+    seen_by_a, seen_by_b = b.copy(), a.copy()
+    seen_by_a[:, 2] += rng.normal(0, 2, n)
+    seen_by_b[:, 2] += rng.normal(0, 2, n)
+    margin = coordinated_sense(a, seen_by_a, ESCAPE_TIE_M) + coordinated_sense(
+        b, seen_by_b, ESCAPE_TIE_M
+    )
+    exact = coordinated_sense(a, seen_by_a) + coordinated_sense(b, seen_by_b)
+    assert (margin == 0).all()
+    assert (exact != 0).mean() > 0.2

@@ -138,7 +138,9 @@ class Proxy(threading.Thread):
 def test_both_equipped_head_on_no_collision_and_without_it_collides(tmp_path):
     truth, events = fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "with")
     sep, nmac = min_separation(truth)
-    assert not nmac and sep > metrics.NMAC_HORIZONTAL_M
+    # Radar only: the FIS's vertical escape takes them about 150 m apart in height (the
+    # FIS alone, 250 m abeam). Either is far outside the NMAC cylinder (100 ft high).
+    assert not nmac and sep > 100.0, sep
     assert all(any(e["event"] == "ra" for e in ev) for ev in events.values())
     bare, _ = fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "without", companions=False)
     sep0, nmac0 = min_separation(bare)
@@ -187,6 +189,21 @@ def test_hard_encounters_no_nmac(tmp_path, scenario):
     truth, _ = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=10)
     sep, nmac = min_separation(truth)
     assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
+
+
+def test_radar_tracks_of_adsb_aircraft_count_as_cooperative():
+    """The vertical escape leaves ADS-B traffic to the FIS, and the service keeps radar
+    and ADS-B of one aircraft as separate tracks: a radar track close to an ADS-B one,
+    in position and velocity, is that aircraft (converging-3 met with an NMAC until
+    this was so: its radar tracks looked blind and the escape broke the FIS's turns)."""
+    from fisra_companion.service.traffic import ASSOCIATE_M, ASSOCIATE_MPS, cooperative
+
+    keys = [("adsb", 1), ("radar", 1), ("radar", 2), ("radar", 3)]
+    pos = np.array([[[0, 0, 0], [0.9 * ASSOCIATE_M, 0, 0], [0, 2 * ASSOCIATE_M, 0], [0, 0, 10]]])
+    vel = np.zeros((1, 4, 3))
+    vel[0, 3] = [2 * ASSOCIATE_MPS, 0, 0]  # where it is, but not how it flies
+    assert cooperative(keys, pos, vel).tolist() == [[True, True, False, False]]
+    assert cooperative(keys[1:], pos[:, 1:], vel[:, 1:]).tolist() == [[False] * 3]
 
 
 @pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])

@@ -168,3 +168,13 @@ def test_mavsdk_reads_the_vehicle(sitl):
     assert pos.relative_altitude_m == pytest.approx(300, abs=5)
     assert min(hdg.heading_deg, 360 - hdg.heading_deg) < 5
     assert abs(att.roll_deg) < 5 and math.isfinite(att.pitch_deg)
+
+
+def test_adsb_in_only_for_aircraft_with_an_adsb_sensor(sitl):
+    """ADS-B In is a sensor like the radar (scenario ``sensors``), in the SITL as in
+    fast time: the paper's head-on is radar only, crossing-90 has both."""
+    for scenario, expected in ((SCENARIOS / "crossing-90.yaml", True), (PAPER, False)):
+        _p, gcs, _ = sitl(scenario=scenario)
+        gcs.connect()
+        gcs.request_streams(10)
+        assert (gcs.wait("ADSB_VEHICLE", timeout=4.0) is not None) == expected, scenario.name

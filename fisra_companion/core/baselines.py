@@ -29,29 +29,53 @@ VERTICAL_STEP_M = 150.0  # height change a vertical RA asks for
 def vertical(
     own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr
 ) -> Command:
-    """Per pair (P,): climb or descend by VERTICAL_STEP_M, on the desired heading and speed.
+    """Per pair (P,): climb or descend by VERTICAL_STEP_M, on the desired heading and speed."""
+    sense = vertical_sense(own_pos, own_h, int_pos, int_vel, climb_max, desired, k_h, dmod, zthr)
+    return vertical_command(desired, own_h, sense)
+
+
+def vertical_command(desired: Command, own_h, sense) -> Command:
+    """The vertical RA of ``sense`` (+1 climb, -1 descend) on the desired heading and speed."""
+    return Command(desired.psi_c, own_h + sense * VERTICAL_STEP_M, desired.va_c)
+
+
+TIE_MISS = 0.1  # normalised predicted misses closer than this: no clear winner, coordinate
+
+
+def vertical_sense(
+    own_pos, own_h, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr, tie_m=(0.0, 0.0)
+) -> np.ndarray:
+    """Per pair (P,): +1 to climb, -1 to descend, whichever predicts the larger miss.
 
     Where neither sense predicts a clearly larger miss (a symmetric encounter), the
-    senses are coordinated as TCAS does, without a data link here: the higher
-    aircraft climbs, and at equal heights the one further north (then east) does."""
-    misses, cmds = [], []
+    senses are coordinated as TCAS does, without a data link here
+    (``coordinated_sense``, with ``tie_m``)."""
+    misses = []
     for sense in (1.0, -1.0):
-        cmd = Command(desired.psi_c, own_h + sense * VERTICAL_STEP_M, desired.va_c)
-        vel = command_velocity(cmd, own_h, k_h, climb_max)
+        vel = command_velocity(vertical_command(desired, own_h, sense), own_h, k_h, climb_max)
         misses.append(predicted_miss(own_pos, vel, int_pos, int_vel, dmod, zthr))
-        cmds.append(cmd)
-    d = int_pos - own_pos
-    above = np.where(
-        d[..., 2] != 0, d[..., 2] > 0, np.where(d[..., 0] != 0, d[..., 0] < 0, d[..., 1] < 0)
+    tie = np.abs(misses[0] - misses[1]) < TIE_MISS
+    coordinated = coordinated_sense(own_pos, int_pos, tie_m)
+    return np.where(tie, coordinated, np.where(misses[0] >= misses[1], 1.0, -1.0))
+
+
+def coordinated_sense(own_pos, int_pos, tie_m=(0.0, 0.0)) -> np.ndarray:
+    """Per pair (P,): the sense the pair's tie-break gives the ownship, +1 climb or -1
+    descend: the higher aircraft climbs; at equal heights the one further north,
+    then the one further east. The intruder, seeing the mirror image, gets the other.
+
+    Heights, then north positions, that differ by no more than ``tie_m`` = (dz, dn)
+    [m] count as equal. The exact rule (0, 0) suits perfect sensing; with measured
+    tracks, differences within the sensor's error must count as equal, or noise can
+    give both aircraft the same sense."""
+    d = int_pos - own_pos  # NED: d_z > 0 is an intruder below
+    dz_m, dn_m = tie_m
+    higher = np.where(
+        np.abs(d[..., 2]) > dz_m,
+        d[..., 2] > 0,
+        np.where(np.abs(d[..., 0]) > dn_m, d[..., 0] < 0, d[..., 1] < 0),
     )
-    tie = np.abs(misses[0] - misses[1]) < 0.1  # within 10 % of ZTHR: no clear winner, coordinate
-    climb = np.where(tie, above, misses[0] >= misses[1])
-    return Command(
-        *(
-            np.where(climb, getattr(cmds[0], f), getattr(cmds[1], f))
-            for f in ("psi_c", "h_c", "va_c")
-        )
-    )
+    return np.where(higher, 1.0, -1.0)
 
 
 def perpendicular(

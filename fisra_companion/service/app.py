@@ -32,7 +32,7 @@ from fisra_companion.fis import FIS
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
 from fisra_companion.service.profiles import ArduPlaneProfile, Px4Profile, Resolution
-from fisra_companion.service.traffic import TrafficTable
+from fisra_companion.service.traffic import TrafficTable, cooperative
 
 log = logging.getLogger("fisra_companion.service")
 log.addHandler(logging.NullHandler())
@@ -299,10 +299,9 @@ class Service:
         va_d = own.airspeed_mps or float(state.v_a[0])
         desired = Command(np.array([psi_d]), np.array([h_d]), np.array([va_d]))
         seen = np.ones((1, len(keys)), bool)
-        cooperative = np.array([[k[0].startswith("adsb") for k in keys]], bool)  # (1, K)
         d = self.avoidance.decide(
             state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen,
-            cooperative=cooperative,
+            cooperative=cooperative(keys, pos, vel),
         )  # fmt: skip
         avoiding = bool(d.avoiding[0])
         if avoiding != self.avoiding:

@@ -14,9 +14,7 @@ from fisra_companion.schema import Node, load_yaml
 @dataclass(frozen=True)
 class ServiceConfig:
     thresholds: str = "paper"  # detection thresholds (fisra_companion.core.detection)
-    # The FIS's vertical escape (docs/avoidance.md). Off in the service: in the SITL two
-    # radar-only aircraft escaped in the same sense and met (no data link coordinates them).
-    escape: str = "none"  # none | vertical
+    escape: str = "vertical"  # vertical | none: the FIS's vertical escape (docs/avoidance.md)
     decision_rate_hz: float = 10.0  # decision cycle, in vehicle time
     profile: str = "arduplane"  # arduplane | px4
     command_rate_hz: float = 5.0  # most commands per second per kind

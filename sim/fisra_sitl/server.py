@@ -278,7 +278,9 @@ class Sitl:
                 out.append(self._nav_output(k, veh))
             for m in out:
                 link.send(m, now_wall)
-            if send_adsb and veh.interval_s["ADSB_VEHICLE"] < math.inf:
+            # ADS-B In only for an aircraft that has it (its scenario ``sensors``), as in fast time.
+            adsb_in = "adsb" in self.sc.aircraft[k].sensors
+            if send_adsb and adsb_in and veh.interval_s["ADSB_VEHICLE"] < math.inf:
                 for m in self._adsb_reports(k):
                     link.send(m, now_wall)
             if veh.due("OBSTACLE_DISTANCE_3D", t) and "radar" in self.sc.aircraft[k].sensors:
