@@ -19,9 +19,11 @@ nearest`` keeps the paper's choice (the nearest threat) for comparison.
 4. ``escape: vertical`` (the default) adds a vertical escape to the FIS: when
    the threat has no ADS-B track, the flown candidate's worst normalised miss
    is predicted under ESCAPE_BELOW, and the ``vertical`` baseline's climb or
-   descent against the same threat is predicted to do better, the escape is
-   flown, and held until clear of conflict. ``escape: none`` is the paper's
-   FIS alone.
+   descent is predicted to do better, the escape is flown, and held until
+   clear of conflict. Its sense is chosen at onset and held; it reverses only
+   toward the pair's tie-break (``baselines.coordinated_sense``), so that two
+   aircraft without a data link do not reverse together. ``escape: none`` is
+   the paper's FIS alone.
 """
 
 from __future__ import annotations

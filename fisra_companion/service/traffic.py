@@ -204,7 +204,10 @@ def cooperative(keys: list, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
     adsb = np.array([k[0].startswith("adsb") for k in keys], bool)
     if not adsb.any() or adsb.all():
         return adsb[None]
-    p, v = pos[0], vel[0]
-    near = np.linalg.norm(p[:, None] - p[None, adsb], axis=-1) <= ASSOCIATE_M  # (K, ADS-B)
-    alike = np.linalg.norm(v[:, None] - v[None, adsb], axis=-1) <= ASSOCIATE_MPS
-    return (adsb | (near & alike).any(-1))[None]
+    p, v, radar = pos[0], vel[0], ~adsb
+    # (radar tracks, ADS-B tracks): a few radar tracks against many ADS-B ones.
+    near = np.linalg.norm(p[radar, None] - p[None, adsb], axis=-1) <= ASSOCIATE_M
+    alike = np.linalg.norm(v[radar, None] - v[None, adsb], axis=-1) <= ASSOCIATE_MPS
+    out = adsb.copy()
+    out[radar] = (near & alike).any(-1)
+    return out[None]
