@@ -1,9 +1,11 @@
 """Latency of fisra-companion from the arrival of an ownship GLOBAL_POSITION_INT
 to the command datagram on the wire (p50, p99), with 1, 50 and 200 tracked
 intruders; its CPU at 10 Hz and its resident memory. A real process over UDP;
-this script plays the autopilot.
+this script plays the autopilot. A count suffixed ``r`` (``200r``) makes the
+threat a radar track instead of an ADS-B report: the FIS's vertical escape and
+the radar-ADS-B association then run every cycle.
 
-    python benchmarks/bench_service.py
+    python benchmarks/bench_service.py            # 1 50 200 1r 200r
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ def free_port() -> int:
     return port
 
 
-def run(n_intruders: int, samples: int = 300) -> dict:
+def run(n_intruders: int, radar: bool = False, samples: int = 300) -> dict:
     port = free_port()
     cfg = Path(tempfile.mkdtemp()) / "bench.yaml"
     cfg.write_text(CONFIG)
@@ -61,7 +63,10 @@ def run(n_intruders: int, samples: int = 300) -> dict:
     def traffic():
         ok = (mav.ADSB_FLAGS_VALID_COORDS | mav.ADSB_FLAGS_VALID_ALTITUDE | mav.ADSB_FLAGS_VALID_HEADING
               | mav.ADSB_FLAGS_VALID_VELOCITY)  # fmt: skip
-        for k in range(n_intruders):
+        if radar:  # the threat, 400 m ahead on the nose, seen by radar (body FRD)
+            ap.mav.obstacle_distance_3d_send(t_ms, mav.MAV_DISTANCE_SENSOR_RADAR, mav.MAV_FRAME_BODY_FRD,
+                                             1, 400.0, 0.0, 0.0, 1.0, 741.0)  # fmt: skip
+        for k in range(int(radar), n_intruders):
             # The first is a head-on threat 400 m ahead; the others are 3-8 km away.
             north = 400.0 if k == 0 else 3000.0 + 25.0 * k
             lat = LAT + north / 111_320.0
@@ -109,7 +114,7 @@ def run(n_intruders: int, samples: int = 300) -> dict:
     proc.wait(10)
     busy = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / (wall1 - wall0)
     a = np.array(lat_ms) if lat_ms else np.array([np.nan])
-    return {"n": n_intruders, "answered": len(lat_ms), "p50": np.percentile(a, 50), "p99": np.percentile(a, 99),
+    return {"n": f"{n_intruders}{'r' if radar else ''}", "answered": len(lat_ms), "p50": np.percentile(a, 50), "p99": np.percentile(a, 99),
             "cpu": 100 * busy, "rss": rss}  # fmt: skip
 
 
@@ -117,8 +122,8 @@ def main() -> None:
     print(
         f"{'intruders':>9} {'answered':>9} {'p50 ms':>8} {'p99 ms':>8} {'CPU % of a core':>16} {'RSS MiB':>8}"
     )
-    for n in [int(a) for a in sys.argv[1:]] or (1, 50, 200):
-        r = run(n)
+    for arg in sys.argv[1:] or ("1", "50", "200", "1r", "200r"):
+        r = run(int(arg.rstrip("r")), radar=arg.endswith("r"))
         print(
             f"{r['n']:>9} {r['answered']:>9} {r['p50']:>8.2f} {r['p99']:>8.2f} {r['cpu']:>16.1f} {r['rss']:>8.1f}"
         )
