@@ -39,7 +39,11 @@ def test_short_run_improves_on_manual_and_records_provenance(tmp_path):
 def test_same_seed_same_file_and_resume_is_exact(tmp_path):
     full = train(tmp_path, "full")
     again = train(tmp_path, "again")
-    assert full.read_text().replace("again", "full") == again.read_text().replace("again", "full")
+    # The same file but for its own --out path in the provenance's command; compared
+    # parsed, since YAML folds that long line at a place that depends on the path's length.
+    assert yaml.safe_load(full.read_text()) == yaml.safe_load(
+        again.read_text().replace("again", "full")
+    )
     # Kill after 2 generations (simulated by a 2-generation run), then resume to 3.
     part = train(tmp_path, "part", generations=2)
     res = run_cli(
