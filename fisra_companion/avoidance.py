@@ -124,8 +124,8 @@ class Avoidance:
         self.avoiding = np.zeros(n, bool)
         self.clear_timer = np.zeros(n)
         self.alerted = np.zeros(n, bool)
-        self.escaping = np.zeros(n, bool)
-        self.escape_sense = np.zeros(n)  # +1 climb, -1 descend: chosen at onset, then held
+        # The vertical escape: +1 climb, -1 descend, chosen at onset and held; 0 not escaping.
+        self.escape_sense = np.zeros(n)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
         self.lane = np.arange(n)
 
@@ -176,8 +176,7 @@ class Avoidance:
         onset = threatened & ~self.avoiding
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.cfg.decision_period_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.cfg.clear_s)
-        self.escaping &= self.avoiding
-        self.escape_sense = np.where(self.escaping, self.escape_sense, 0.0)
+        self.escape_sense = np.where(self.avoiding, self.escape_sense, 0.0)
         # Smooth the command; on onset the filter starts from the follower's command.
         a = self.cfg.decision_period_s / (self.cfg.smoothing_s + self.cfg.decision_period_s)
         start = lambda f, d: np.where(onset, d, f)  # noqa: E731
@@ -297,10 +296,11 @@ class Avoidance:
         c = chosen[r]
         blind = ~sit.cooperative[r, c]
         # Only where an escape may fly: against a blind threat, or one already begun.
-        may = blind | self.escaping[r]
+        held = self.escape_sense[r]
+        may = blind | (held != 0)
         if not may.any():
             return raw
-        r, c, blind = r[may], c[may], blind[may]
+        r, c, blind, held = r[may], c[may], blind[may], held[may]
         h = sit.own.h[r]
         fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
         # Climbs level off at the commanded height, so a small W_v step is not
@@ -321,7 +321,6 @@ class Avoidance:
         # threat, or an intruder that moved), but only to the sense the pair's
         # tie-break gives it: two aircraft that find themselves in the same sense
         # would otherwise both reverse, in step, again.
-        held = self.escape_sense[r]
         own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
         vol = self.detector.ra
         onset = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], wanted,
@@ -332,8 +331,7 @@ class Avoidance:
         sense = np.where(held == 0, onset, np.where(flip, -held, held))
         vert = baselines.vertical_command(wanted, h, sense)
         vert_miss = np.where(sense > 0, up, down)
-        self.escaping[r] |= blind & (fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss)
-        e = self.escaping[r]
+        e = (held != 0) | (blind & (fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
         self.escape_sense[r] = np.where(e, sense, 0.0)
         out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
         for f in ("psi_c", "h_c", "va_c"):
