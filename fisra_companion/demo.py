@@ -49,11 +49,9 @@ def separation(truth: Path) -> tuple[float, float, bool]:
     """(min horizontal, vertical at that moment, NMAC) over the run, for the first two aircraft."""
     t = trajectory.read(truth)
     a, b = list(t.values())[:2]
-    n = min(a["t_s"].size, b["t_s"].size)
-    h = np.hypot(a["north_m"][:n] - b["north_m"][:n], a["east_m"][:n] - b["east_m"][:n])
-    v = np.abs(a["alt_m"][:n] - b["alt_m"][:n])
+    h, v = metrics.track_separation(a, b)
     k = int(np.argmin(np.hypot(h, v)))
-    nmac = bool(((h < metrics.NMAC_HORIZONTAL_M) & (v < metrics.NMAC_VERTICAL_M)).any())
+    nmac = bool(metrics.NMAC.contains(h, v).any())
     return float(h[k]), float(v[k]), nmac
 
 

@@ -23,6 +23,10 @@ class Volume:
     horizontal_m: float
     vertical_m: float
 
+    def contains(self, horizontal_m, vertical_m):
+        """Whether separations [m] (arrays broadcast) lie inside the cylinder."""
+        return (horizontal_m < self.horizontal_m) & (vertical_m < self.vertical_m)
+
 
 NMAC = Volume(NMAC_HORIZONTAL_M, NMAC_VERTICAL_M)
 
@@ -37,6 +41,14 @@ SEPARATION_KEYS = (
     "collision_equipped",
     "min_slant_equipped_m",
 )
+
+
+def track_separation(a: dict, b: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Horizontal and vertical separation [m] of two recorded trajectories
+    (``trajectory.read`` columns: north_m, east_m, alt_m), over their common samples."""
+    n = min(a["t_s"].size, b["t_s"].size)
+    h = np.hypot(a["north_m"][:n] - b["north_m"][:n], a["east_m"][:n] - b["east_m"][:n])
+    return h, np.abs(a["alt_m"][:n] - b["alt_m"][:n])
 
 
 def pair_separations(run: Run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -91,8 +103,8 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
     h = np.where(valid, horizontal, big)
     v = np.where(valid, vertical, big)
     slant = np.where(valid, np.hypot(horizontal, vertical), big)
-    coll_t = (h < collision.horizontal_m) & (v < collision.vertical_m)  # (T, E, P)
-    nmac_t = (h < NMAC.horizontal_m) & (v < NMAC.vertical_m)
+    coll_t = collision.contains(h, v)  # (T, E, P)
+    nmac_t = NMAC.contains(h, v)
     coll, nmac = coll_t.any(axis=(0, 2)), nmac_t.any(axis=(0, 2))
     i, j = np.triu_indices(run.batch.active.shape[1], k=1)
     avoids = run.batch.avoidance & run.batch.active

@@ -15,7 +15,7 @@ import pytest
 from conftest import SCENARIOS
 from mav import free_base_port, mav, mavutil, start
 
-from fisra_companion.metrics import NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
+from fisra_companion.metrics import NMAC, track_separation
 
 
 class Autopilot:
@@ -257,11 +257,8 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
     from fisra_companion import trajectory
 
     t = trajectory.read(truth)
-    a, b = t["uav1"], t["uav2"]
-    n = min(a["t_s"].size, b["t_s"].size)
-    h = np.hypot(a["north_m"][:n] - b["north_m"][:n], a["east_m"][:n] - b["east_m"][:n])
-    v = np.abs(a["alt_m"][:n] - b["alt_m"][:n])
-    assert not ((h < NMAC_HORIZONTAL_M) & (v < NMAC_VERTICAL_M)).any()  # resolved, signed
+    h, v = track_separation(t["uav1"], t["uav2"])
+    assert not NMAC.contains(h, v).any()  # resolved, signed
     # An unsigned autopilot is not heard at all.
     port = free_base_port(1)
     log = tmp_path / "u.jsonl"

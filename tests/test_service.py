@@ -64,12 +64,9 @@ def min_separation(truth) -> tuple[float, bool]:
     best, nmac = np.inf, False
     for i in range(len(ids)):
         for j in range(i + 1, len(ids)):
-            a, b = truth[ids[i]], truth[ids[j]]
-            n = min(a["t_s"].size, b["t_s"].size)
-            h = np.hypot(a["north_m"][:n] - b["north_m"][:n], a["east_m"][:n] - b["east_m"][:n])
-            v = np.abs(a["alt_m"][:n] - b["alt_m"][:n])
+            h, v = metrics.track_separation(truth[ids[i]], truth[ids[j]])
             best = min(best, float(np.hypot(h, v).min()))
-            nmac |= bool(((h < metrics.NMAC_HORIZONTAL_M) & (v < metrics.NMAC_VERTICAL_M)).any())
+            nmac |= bool(metrics.NMAC.contains(h, v).any())
     return best, nmac
 
 
