@@ -18,6 +18,10 @@ Distributions (docs/generator.md):
 - equipage: cooperative (both avoid, radar + ADS-B), non-cooperative intruder
   (no avoidance, no ADS-B out; the ownship has radar only), radar-only, ADS-B-only;
 - a fraction ``no_conflict`` of encounters have miss distances of 800-1500 m (false alerts);
+- a fraction ``symmetric`` of the conflicts are exact: no miss, equal speeds and
+  distances beyond the CPA, head-ons exactly opposite, converging aircraft evenly
+  spaced at one height. Each aircraft then sees the mirror image of what another
+  sees, the canonical case that a logic must break by convention (docs/generator.md);
   they are two-aircraft encounters (a converging draw is redrawn among the others);
 - every pair starts at least MIN_START_M apart horizontally: the geometry of a
   draw that starts closer (slow overtakes and climbs) is redrawn, its class,
@@ -47,6 +51,7 @@ class Mix:
     classes: tuple[float, ...] = (0.25, 0.3, 0.1, 0.15, 0.2)
     equipage: tuple[float, ...] = (0.55, 0.2, 0.15, 0.1)
     no_conflict: float = 0.0
+    symmetric: float = 0.0  # of the conflicts; with 0 no draw is made, so sets stay as they were
 
 
 def distance_covered(v0: float, d0: float, t: float) -> float:
@@ -115,13 +120,14 @@ def encounter(name: str, rng: np.random.Generator, mix: Mix = Mix()) -> dict:
     cls = CLASSES[rng.choice(len(CLASSES), p=np.array(mix.classes) / sum(mix.classes))]
     equip = EQUIPAGE[rng.choice(len(EQUIPAGE), p=np.array(mix.equipage) / sum(mix.equipage))]
     conflict = rng.random() >= mix.no_conflict
+    symmetric = conflict and mix.symmetric > 0 and rng.random() < mix.symmetric
     if not conflict and cls == "converging":
         # 3-4 aircraft converging on one point always conflict somewhere: a
         # no-conflict encounter is drawn from the two-aircraft classes instead.
         w = np.array(mix.classes[:-1])
         cls = CLASSES[rng.choice(len(w), p=w / w.sum())]
     while True:
-        doc = geometry(name, rng, cls, equip, conflict)
+        doc = geometry(name, rng, cls, equip, conflict, symmetric)
         if min_start_separation(doc) >= MIN_START_M:
             return doc
 
@@ -133,31 +139,39 @@ def min_start_separation(doc: dict) -> float:
     return float(np.hypot(*(starts[i] - starts[j]).T).min())
 
 
-def geometry(name: str, rng: np.random.Generator, cls: str, equip: str, conflict: bool) -> dict:
+def geometry(
+    name: str, rng: np.random.Generator, cls: str, equip: str, conflict: bool, symmetric=False
+) -> dict:
     """One draw of an encounter of the given class, equipage and conflict, with no
-    check of its start (the drawing laws of the module docstring, unconditioned)."""
+    check of its start (the drawing laws of the module docstring, unconditioned).
+    A symmetric draw zeroes what breaks the symmetry (one speed and one distance
+    beyond the CPA for all); an ordinary draw makes exactly the draws it always did."""
     t_cpa = rng.uniform(45, 70)
     alt = rng.uniform(120, 280)
     miss_h = rng.uniform(0, 120) if conflict else rng.uniform(800, 1500)
     miss_v = rng.uniform(-25, 25)
     psi0 = rng.uniform(-math.pi, math.pi)
-    v = lambda: float(rng.uniform(18, 30))  # noqa: E731
-    beyond = lambda: float(rng.uniform(1000, 2000))  # noqa: E731
+    jitter = 0.0 if symmetric else 1.0
+    if symmetric:
+        miss_h = miss_v = 0.0
+        v_sym, beyond_sym = float(rng.uniform(18, 30)), float(rng.uniform(1000, 2000))
+        v = lambda: v_sym  # noqa: E731
+        beyond = lambda: beyond_sym  # noqa: E731
+    else:
+        v = lambda: float(rng.uniform(18, 30))  # noqa: E731
+        beyond = lambda: float(rng.uniform(1000, 2000))  # noqa: E731
     side = np.array([-math.sin(psi0), math.cos(psi0)])
     aircraft = []
     if cls == "converging":
         n = int(rng.integers(3, 5))
         for k in range(n):
-            hdg = psi0 + 2 * math.pi * k / n + rng.uniform(-0.2, 0.2)
+            hdg = psi0 + 2 * math.pi * k / n + jitter * rng.uniform(-0.2, 0.2)
             p = side * rng.uniform(-miss_h, miss_h) / 2
-            aircraft.append(
-                _aircraft(
-                    f"uav{k + 1}", p, alt + rng.uniform(-15, 15), hdg, v(), t_cpa, beyond(), rng
-                )
-            )
+            h = alt + jitter * rng.uniform(-15, 15)
+            aircraft.append(_aircraft(f"uav{k + 1}", p, h, hdg, v(), t_cpa, beyond(), rng))
     else:
         if cls == "head-on":
-            rel = math.pi + rng.uniform(-0.17, 0.17)
+            rel = math.pi + jitter * rng.uniform(-0.17, 0.17)
             v1, v2 = v(), v()
         elif cls == "crossing":
             rel = rng.choice([-1, 1]) * rng.uniform(math.radians(20), math.radians(160))
@@ -195,7 +209,8 @@ def geometry(name: str, rng: np.random.Generator, cls: str, equip: str, conflict
     return {
         "format": FORMAT,
         "name": name,
-        "description": f"generated: {cls}, {equip}, {'conflict' if conflict else 'no conflict'}",
+        "description": f"generated: {cls}, {equip}, "
+        + ("symmetric conflict" if symmetric else "conflict" if conflict else "no conflict"),
         "duration_s": round(t_cpa + 40.0, 1),
         "aircraft": aircraft,
     }

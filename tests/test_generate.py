@@ -8,7 +8,7 @@ from collections import Counter
 
 import numpy as np
 import pytest
-from conftest import run_cli
+from conftest import SCENARIOS, run_cli
 from scipy import stats
 
 from fisra_companion import generate
@@ -144,3 +144,45 @@ def test_same_seed_same_files_and_bad_mix_is_one_line(tmp_path):
                   "--mix", "loop=1")  # fmt: skip
     assert res.returncode == 2 and "--mix: unknown class 'loop'" in res.stderr
     assert res.stderr.count("\n") == 1
+    res = run_cli("fisra", "generate", "--count", 1, "--seed", 1, "--out", tmp_path / "c",
+                  "--symmetric", "1.5")  # fmt: skip
+    assert res.returncode == 2 and res.stderr.count("\n") == 1
+    assert "--symmetric: expected a fraction in [0, 1], got 1.5" in res.stderr
+
+
+def test_symmetric_conflicts_are_exact():
+    """``--symmetric``: that fraction of the conflicts has no miss and equal speeds;
+    head-ons are exactly opposite, converging aircraft evenly spaced at one height.
+    Flown without avoidance, the level ones meet head to head."""
+    rng = np.random.default_rng(13)
+    docs = [generate.encounter(f"s{k}", rng, generate.Mix(symmetric=0.4)) for k in range(300)]
+    sym = [d for d in docs if label(d, 2) == "symmetric conflict"]
+    assert stats.binomtest(len(sym), len(docs), 0.4).pvalue > ALPHA
+    for d in sym:
+        speeds = {a["start"]["airspeed_mps"] for a in d["aircraft"]}
+        assert len(speeds) == 1 or label(d, 0) == "overtaking"
+        if label(d, 0) == "head-on":
+            assert heading_difference_deg(d) == pytest.approx(180, abs=1e-3)
+        if label(d, 0) == "converging":
+            headings = sorted(a["start"]["heading_deg"] for a in d["aircraft"])
+            gaps = np.diff([*headings, headings[0] + 360])
+            assert np.allclose(gaps, 360 / len(headings), atol=1e-2)
+            assert len({a["start"]["alt_m"] for a in d["aircraft"]}) == 1
+    level = [d for d in sym if label(d, 0) in ("head-on", "crossing")]
+    results, _ = run_scenarios([parse_scenario(Node(d, "<generated>")) for d in level])
+    assert len(level) > 30
+    assert max(r["min_horizontal_m"] for r in results) < 5.0
+    assert max(r["min_vertical_m"] for r in results) < 0.5
+
+
+@pytest.mark.parametrize(("folder", "command"), [
+    ("train", "--count 40 --seed 1 --symmetric 0.3 --prefix train"),
+    ("validation", "--count 100 --seed 2 --prefix val"),
+])  # fmt: skip
+def test_shipped_sets_are_what_their_documented_commands_make(tmp_path, folder, command):
+    shipped = SCENARIOS / folder
+    res = run_cli("fisra", "generate", *command.split(), "--out", tmp_path)
+    assert res.returncode == 0, res.stderr
+    made = sorted(tmp_path.glob("*.yaml"))
+    assert [p.name for p in made] == sorted(p.name for p in shipped.glob("*.yaml"))
+    assert all(p.read_text() == (shipped / p.name).read_text() for p in made)

@@ -96,7 +96,10 @@ def _train(args: argparse.Namespace) -> int:
 def _generate(args: argparse.Namespace) -> int:
     from fisra_companion.generate import CLASSES, EQUIPAGE, Mix, generate
 
-    mix = Mix(no_conflict=args.no_conflict)
+    for flag, value in (("--no-conflict", args.no_conflict), ("--symmetric", args.symmetric)):
+        if not 0.0 <= value <= 1.0:
+            raise UsageError(f"{flag}: expected a fraction in [0, 1], got {value}")
+    mix = Mix(no_conflict=args.no_conflict, symmetric=args.symmetric)
     if args.mix:
         weights = dict(CLASSES_W := {c: 0.0 for c in CLASSES + EQUIPAGE})
         for item in args.mix.split(","):
@@ -112,7 +115,10 @@ def _generate(args: argparse.Namespace) -> int:
         cls = tuple(weights[c] for c in CLASSES)
         eq = tuple(weights[c] for c in EQUIPAGE)
         mix = Mix(
-            cls if any(cls) else Mix.classes, eq if any(eq) else Mix.equipage, args.no_conflict
+            cls if any(cls) else Mix.classes,
+            eq if any(eq) else Mix.equipage,
+            args.no_conflict,
+            args.symmetric,
         )
     paths = generate(args.count, args.seed, Path(args.out), args.prefix, mix)
     print(f"{len(paths)} scenarios in {args.out}")
@@ -162,6 +168,8 @@ def add_parsers(sub) -> None:
     )
     gen.add_argument("--no-conflict", type=float, default=0.0, metavar="FRACTION",
                      help="fraction of encounters without a conflict (false-alert measurement)")  # fmt: skip
+    gen.add_argument("--symmetric", type=float, default=0.0, metavar="FRACTION",
+                     help="fraction of the conflicts drawn exactly symmetric (no miss, equal speeds)")  # fmt: skip
     gen.set_defaults(func=_generate)
 
 

@@ -1,31 +1,31 @@
 format: fisra-scenario/1
 name: train-00000
 description: 'generated: crossing, adsb-only, conflict'
-duration_s: 108.7
+duration_s: 92.8
 aircraft:
 - id: uav1
   start:
-    north_m: -1134.32
-    east_m: 727.89
-    alt_m: 169.89
-    airspeed_mps: 27.042
-    heading_deg: 327.312
+    north_m: -986.49
+    east_m: -317.75
+    alt_m: 187.73
+    airspeed_mps: 24.458
+    heading_deg: 17.854
   target:
-    north_m: 1119.13
-    east_m: -718.15
-    alt_m: 169.89
+    north_m: 1702.3
+    east_m: 548.31
+    alt_m: 187.73
   sensors:
   - adsb
 - id: uav2
   start:
-    north_m: -1331.0
-    east_m: 217.39
-    alt_m: 186.28
-    airspeed_mps: 24.458
-    heading_deg: 351.17
+    north_m: 347.79
+    east_m: 803.68
+    alt_m: 183.19
+    airspeed_mps: 21.957
+    heading_deg: 252.362
   target:
-    north_m: 1719.73
-    east_m: -256.53
-    alt_m: 186.28
+    north_m: -325.08
+    east_m: -1312.61
+    alt_m: 183.19
   sensors:
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00001
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 95.1
+description: 'generated: crossing, cooperative, symmetric conflict'
+duration_s: 91.6
 aircraft:
 - id: uav1
   start:
-    north_m: -239.61
-    east_m: 1238.77
-    alt_m: 152.55
-    airspeed_mps: 29.769
-    heading_deg: 280.947
+    north_m: 1177.15
+    east_m: -143.17
+    alt_m: 240.06
+    airspeed_mps: 29.54
+    heading_deg: 173.065
   target:
-    north_m: 327.54
-    east_m: -1693.4
-    alt_m: 152.55
+    north_m: -1712.17
+    east_m: 208.25
+    alt_m: 240.06
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -1242.13
-    east_m: -172.36
-    alt_m: 165.07
+    north_m: -260.83
+    east_m: -1156.79
+    alt_m: 240.06
     airspeed_mps: 29.54
-    heading_deg: 8.874
+    heading_deg: 77.294
   target:
-    north_m: 1496.6
-    east_m: 255.23
-    alt_m: 165.07
+    north_m: 379.38
+    east_m: 1682.55
+    alt_m: 240.06
   sensors:
   - radar
   - adsb

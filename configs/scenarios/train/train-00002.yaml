@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00002
 description: 'generated: crossing, cooperative, conflict'
-duration_s: 97.9
+duration_s: 87.9
 aircraft:
 - id: uav1
   start:
-    north_m: -795.46
-    east_m: -683.75
-    alt_m: 138.54
-    airspeed_mps: 24.343
-    heading_deg: 40.681
+    north_m: 790.32
+    east_m: -452.13
+    alt_m: 219.76
+    airspeed_mps: 23.512
+    heading_deg: 150.227
   target:
-    north_m: 805.63
-    east_m: 692.49
-    alt_m: 138.54
+    north_m: -1424.67
+    east_m: 815.02
+    alt_m: 219.76
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -477.09
-    east_m: -1041.92
-    alt_m: 152.37
-    airspeed_mps: 23.512
-    heading_deg: 66.224
+    north_m: -451.75
+    east_m: -553.27
+    alt_m: 225.41
+    airspeed_mps: 18.748
+    heading_deg: 56.225
   target:
-    north_m: 617.16
-    east_m: 1441.92
-    alt_m: 152.37
+    north_m: 1008.97
+    east_m: 1630.76
+    alt_m: 225.41
   sensors:
   - radar
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00006
 description: 'generated: crossing, cooperative, conflict'
-duration_s: 91.1
+duration_s: 94.5
 aircraft:
 - id: uav1
   start:
-    north_m: 68.59
-    east_m: -829.64
-    alt_m: 161.1
-    airspeed_mps: 19.544
-    heading_deg: 94.726
+    north_m: 777.98
+    east_m: -856.93
+    alt_m: 236.05
+    airspeed_mps: 27.723
+    heading_deg: 132.235
   target:
-    north_m: -117.08
-    east_m: 1416.09
-    alt_m: 161.1
+    north_m: -1037.62
+    east_m: 1142.92
+    alt_m: 236.05
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 793.01
-    east_m: 494.96
-    alt_m: 148.99
-    airspeed_mps: 22.515
-    heading_deg: 212.431
+    north_m: -844.7
+    east_m: -302.87
+    alt_m: 232.61
+    airspeed_mps: 22.102
+    heading_deg: 23.736
   target:
-    north_m: -1397.44
-    east_m: -896.82
-    alt_m: 148.99
+    north_m: 1112.94
+    east_m: 557.95
+    alt_m: 232.61
   sensors:
   - radar
   - adsb

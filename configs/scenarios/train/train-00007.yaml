@@ -1,33 +1,61 @@
 format: fisra-scenario/1
 name: train-00007
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 103.2
+description: 'generated: converging, cooperative, symmetric conflict'
+duration_s: 91.4
 aircraft:
 - id: uav1
   start:
-    north_m: 842.89
-    east_m: 694.94
-    alt_m: 178.4
-    airspeed_mps: 21.77
-    heading_deg: 219.504
+    north_m: -679.93
+    east_m: 669.43
+    alt_m: 242.1
+    airspeed_mps: 23.051
+    heading_deg: 315.446
   target:
-    north_m: -1216.54
-    east_m: -1003.0
-    alt_m: 178.4
+    north_m: 1186.45
+    east_m: -1168.12
+    alt_m: 242.1
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 992.82
-    east_m: -394.4
-    alt_m: 171.79
-    airspeed_mps: 21.757
-    heading_deg: 159.772
+    north_m: -669.43
+    east_m: -679.93
+    alt_m: 242.1
+    airspeed_mps: 23.051
+    heading_deg: 45.446
   target:
-    north_m: -1903.13
-    east_m: 672.73
-    alt_m: 171.79
+    north_m: 1168.12
+    east_m: 1186.45
+    alt_m: 242.1
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb
+- id: uav3
+  start:
+    north_m: 679.93
+    east_m: -669.43
+    alt_m: 242.1
+    airspeed_mps: 23.051
+    heading_deg: 135.446
+  target:
+    north_m: -1186.45
+    east_m: 1168.12
+    alt_m: 242.1
+  sensors:
+  - radar
+  - adsb
+- id: uav4
+  start:
+    north_m: 669.43
+    east_m: 679.93
+    alt_m: 242.1
+    airspeed_mps: 23.051
+    heading_deg: 225.446
+  target:
+    north_m: -1168.12
+    east_m: -1186.45
+    alt_m: 242.1
+  sensors:
+  - radar
+  - adsb

@@ -1,32 +1,44 @@
 format: fisra-scenario/1
 name: train-00008
-description: 'generated: vertical, radar-only, conflict'
-duration_s: 104.2
+description: 'generated: converging, radar-only, conflict'
+duration_s: 99.9
 aircraft:
 - id: uav1
   start:
-    north_m: -1076.76
-    east_m: 765.52
-    alt_m: 204.1
-    airspeed_mps: 28.164
-    heading_deg: 324.589
+    north_m: 999.42
+    east_m: 546.73
+    alt_m: 255.81
+    airspeed_mps: 24.073
+    heading_deg: 207.485
   target:
-    north_m: 1134.9
-    east_m: -806.86
-    alt_m: 204.1
+    north_m: -1594.66
+    east_m: -802.83
+    alt_m: 255.81
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: 342.47
-    east_m: 954.76
-    alt_m: 139.01
-    airspeed_mps: 19.494
-    heading_deg: 250.873
+    north_m: -783.61
+    east_m: 577.48
+    alt_m: 267.6
+    airspeed_mps: 19.789
+    heading_deg: 323.052
   target:
-    north_m: -398.19
-    east_m: -1180.93
-    alt_m: 259.13
-  climb_max_mps: 1.376
+    north_m: 1580.72
+    east_m: -1200.8
+    alt_m: 267.6
+  sensors:
+  - radar
+- id: uav3
+  start:
+    north_m: -84.63
+    east_m: -959.15
+    alt_m: 277.24
+    airspeed_mps: 19.494
+    heading_deg: 85.496
+  target:
+    north_m: 128.25
+    east_m: 1743.23
+    alt_m: 277.24
   sensors:
   - radar

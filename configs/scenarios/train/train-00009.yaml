@@ -1,61 +1,33 @@
 format: fisra-scenario/1
 name: train-00009
-description: 'generated: converging, cooperative, conflict'
-duration_s: 100.6
+description: 'generated: head-on, cooperative, conflict'
+duration_s: 94.8
 aircraft:
 - id: uav1
   start:
-    north_m: -1090.33
-    east_m: 546.69
-    alt_m: 245.63
-    airspeed_mps: 27.1
-    heading_deg: 332.506
+    north_m: -955.38
+    east_m: -130.0
+    alt_m: 275.95
+    airspeed_mps: 22.747
+    heading_deg: 7.749
   target:
-    north_m: 1194.8
-    east_m: -642.57
-    alt_m: 245.63
+    north_m: 1190.23
+    east_m: 161.96
+    alt_m: 275.95
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -614.64
-    east_m: -898.39
-    alt_m: 227.42
-    airspeed_mps: 24.046
-    heading_deg: 55.644
+    north_m: 1270.59
+    east_m: 14.28
+    alt_m: 285.63
+    airspeed_mps: 29.291
+    heading_deg: 184.028
   target:
-    north_m: 569.23
-    east_m: 833.45
-    alt_m: 227.42
-  sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 985.12
-    east_m: -725.36
-    alt_m: 224.54
-    airspeed_mps: 26.979
-    heading_deg: 142.253
-  target:
-    north_m: -1122.84
-    east_m: 906.62
-    alt_m: 224.54
-  sensors:
-  - radar
-  - adsb
-- id: uav4
-  start:
-    north_m: 763.44
-    east_m: 787.57
-    alt_m: 216.48
-    airspeed_mps: 21.642
-    heading_deg: 225.738
-  target:
-    north_m: -1379.75
-    east_m: -1411.52
-    alt_m: 216.48
+    north_m: -1975.82
+    east_m: -214.3
+    alt_m: 285.63
   sensors:
   - radar
   - adsb

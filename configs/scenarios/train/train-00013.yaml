@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00013
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 98.4
+description: 'generated: head-on, noncooperative, symmetric conflict'
+duration_s: 86.1
 aircraft:
 - id: uav1
   start:
-    north_m: 335.62
-    east_m: -1114.69
-    alt_m: 192.17
-    airspeed_mps: 28.14
-    heading_deg: 106.757
+    north_m: -1046.4
+    east_m: 332.46
+    alt_m: 147.97
+    airspeed_mps: 29.488
+    heading_deg: 342.374
   target:
-    north_m: -294.83
-    east_m: 979.2
-    alt_m: 192.17
+    north_m: 1862.41
+    east_m: -591.72
+    alt_m: 147.97
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -308.3
-    east_m: 1176.64
-    alt_m: 214.87
-    airspeed_mps: 29.265
-    heading_deg: 290.099
+    north_m: 1046.4
+    east_m: -332.46
+    alt_m: 147.97
+    airspeed_mps: 29.488
+    heading_deg: 162.374
   target:
-    north_m: 493.22
-    east_m: -1013.7
-    alt_m: 214.87
+    north_m: -1862.41
+    east_m: 591.72
+    alt_m: 147.97
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: train-00014
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 91.5
+description: 'generated: vertical, radar-only, symmetric conflict'
+duration_s: 88.0
 aircraft:
 - id: uav1
   start:
-    north_m: -57.38
-    east_m: -1007.32
-    alt_m: 162.29
-    airspeed_mps: 25.278
-    heading_deg: 86.74
+    north_m: -53.3
+    east_m: 817.35
+    alt_m: 177.64
+    airspeed_mps: 21.172
+    heading_deg: 273.731
   target:
-    north_m: 81.29
-    east_m: 1427.15
-    alt_m: 162.29
+    north_m: 83.84
+    east_m: -1285.6
+    alt_m: 177.64
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -716.05
-    east_m: 355.44
-    alt_m: 142.18
-    airspeed_mps: 18.409
-    heading_deg: 335.646
+    north_m: 514.45
+    east_m: -637.37
+    alt_m: 67.29
+    airspeed_mps: 21.172
+    heading_deg: 128.909
   target:
-    north_m: 1564.84
-    east_m: -677.02
-    alt_m: 142.18
+    north_m: -809.18
+    east_m: 1002.51
+    alt_m: 269.7
+  climb_max_mps: 2.301
   sensors:
   - radar
-  - adsb

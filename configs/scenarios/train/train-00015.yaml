@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00015
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 87.0
+description: 'generated: overtaking, cooperative, conflict'
+duration_s: 88.9
 aircraft:
 - id: uav1
   start:
-    north_m: 550.76
-    east_m: -488.51
-    alt_m: 154.63
-    airspeed_mps: 18.258
-    heading_deg: 138.428
+    north_m: 167.97
+    east_m: 785.09
+    alt_m: 181.71
+    airspeed_mps: 19.853
+    heading_deg: 257.923
   target:
-    north_m: -794.39
-    east_m: 704.6
-    alt_m: 154.63
+    north_m: -275.47
+    east_m: -1287.52
+    alt_m: 181.71
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -651.31
-    east_m: 725.1
-    alt_m: 152.79
-    airspeed_mps: 27.915
-    heading_deg: 314.856
+    north_m: 278.38
+    east_m: 1129.53
+    alt_m: 160.8
+    airspeed_mps: 34.0
+    heading_deg: 256.261
   target:
-    north_m: 805.08
-    east_m: -738.62
-    alt_m: 152.79
+    north_m: -240.77
+    east_m: -993.76
+    alt_m: 160.8
   sensors:
   - radar
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00018
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 100.5
+description: 'generated: head-on, cooperative, symmetric conflict'
+duration_s: 109.6
 aircraft:
 - id: uav1
   start:
-    north_m: -566.81
-    east_m: -768.42
-    alt_m: 160.0
-    airspeed_mps: 18.784
-    heading_deg: 53.586
+    north_m: -692.39
+    east_m: -837.07
+    alt_m: 120.44
+    airspeed_mps: 18.558
+    heading_deg: 50.404
   target:
-    north_m: 719.1
-    east_m: 974.87
-    alt_m: 160.0
+    north_m: 680.98
+    east_m: 823.27
+    alt_m: 120.44
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 580.6
-    east_m: 752.63
-    alt_m: 182.35
-    airspeed_mps: 18.626
-    heading_deg: 235.241
+    north_m: 692.39
+    east_m: 837.07
+    alt_m: 120.44
+    airspeed_mps: 18.558
+    heading_deg: 230.404
   target:
-    north_m: -609.73
-    east_m: -962.67
-    alt_m: 182.35
+    north_m: -680.98
+    east_m: -823.27
+    alt_m: 120.44
   sensors:
   - radar
   - adsb

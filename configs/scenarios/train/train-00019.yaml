@@ -1,47 +1,33 @@
 format: fisra-scenario/1
 name: train-00019
-description: 'generated: converging, cooperative, conflict'
-duration_s: 86.5
+description: 'generated: crossing, noncooperative, symmetric conflict'
+duration_s: 92.1
 aircraft:
 - id: uav1
   start:
-    north_m: 715.36
-    east_m: 419.89
-    alt_m: 215.42
-    airspeed_mps: 21.398
-    heading_deg: 210.529
+    north_m: 371.98
+    east_m: -1006.38
+    alt_m: 251.92
+    airspeed_mps: 27.975
+    heading_deg: 110.286
   target:
-    north_m: -1570.73
-    east_m: -928.29
-    alt_m: 215.42
+    north_m: -408.35
+    east_m: 1104.77
+    alt_m: 251.92
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -881.16
-    east_m: 423.23
-    alt_m: 231.59
+    north_m: 844.81
+    east_m: 661.42
+    alt_m: 251.92
     airspeed_mps: 27.975
-    heading_deg: 334.416
+    heading_deg: 218.058
   target:
-    north_m: 1061.34
-    east_m: -506.8
-    alt_m: 231.59
+    north_m: -927.4
+    east_m: -726.09
+    alt_m: 251.92
   sensors:
   - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 25.44
-    east_m: -888.94
-    alt_m: 214.71
-    airspeed_mps: 23.928
-    heading_deg: 91.689
-  target:
-    north_m: -45.67
-    east_m: 1523.04
-    alt_m: 214.71
-  sensors:
-  - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

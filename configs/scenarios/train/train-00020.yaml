@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00020
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 104.5
+description: 'generated: head-on, cooperative, conflict'
+duration_s: 97.0
 aircraft:
 - id: uav1
   start:
-    north_m: -393.62
-    east_m: 1122.34
-    alt_m: 164.46
-    airspeed_mps: 23.822
-    heading_deg: 289.326
+    north_m: -180.95
+    east_m: 1023.56
+    alt_m: 206.58
+    airspeed_mps: 24.182
+    heading_deg: 280.025
   target:
-    north_m: 537.16
-    east_m: -1531.63
-    alt_m: 164.46
+    north_m: 204.44
+    east_m: -1156.45
+    alt_m: 206.58
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 475.03
-    east_m: 917.02
-    alt_m: 165.21
-    airspeed_mps: 22.516
-    heading_deg: 244.913
+    north_m: 280.69
+    east_m: -942.84
+    alt_m: 220.51
+    airspeed_mps: 21.644
+    heading_deg: 108.065
   target:
-    north_m: -640.85
-    east_m: -1466.48
-    alt_m: 165.21
+    north_m: -485.36
+    east_m: 1405.79
+    alt_m: 220.51
   sensors:
   - radar
   - adsb

@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: train-00024
-description: 'generated: crossing, adsb-only, conflict'
-duration_s: 101.2
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 89.3
 aircraft:
 - id: uav1
   start:
-    north_m: -492.0
-    east_m: 1010.96
-    alt_m: 164.6
-    airspeed_mps: 22.814
-    heading_deg: 295.95
+    north_m: 273.54
+    east_m: 1065.25
+    alt_m: 218.2
+    airspeed_mps: 28.416
+    heading_deg: 255.599
   target:
-    north_m: 863.87
-    east_m: -1775.09
-    alt_m: 164.6
+    north_m: -418.2
+    east_m: -1628.6
+    alt_m: 218.2
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -974.1
-    east_m: -529.27
-    alt_m: 150.44
-    airspeed_mps: 22.212
-    heading_deg: 31.794
+    north_m: -751.36
+    east_m: -229.86
+    alt_m: 197.79
+    airspeed_mps: 18.594
+    heading_deg: 17.298
   target:
-    north_m: 912.61
-    east_m: 640.25
-    alt_m: 150.44
+    north_m: 1371.34
+    east_m: 431.21
+    alt_m: 197.79
   sensors:
+  - radar
   - adsb

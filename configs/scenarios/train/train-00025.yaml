@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00025
-description: 'generated: overtaking, cooperative, conflict'
-duration_s: 90.2
+description: 'generated: crossing, noncooperative, conflict'
+duration_s: 91.5
 aircraft:
 - id: uav1
   start:
-    north_m: 794.27
-    east_m: 255.23
-    alt_m: 278.67
-    airspeed_mps: 19.76
-    heading_deg: 197.814
+    north_m: -159.7
+    east_m: 961.84
+    alt_m: 182.62
+    airspeed_mps: 23.673
+    heading_deg: 279.427
   target:
-    north_m: -1626.35
-    east_m: -522.61
-    alt_m: 278.67
+    north_m: 269.11
+    east_m: -1620.76
+    alt_m: 182.62
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 1117.18
-    east_m: 364.96
-    alt_m: 297.07
-    airspeed_mps: 29.802
-    heading_deg: 201.349
+    north_m: -1147.56
+    east_m: 77.28
+    alt_m: 165.52
+    airspeed_mps: 27.6
+    heading_deg: 358.284
   target:
-    north_m: -1142.06
-    east_m: -518.1
-    alt_m: 297.07
+    north_m: 1515.59
+    east_m: -2.49
+    alt_m: 165.52
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

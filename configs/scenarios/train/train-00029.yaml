@@ -1,32 +1,34 @@
 format: fisra-scenario/1
 name: train-00029
-description: 'generated: vertical, adsb-only, conflict'
-duration_s: 102.7
+description: 'generated: vertical, noncooperative, symmetric conflict'
+duration_s: 89.2
 aircraft:
 - id: uav1
   start:
-    north_m: -917.31
-    east_m: -936.96
-    alt_m: 235.71
-    airspeed_mps: 28.659
-    heading_deg: 45.607
+    north_m: -33.27
+    east_m: 1015.62
+    alt_m: 239.91
+    airspeed_mps: 26.953
+    heading_deg: 271.876
   target:
-    north_m: 962.9
-    east_m: 983.53
-    alt_m: 235.71
+    north_m: 44.5
+    east_m: -1358.33
+    alt_m: 239.91
   sensors:
-  - adsb
+  - radar
 - id: uav2
   start:
-    north_m: 1220.57
-    east_m: -665.55
-    alt_m: 299.26
-    airspeed_mps: 28.87
-    heading_deg: 154.646
+    north_m: 557.37
+    east_m: -849.67
+    alt_m: 325.56
+    airspeed_mps: 26.953
+    heading_deg: 123.264
   target:
-    north_m: -1299.3
-    east_m: 528.48
-    alt_m: 187.9
-  climb_max_mps: 1.195
+    north_m: -745.45
+    east_m: 1136.38
+    alt_m: 170.28
+  climb_max_mps: 1.741
   sensors:
-  - adsb
+  - radar
+  avoidance: false
+  adsb_out: false

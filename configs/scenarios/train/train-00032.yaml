@@ -1,33 +1,44 @@
 format: fisra-scenario/1
 name: train-00032
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 95.9
+description: 'generated: converging, adsb-only, conflict'
+duration_s: 103.0
 aircraft:
 - id: uav1
   start:
-    north_m: -406.02
-    east_m: -968.37
-    alt_m: 215.68
-    airspeed_mps: 25.283
-    heading_deg: 67.253
+    north_m: 361.03
+    east_m: 990.21
+    alt_m: 219.63
+    airspeed_mps: 20.127
+    heading_deg: 252.041
   target:
-    north_m: 437.18
-    east_m: 1042.7
-    alt_m: 215.68
+    north_m: -523.76
+    east_m: -1739.48
+    alt_m: 219.63
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 546.45
-    east_m: 980.67
-    alt_m: 211.37
-    airspeed_mps: 26.743
-    heading_deg: 243.928
+    north_m: -977.74
+    east_m: -300.24
+    alt_m: 207.67
+    airspeed_mps: 20.57
+    heading_deg: 16.762
   target:
-    north_m: -528.47
-    east_m: -1216.21
-    alt_m: 211.37
+    north_m: 1138.35
+    east_m: 337.1
+    alt_m: 207.67
   sensors:
-  - radar
+  - adsb
+- id: uav3
+  start:
+    north_m: 632.93
+    east_m: -754.21
+    alt_m: 199.05
+    airspeed_mps: 19.079
+    heading_deg: 131.504
+  target:
+    north_m: -1255.17
+    east_m: 1379.58
+    alt_m: 199.05
+  sensors:
   - adsb

@@ -1,61 +1,33 @@
 format: fisra-scenario/1
 name: train-00034
-description: 'generated: converging, cooperative, conflict'
-duration_s: 98.1
+description: 'generated: crossing, cooperative, conflict'
+duration_s: 107.9
 aircraft:
 - id: uav1
   start:
-    north_m: -886.36
-    east_m: 437.97
-    alt_m: 219.73
-    airspeed_mps: 20.794
-    heading_deg: 333.719
+    north_m: 552.13
+    east_m: -998.02
+    alt_m: 221.09
+    airspeed_mps: 21.263
+    heading_deg: 118.953
   target:
-    north_m: 1547.24
-    east_m: -763.8
-    alt_m: 219.73
+    north_m: -673.08
+    east_m: 1216.64
+    alt_m: 221.09
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -434.88
-    east_m: -977.08
-    alt_m: 202.61
-    airspeed_mps: 24.508
-    heading_deg: 66.013
-  target:
-    north_m: 563.11
-    east_m: 1265.81
-    alt_m: 202.61
-  sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 1284.5
-    east_m: -324.25
-    alt_m: 210.78
-    airspeed_mps: 29.772
-    heading_deg: 164.775
-  target:
-    north_m: -1661.36
-    east_m: 477.51
-    alt_m: 210.78
-  sensors:
-  - radar
-  - adsb
-- id: uav4
-  start:
-    north_m: 361.79
-    east_m: 1246.84
-    alt_m: 199.98
+    north_m: 263.29
+    east_m: 1483.48
+    alt_m: 232.69
     airspeed_mps: 29.84
-    heading_deg: 253.956
+    heading_deg: 264.214
   target:
-    north_m: -374.85
-    east_m: -1314.71
-    alt_m: 199.98
+    north_m: -35.61
+    east_m: -1466.03
+    alt_m: 232.69
   sensors:
   - radar
   - adsb

@@ -1,33 +1,31 @@
 format: fisra-scenario/1
 name: train-00035
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 93.4
+description: 'generated: head-on, radar-only, conflict'
+duration_s: 90.5
 aircraft:
 - id: uav1
   start:
-    north_m: -637.14
-    east_m: 567.12
-    alt_m: 230.3
-    airspeed_mps: 18.421
-    heading_deg: 318.328
+    north_m: 1060.01
+    east_m: 237.38
+    alt_m: 176.22
+    airspeed_mps: 29.404
+    heading_deg: 192.623
   target:
-    north_m: 1456.84
-    east_m: -1296.72
-    alt_m: 230.3
+    north_m: -1134.55
+    east_m: -254.08
+    alt_m: 176.22
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -1083.77
-    east_m: -207.66
-    alt_m: 222.86
-    airspeed_mps: 27.243
-    heading_deg: 11.455
+    north_m: -820.52
+    east_m: -216.41
+    alt_m: 163.05
+    airspeed_mps: 20.715
+    heading_deg: 17.887
   target:
-    north_m: 1176.52
-    east_m: 250.37
-    alt_m: 222.86
+    north_m: 1270.35
+    east_m: 458.38
+    alt_m: 163.05
   sensors:
   - radar
-  - adsb

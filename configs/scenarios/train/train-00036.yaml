@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00036
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 101.2
+description: 'generated: head-on, noncooperative, conflict'
+duration_s: 107.6
 aircraft:
 - id: uav1
   start:
-    north_m: 855.39
-    east_m: -1013.34
-    alt_m: 178.97
-    airspeed_mps: 29.221
-    heading_deg: 130.169
+    north_m: -898.23
+    east_m: -568.6
+    alt_m: 257.85
+    airspeed_mps: 18.451
+    heading_deg: 32.335
   target:
-    north_m: -969.04
-    east_m: 1147.98
-    alt_m: 178.97
+    north_m: 1287.62
+    east_m: 815.1
+    alt_m: 257.85
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -790.96
-    east_m: 792.71
-    alt_m: 199.26
-    airspeed_mps: 25.078
-    heading_deg: 318.383
+    north_m: 981.31
+    east_m: 491.31
+    alt_m: 279.61
+    airspeed_mps: 19.229
+    heading_deg: 212.38
   target:
-    north_m: 824.11
-    east_m: -642.07
-    alt_m: 199.26
+    north_m: -1508.24
+    east_m: -1087.37
+    alt_m: 279.61
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false
