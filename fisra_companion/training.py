@@ -58,23 +58,6 @@ DETOUR_CAP = 5.0
 # A 10 % detour of both aircraft costs 1: at weight 1 the GA bought one training
 # NMAC with 13 % more path on every encounter, which validation did not reward.
 DETOUR_WEIGHT = 5.0
-# The paper tree's left/right-signed variables: bearing, relative heading, desired
-# turn, and the heading chain's senses and heading change (docs/fis-tree.md).
-MIRROR_VARIABLES = (
-    "bearing_deg",
-    "rel_heading_deg",
-    "desired_turn_deg",
-    "a_geom_sense",
-    "a_sense",
-    "dpsi_ca_deg",
-)
-# How a term's parameters map under x -> -x: (source index, sign) per parameter.
-_MIRROR_MAP = {
-    "trapezoid": ((3, 2, 1, 0), (-1, -1, -1, -1)),
-    "triangle": ((2, 1, 0), (-1, -1, -1)),
-    "gaussian": ((0, 1), (-1, 1)),  # [mean, sigma]
-    "bell": ((0, 1, 2), (1, 1, -1)),  # [width, slope, centre]
-}
 
 
 @dataclass(frozen=True)
@@ -93,12 +76,6 @@ class GaSettings:
     # each of its terms, so the first population holds all-vertical to all-horizontal
     # variants of the start FIS: a turn-only start rarely finds climbs by mutation.
     seed_output: str = "w_h"
-    # Variables that change sign under a left/right mirror of the geometry. Their
-    # membership functions, and the rules of the systems that conclude on them, are
-    # kept mirror-symmetric (``Genome.repair``): physics has no favoured side, and a
-    # GA free to break the symmetry fitted its training encounters with a bearing
-    # ``Ahead`` peak at +25 deg that left the canonical head-on in an NMAC.
-    mirror: tuple[str, ...] = MIRROR_VARIABLES
 
 
 # --- genome -----------------------------------------------------------------------------
@@ -116,28 +93,17 @@ class Genome:
     sort_groups: tuple[tuple[int, int], ...]  # (start, stop) of each trapezoid/triangle term
     positive: tuple[int, ...]  # genes that must stay > 0 (Gaussian sigma, bell width)
     n_terms: np.ndarray  # (n_int,) terms of the output each integer gene indexes
-    # Mirror symmetry (GaSettings.mirror): a gene's mirror image is
-    # mirror_sign * genes[mirror_src] (identity where untied); a tied rule's
-    # consequent is the mirrored term of rule int_src's, or the middle term where
-    # the rule is its own mirror image.
-    mirror_src: np.ndarray  # (n_real,) int
-    mirror_sign: np.ndarray  # (n_real,) +-1
-    int_src: np.ndarray  # (n_int,) int
-    int_middle: tuple[int, ...]
 
     @classmethod
-    def of(cls, fis: FIS, sigma_frac: float, mirror: tuple[str, ...] = ()) -> Genome:
+    def of(cls, fis: FIS, sigma_frac: float) -> Genome:
         reals, ints = fis.parameter_layout()
         spans, groups, positive, i = [], [], [], 0
         lows, highs = [], []
-        src, sign = [], []
         for s in fis.model.systems:
             for v in s.inputs + s.outputs:
                 lo, hi = v.universe
-                starts = []
                 for t in v.terms:
                     n = len(t.params)
-                    starts.append(i)
                     spans += [hi - lo] * n
                     lows += [lo - (hi - lo)] * n
                     highs += [hi + (hi - lo)] * n
@@ -148,23 +114,7 @@ class Genome:
                     else:
                         positive.append(i)
                     i += n
-                for k, t in enumerate(v.terms):
-                    if v.name not in mirror:
-                        src += range(starts[k], starts[k] + len(t.params))
-                        sign += [1] * len(t.params)
-                        continue
-                    partner = v.terms[len(v.terms) - 1 - k]
-                    if lo != -hi or partner.kind != t.kind:
-                        raise ValueError(
-                            f"{s.name}.{v.name}: a mirrored variable needs a universe symmetric "
-                            f"about 0 and terms that pair off in kind, got {v.universe} and "
-                            f"{t.name} ({t.kind}) against {partner.name} ({partner.kind})"
-                        )
-                    perm, sg = _MIRROR_MAP[t.kind]
-                    src += [starts[len(v.terms) - 1 - k] + j for j in perm]
-                    sign += sg
         assert i == sum(n for *_, n in reals)
-        int_src, int_middle = _mirrored_rules(fis.model, ints, set(mirror))
         return cls(
             n_real=i,
             n_int=len(ints),
@@ -174,10 +124,6 @@ class Genome:
             sort_groups=tuple(groups),
             positive=tuple(positive),
             n_terms=np.array([n for *_, n in ints]),
-            mirror_src=np.array(src, dtype=np.intp),
-            mirror_sign=np.array(sign, dtype=float),
-            int_src=int_src,
-            int_middle=int_middle,
         )
 
     def split(self, genes) -> tuple[np.ndarray, np.ndarray]:
@@ -185,65 +131,15 @@ class Genome:
         return g[..., : self.n_real], np.rint(g[..., self.n_real :]).astype(np.intp)
 
     def repair(self, genes: list[float]) -> None:
-        """In place: clip, order breakpoints, symmetrise mirrored terms and rules,
-        keep widths positive, ints in range."""
+        """In place: clip, order breakpoints, keep widths positive, ints in range."""
         g = np.asarray(genes, dtype=float)
         r = np.clip(g[: self.n_real], self.lo, self.hi)
         for a, b in self.sort_groups:
             r[a:b] = np.sort(r[a:b])
-        # The mean of a term and its partner's mirror image; ordered terms stay ordered.
-        r = 0.5 * (r + self.mirror_sign * r[self.mirror_src])
         for k in self.positive:
             r[k] = max(abs(r[k]), 1e-6)
         ints = np.clip(np.rint(g[self.n_real :]), 0, self.n_terms - 1)
-        copy = self.int_src != np.arange(self.n_int)
-        ints[copy] = self.n_terms[copy] - 1 - ints[self.int_src[copy]]
-        middle = list(self.int_middle)
-        ints[middle] = (self.n_terms[middle] - 1) // 2
         genes[:] = [*r.tolist(), *ints.tolist()]
-
-
-def _mirrored_rules(
-    model: FisModel, ints: list[tuple[str, str, int, int]], mirror: set[str]
-) -> tuple[np.ndarray, tuple[int, ...]]:
-    """Rule ties for ``Genome``: in each system whose outputs are all mirrored
-    variables, the later rule of each mirror pair copies the earlier one's mirrored
-    consequent; a rule that is its own mirror image concludes on the middle term.
-    A rule whose mirror image is not in the rule base stays free."""
-    gene = {(s, out, r): k for k, (s, out, r, _) in enumerate(ints)}
-    src = np.arange(len(ints), dtype=np.intp)
-    middle = []
-    for s in model.systems:
-        if not s.outputs or any(v.name not in mirror for v in s.outputs):
-            continue
-        n_of = {v.name: len(v.terms) for v in s.inputs}
-        names = {v.name: [t.name for t in v.terms] for v in s.inputs}
-
-        def image(rule, n_of=n_of, names=names):
-            return (rule.connective, frozenset(
-                (var, names[var][n_of[var] - 1 - names[var].index(term)] if var in mirror else term)
-                for var, term in rule.antecedents))  # fmt: skip
-
-        first = {}
-        for r, rule in enumerate(s.rules):
-            first.setdefault((rule.connective, frozenset(rule.antecedents)), r)
-        for r, rule in enumerate(s.rules):
-            partner = first.get(image(rule))
-            if partner is None or partner > r:
-                continue
-            for v in s.outputs:
-                if (s.name, v.name, r) not in gene:
-                    continue
-                if partner == r:
-                    if len(v.terms) % 2 == 0:
-                        raise ValueError(
-                            f"{s.name}: rule {r + 1} is its own mirror image, so {v.name} "
-                            f"needs a middle term; it has {len(v.terms)}"
-                        )
-                    middle.append(gene[(s.name, v.name, r)])
-                else:
-                    src[gene[(s.name, v.name, r)]] = gene[(s.name, v.name, partner)]
-    return src, tuple(middle)
 
 
 def model_with_genes(model: FisModel, reals: np.ndarray, ints: np.ndarray) -> FisModel:
@@ -442,7 +338,7 @@ def train(
             creator.create("FisraFitness", base.Fitness, weights=(-1.0,))
             creator.create("FisraIndividual", list, fitness=creator.FisraFitness)
         fis0 = FIS(start)
-        genome = Genome.of(fis0, settings.sigma_frac, settings.mirror)
+        genome = Genome.of(fis0, settings.sigma_frac)
         cfg = AvoidanceConfig()
         baseline = baseline_results(train_scenarios)
         val_baseline = baseline_results(validation) if validation else []

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import CONFIGS, DATA, heading_mirror_gap, run_cli, tree_universes
+from conftest import CONFIGS, DATA, run_cli
 from oracles import fuzzylite_eval, skfuzzy_eval, tree_eval
 
 from fisra_companion.fis import FIS, load_fis, load_model, save_model
@@ -21,6 +21,17 @@ TOL = 0.005  # of each output's range
 
 def random_inputs(names_universes, n, rng):
     return {name: rng.uniform(lo, hi, n) for name, (lo, hi) in names_universes}
+
+
+def tree_universes(model: FisModel):
+    """A universe per tree input: the union of the universes it is read with."""
+    out = {}
+    for s in model.systems:
+        for v in s.inputs:
+            if v.name in {i.name for i in model.inputs}:
+                lo, hi = out.get(v.name, v.universe)
+                out[v.name] = (min(lo, v.universe[0]), max(hi, v.universe[1]))
+    return list(out.items())
 
 
 def output_ranges(model: FisModel):
@@ -275,9 +286,20 @@ def test_with_parameters_of_own_vector_is_identity():
 
 
 def test_mirrored_geometry_gives_antisymmetric_heading_change():
-    turn, gap = heading_mirror_gap(load_fis(MANUAL))
+    fis = load_fis(MANUAL)
+    rng = np.random.default_rng(12)
+    n = 500
+    inputs = {name: rng.uniform(lo, hi, n) for name, (lo, hi) in tree_universes(fis.model)}
+    # Stay off the +-180 wrap (which has no mirror image in (-180, 180]).
+    for name in ("bearing_deg", "rel_heading_deg", "desired_turn_deg"):
+        inputs[name] = rng.uniform(-179, 179, n)
+    mirror = dict(inputs)
+    for name in ("bearing_deg", "rel_heading_deg", "desired_turn_deg"):
+        mirror[name] = -inputs[name]
+    a, b = fis.evaluate(inputs), fis.evaluate(mirror)
     # float32 output grid: antisymmetric to ~1e-5 of the range (180 deg).
-    assert gap < 2e-3 and turn > 20  # and it does turn
+    np.testing.assert_allclose(a["dpsi_ca_deg"], -b["dpsi_ca_deg"], atol=2e-3)
+    assert np.abs(a["dpsi_ca_deg"]).max() > 20  # and it does turn
 
 
 def test_no_rule_fired_gives_default_and_inputs_are_clamped():

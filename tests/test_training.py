@@ -2,12 +2,8 @@
 
 from __future__ import annotations
 
-import numpy as np
 import yaml
-from conftest import CONFIGS, heading_mirror_gap, run_cli
-
-from fisra_companion import training
-from fisra_companion.fis import FIS, load_fis, load_model
+from conftest import CONFIGS, run_cli
 
 TRAIN = sorted((CONFIGS / "scenarios" / "train").glob("*.yaml"))[:4]
 VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))[:3]
@@ -36,33 +32,8 @@ def test_short_run_improves_on_manual_and_records_provenance(tmp_path):
     )
     assert prov["validation"]["encounters"] == 3
     assert (tmp_path / "a-report" / "fitness.png").exists()
-    # The file is a valid FIS that the evaluator can fly, and it kept the mirror symmetry.
+    # The file is a valid FIS that the evaluator can fly.
     assert run_cli("fisra", "eval", VAL[0], "--fis", out).returncode == 0
-    assert heading_mirror_gap(load_fis(out))[1] < 2e-3
-
-
-def test_repair_keeps_the_heading_chain_mirror_symmetric():
-    model = load_model(CONFIGS / "fis" / "manual.yaml")
-    fis = FIS(model)
-    r0, i0 = fis.parameter_vectors()
-    start = [*r0.tolist(), *map(float, i0.tolist())]
-    mirrored = training.Genome.of(fis, 0.06, training.MIRROR_VARIABLES)
-    free = training.Genome.of(fis, 0.06)
-    kept = list(start)
-    mirrored.repair(kept)
-    assert kept == start  # the paper's manual FIS is already symmetric
-
-    rng = np.random.default_rng(3)
-    genes = np.array(start)
-    genes[: free.n_real] += rng.normal(0.0, 2 * free.sigma)
-    genes[free.n_real :] = rng.integers(0, free.n_terms)
-    gaps = {}
-    for name, genome in (("mirrored", mirrored), ("free", free)):
-        g = genes.tolist()
-        genome.repair(g)
-        gaps[name] = heading_mirror_gap(FIS(training.model_with_genes(model, *genome.split(g))))
-    assert gaps["mirrored"][0] > 5 and gaps["mirrored"][1] < 2e-3
-    assert gaps["free"][1] > 1.0  # without the ties the same genes break the symmetry
 
 
 def test_same_seed_same_file_and_resume_is_exact(tmp_path):

@@ -42,10 +42,7 @@ def _train(args: argparse.Namespace) -> int:
     train_sc = [load_scenario(p) for p in train_paths]
     val_sc = [load_scenario(p) for p in val_paths]
     settings = training.GaSettings(
-        population=args.population,
-        generations=args.generations,
-        fitness=args.fitness,
-        mirror=() if args.no_mirror else training.MIRROR_VARIABLES,
+        population=args.population, generations=args.generations, fitness=args.fitness
     )
     out = Path(args.out)
     checkpoint = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
@@ -66,11 +63,7 @@ def _train(args: argparse.Namespace) -> int:
         "seed": args.seed,
         "generations": settings.generations,
         "selected_generation": state["selected_generation"],
-        "ga": {
-            "library": f"deap {deap_version}",
-            **settings.__dict__,
-            "mirror": list(settings.mirror),
-        },
+        "ga": {"library": f"deap {deap_version}", **settings.__dict__},
         "fitness": {
             "name": settings.fitness,
             "start": round(state["start_fitness"], 6),
@@ -142,11 +135,6 @@ def add_parsers(sub) -> None:
     t.add_argument("--generations", type=int, default=training_defaults("generations"))
     t.add_argument("--population", type=int, default=training_defaults("population"))
     t.add_argument("--fitness", choices=["normalised", "paper"], default="normalised")
-    t.add_argument(
-        "--no-mirror",
-        action="store_true",
-        help="let the GA break the left/right mirror symmetry of the heading chain",
-    )
     t.add_argument("--start", metavar="FIS", help="initial FIS (default configs/fis/manual.yaml)")
     t.add_argument("--resume", metavar="CHECKPOINT", help="continue a run from its checkpoint")
     t.add_argument("--checkpoint", metavar="FILE", help="checkpoint path (default: OUT with .ckpt)")
