@@ -363,10 +363,19 @@ def train(
             ind[:] = [*reals, *map(float, ints)]
 
         def assign(pop):
+            # Fitness is a pure function of the genes, so each distinct genome is flown
+            # once: a converged population holds many copies.
             todo = [ind for ind in pop if not ind.fitness.valid]
-            if todo:
-                for ind, f in zip(todo, evaluate(np.array(todo, dtype=float)), strict=True):
-                    ind.fitness.values = (float(f),)
+            unique = list(dict.fromkeys(tuple(ind) for ind in todo))
+            if unique:
+                found = dict(zip(unique, evaluate(np.array(unique, dtype=float)), strict=True))
+                for ind in todo:
+                    ind.fitness.values = (float(found[tuple(ind)]),)
+
+        def copy(ind):
+            new = creator.FisraIndividual(ind)
+            new.fitness.values = ind.fitness.values
+            return new
 
         if resume:
             state = pickle.loads(Path(resume).read_bytes())
@@ -390,19 +399,18 @@ def train(
 
         started = time.time()
         for gen in range(first_gen, settings.generations + 1):
-            elite = [creator.FisraIndividual(i) for i in tools.selBest(pop, settings.elite)]
-            for e, src in zip(elite, tools.selBest(pop, settings.elite), strict=True):
-                e.fitness.values = src.fitness.values
-            offspring = [
-                creator.FisraIndividual(i) for i in toolbox.select(pop, len(pop) - settings.elite)
-            ]
+            elite = [copy(i) for i in tools.selBest(pop, settings.elite)]
+            offspring = [copy(i) for i in toolbox.select(pop, len(pop) - settings.elite)]
+            before = [list(i) for i in offspring]
             for a, b in zip(offspring[::2], offspring[1::2], strict=False):
                 if rng.random() < settings.cxpb:
                     toolbox.mate(a, b)
-            for ind in offspring:
+            for ind, genes in zip(offspring, before, strict=True):
                 if rng.random() < settings.mutpb:
                     mutate(ind)
                 genome.repair(ind)
+                if list(ind) != genes:  # a selected copy left unchanged keeps its fitness
+                    del ind.fitness.values
             assign(offspring)
             pop = elite + offspring
             entry = _log_entry(gen, pop)
