@@ -5,12 +5,12 @@ provenance:
   kind: trained
   started_from: manual.yaml
   seed: 1
-  generations: 30
-  selected_generation: 30
+  generations: 40
+  selected_generation: 40
   ga:
     library: deap 1.4
     population: 24
-    generations: 30
+    generations: 40
     cxpb: 0.6
     mutpb: 0.5
     indpb: 0.08
@@ -20,20 +20,20 @@ provenance:
     fitness: normalised
     validate_every: 5
     seed_output: w_h
-  fitness: {name: normalised, start: 3.076902, best: 1.242698}
-  training_scenarios: {count: 40, sha256: 566b8a80c2d1009058a94d5798e81f2e37131ae6064be9867777ee7a5fd683b2}
+  fitness: {name: normalised, start: 4.086212, best: 1.335196}
+  training_scenarios: {count: 40, sha256: df7332b2e9b2199cad0bd699235bb90429bea9f396681b7bca2848b10fd4a20d}
   validation:
-    generation: 30
+    generation: 40
     encounters: 100
-    nmac: 6
+    nmac: 5
     nmac_without: 100
-    risk_ratio: 0.06
+    risk_ratio: 0.05
     induced_nmac: 0
     collisions: 8
-    median_extra_path_pct: 3.6925668182715725
-    fitness: 2.2065038624996207
+    median_extra_path_pct: 3.78757364508722
+    fitness: 2.103233991228828
   command: fisra train --scenarios configs/scenarios/train --validation configs/scenarios/validation --seed 1 --generations
-    30 --population 24 --workers 2 --out configs/fis/trained.yaml
+    40 --population 24 --workers 2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
 inputs:
 - {name: bearing_deg, unit: deg, description: 'psi_oi: bearing of the intruder from the ownship nose, (-180, 180], right positive'}
@@ -56,26 +56,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-203.5699980457177, -129.9309932676053, -60, 21.437940406961527]
+      params: [-153.84162947132836, -153.84162947132836, -60, 3.962490167936899]
     - name: Ahead
       type: triangle
-      params: [-62.69184423963438, 0, 64.71856800850908]
+      params: [-60, 0, 64.71856800850908]
     - name: Right
       type: trapezoid
-      params: [0, 92.30245182720938, 149.3559861067356, 192.5119923750356]
+      params: [13.566874322539869, 60, 192.49909398122193, 224.80714994342935]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-225.95536913551427, -180, -90, -7.850729121315216]
+      params: [-210.88015679533234, -140.14998919911272, -90, -21.199928902247418]
     - name: Zero
       type: triangle
-      params: [-90, 1.5950298320297394, 90]
+      params: [-113.16776906510728, 64.1928604648588, 90]
     - name: Positive
       type: trapezoid
-      params: [1.67651156328446, 89.86880572350015, 125.75549180727009, 180]
+      params: [-34.218317225911036, 67.9475732032513, 161.57851227796706, 189.9686702262718]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -83,22 +83,22 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0286262999356468, -1, -0.5259100071036177, -0.031034697844847865]
+      params: [-0.9368597057095683, -0.8034683759189317, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.4729287794982355, 0, 0.48093272157579625]
+      params: [-0.3158127445106503, 0, 0.48093272157579625]
     - name: Right
       type: trapezoid
-      params: [0, 0.4405365676900985, 1.1323972047857642, 1.1927602527792278]
+      params: [0, 0.28609341670878063, 1, 1.1556414707208256]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
@@ -106,11 +106,11 @@ systems:
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
     then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Left}
 - name: A2
   description: 'the paper''s Table 1: horizontal threat from relative heading and distance'
   inputs:
@@ -120,26 +120,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -180, -90, 0]
+      params: [-252.47612626646156, -180, -106.65571614084817, 9.102401684208628]
     - name: Zero
       type: triangle
-      params: [-90, -20.457718732119982, 90]
+      params: [-90, -20.457718732119982, 51.79947237820429]
     - name: Positive
       type: trapezoid
-      params: [-24.901292400205964, 98.68882566945884, 180, 180]
+      params: [-24.901292400205964, 101.59786867146495, 180, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-98.07483160166248, 0, 300, 600]
+      params: [0, 12.647889120566397, 294.9201482874446, 604.9861500599429]
     - name: Medium
       type: triangle
-      params: [302.8060692278727, 600, 900]
+      params: [300, 652.0468530109355, 926.0956722778104]
     - name: High
       type: trapezoid
-      params: [437.66499960385454, 900, 1182.995186793435, 1199.6379311305866]
+      params: [600, 912.7898499249392, 991.9430147856197, 1068.8496527729458]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -147,20 +147,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.08304099629486619, 0, 0.25, 0.5]
+      params: [-0.07345707496871526, 0.01861005809826425, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.1311552924626057, 0.5, 0.75]
+      params: [0.26895291501359175, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.8006910409880356, 1, 1.0594230762320112]
+      params: [0.39699661451849005, 0.75, 0.9874860061345165, 1.084671345094882]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {rel_heading_deg: Negative, d_h_m: Low}
     then: {a_threat: High}
   - if: {rel_heading_deg: Negative, d_h_m: Medium}
-    then: {a_threat: Medium}
+    then: {a_threat: Low}
   - if: {rel_heading_deg: Negative, d_h_m: High}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Low}
@@ -168,13 +168,13 @@ systems:
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Zero, d_h_m: High}
-    then: {a_threat: High}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
-    then: {a_threat: High}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Positive, d_h_m: High}
-    then: {a_threat: High}
+    then: {a_threat: Low}
 - name: A5
   description: geometry decides the sense; with none, turn the way the target lies
   inputs:
@@ -183,26 +183,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -0.904029923075139, -0.5, 0]
+      params: [-1.1383723974548676, -1, -0.6724028823077881, 0]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.5]
+      params: [-0.5, 0.22961884192025273, 0.3642387962233151]
     - name: Right
       type: trapezoid
-      params: [0, 0.5, 0.9456725402635523, 1]
+      params: [-0.04162733420864909, 0.4124872730523049, 1, 1.0742545665349088]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -180, -90, 0]
+      params: [-226.2151478778161, -180, -110.92303905133579, 40.03162322157969]
     - name: Zero
       type: triangle
-      params: [-52.74728156519916, 17.62302859171265, 134.80962922002715]
+      params: [-66.079742902123, 3.91802430737254, 85.97320759770105]
     - name: Positive
       type: trapezoid
-      params: [-30.447036296322167, 90, 180, 180]
+      params: [-63.513883604278476, 90, 169.2363739374898, 191.40869806882358]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -210,13 +210,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -0.9727288125740354, -0.27719845289235534, 0]
+      params: [-1, -1, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.5]
+      params: [-0.5, 0, 0.6048783037659171]
     - name: Right
       type: trapezoid
-      params: [0, 0.5, 1.0721130055513317, 1.1173955377650697]
+      params: [0.0025918495541890803, 0.7071298982014143, 1, 1.0615833565712145]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -225,15 +225,15 @@ systems:
   - if: {a_geom_sense: Left, desired_turn_deg: Zero}
     then: {a_sense: Left}
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
-    then: {a_sense: Left}
+    then: {a_sense: Right}
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
-    then: {a_sense: Right}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
-    then: {a_sense: Zero}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Right, desired_turn_deg: Zero}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Positive}
@@ -246,26 +246,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -0.9973549861153541, -0.5, 0.11460803466895284]
+      params: [-1.0664938510616906, -1, -0.5682844511317287, 0.05858115018553356]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.31653770381231483]
+      params: [-0.7690283090097414, -0.11521065020247526, 0.39619114250775467]
     - name: Right
       type: trapezoid
-      params: [0, 0.5, 0.9995657886717861, 1]
+      params: [-0.09795756605162322, 0.5, 0.749518504277155, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-126.44306512311618, 49.153039677408245, 300, 600]
+      params: [19.301384039641185, 30.978513160361395, 254.94155255007414, 740.3306333958968]
     - name: Medium
       type: triangle
-      params: [300, 695.17570286237, 900]
+      params: [300, 706.9130965228914, 868.9669212788274]
     - name: High
       type: trapezoid
-      params: [600, 900, 1179.6323944594774, 1200]
+      params: [600, 954.478800608919, 1200, 1200]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -274,13 +274,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-90, -78.95808247356456, -45, -10.915640980147616]
+      params: [-90, -90, -64.2222097871431, 0]
     - name: Zero
       type: triangle
-      params: [-42.11309144318287, 2.8836957891743253, 62.05686160032813]
+      params: [-50.35014617689477, 5.560309411864652, 45]
     - name: Right
       type: trapezoid
-      params: [5.236057616624832, 49.576587963854024, 90, 90]
+      params: [0, 45, 82.65419203194526, 90]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -289,7 +289,7 @@ systems:
   - if: {a_sense: Left, d_h_m: Medium}
     then: {dpsi_ca_deg: Left}
   - if: {a_sense: Left, d_h_m: High}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Low}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: Medium}
@@ -310,26 +310,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.051141593627552176, 0.18555660256347378, 0.49903902613441564]
+      params: [0, 0.02508490511165826, 0.3072450910738696, 0.5334402350161027]
     - name: Medium
       type: triangle
-      params: [0.358690353373828, 0.5, 0.75]
+      params: [0.25, 0.37074382728115557, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7904571956443949, 0.9704683368443128, 1]
+      params: [0.4394103848627865, 0.75, 1, 1]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-60, -60, -11.32395268797013, 5.792262067463231]
+      params: [-66.0661797534457, -62.55371384964761, -25.65097742287045, -12.849319387992884]
     - name: Zero
       type: triangle
-      params: [-20, -7.114172091425496, 24.067152302643485]
+      params: [-24.88389679675633, 3.50063892797499, 20]
     - name: Positive
       type: trapezoid
-      params: [0, 20, 60, 60.01827027852679]
+      params: [-3.230935086521755, 10.066749119173732, 50.12988427635703, 61.21419220259725]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -338,30 +338,30 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-11.479966364267144, -10, -2.865800643588915, 0]
+      params: [-11.292392156921286, -9.242573095089154, -3.741665571055922, -0.42699567762250257]
     - name: Zero
       type: triangle
-      params: [-4.532384632190625, -0.9766310272834599, 6.472517869057116]
+      params: [-5, 0.15145906445144314, 5.865765966160913]
     - name: Increase
       type: trapezoid
-      params: [0, 3.422294804307133, 10, 11.177029606940895]
+      params: [0.5028609534069389, 5, 10, 10.413210817786595]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_threat: Low, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: Low, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Positive}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: High, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: High, v_x_mps: Zero}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: High, v_x_mps: Positive}
@@ -375,26 +375,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-322.44592060019386, -219.73896973797895, -60, 0]
+      params: [-353.62860731804415, -300, -60, 36.1902734183526]
     - name: Level
       type: triangle
-      params: [-60, 0, 43.248324862223114]
+      params: [-178.8949566943138, 0, 92.20388885661083]
     - name: Below
       type: trapezoid
-      params: [-1.4253676083948539, 60, 296.8246954739879, 304.19049320078113]
+      params: [16.14095295837283, 66.28396849292227, 300, 340.7796118966224]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-207.58665883612102, -182.5436380836132, -39.91612376137208, 0]
+      params: [-225.65250138494076, -212.0446806862817, -50, 0]
     - name: Zero
       type: triangle
-      params: [-50, 0, 55.95943847261467]
+      params: [-50, -46.888395227037066, 8.886256533629606]
     - name: Positive
       type: trapezoid
-      params: [0, 50, 200, 200]
+      params: [0, 50, 200, 216.46347924273329]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -402,13 +402,13 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1, -1, -0.5, 0.12606770807980194]
+      params: [-1.133031955285971, -1, -0.5, -0.0896376553995629]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.35293435854424815]
+      params: [-0.6674101905902834, 0, 0.5]
     - name: Climb
       type: trapezoid
-      params: [0, 0.5528577318751658, 0.9820726251916782, 1]
+      params: [-0.10101995973673449, 0.5876317342968846, 1.0004138330854078, 1.0875412234859425]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -417,19 +417,19 @@ systems:
   - if: {d_v_m: Above, dh_target_m: Zero}
     then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Positive}
-    then: {b_sense: Descend}
+    then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Negative}
     then: {b_sense: Descend}
   - if: {d_v_m: Level, dh_target_m: Zero}
     then: {b_sense: Zero}
   - if: {d_v_m: Level, dh_target_m: Positive}
-    then: {b_sense: Descend}
-  - if: {d_v_m: Below, dh_target_m: Negative}
     then: {b_sense: Climb}
+  - if: {d_v_m: Below, dh_target_m: Negative}
+    then: {b_sense: Zero}
   - if: {d_v_m: Below, dh_target_m: Zero}
     then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Positive}
-    then: {b_sense: Climb}
+    then: {b_sense: Zero}
 - name: B2
   description: vertical threat from separation and vertical closure
   inputs:
@@ -439,26 +439,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 75, 150]
+      params: [1.8734626982956155, 14.097726043255793, 45.399376395584355, 150]
     - name: Medium
       type: triangle
-      params: [82.14135723203053, 150, 213.84198713733957]
+      params: [79.96970855290147, 170.41639900865238, 225]
     - name: High
       type: trapezoid
-      params: [150, 225, 300, 303.30274640773763]
+      params: [163.2057731942211, 207.94873328481575, 300, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10, -10, -3, 0]
+      params: [-10.703981189964203, -10, -2.309461521189792, 0]
     - name: Zero
       type: triangle
-      params: [-3, 0.10586153113880668, 3]
+      params: [-3, -0.46544198403664666, 2.8406307845799965]
     - name: Positive
       type: trapezoid
-      params: [0, 3, 10, 10]
+      params: [1.1018685565441424, 1.83055074849998, 8.845431080816267, 12.051796442238532]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -466,13 +466,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07101637492050762, 0.03693438478765674, 0.25, 0.45795013249054595]
+      params: [0, 0.06528661949527613, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.20829560588353252, 0.47140389249029035, 0.75]
+      params: [0.25, 0.5, 0.759716855784035]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7431080160532839, 1, 1.01601974915139]
+      params: [0.48113927315832955, 0.7361874631648861, 1, 1.0936819032282195]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -483,15 +483,15 @@ systems:
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {b_threat: Low}
+    then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
-    then: {b_threat: Low}
+    then: {b_threat: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {b_threat: Low}
+    then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
     then: {b_threat: Medium}
 - name: B3
@@ -502,25 +502,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1, -0.9897926620634793, -0.5, -0.08321607812304395]
+      params: [-1.0705609349567144, -1, -0.37843955582984545, -0.2275362143632629]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.5]
+      params: [-0.5, -0.03754561811715096, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [-0.014812877313187716, 0.5, 1, 1]
+      params: [0, 0.5185346484553146, 0.6714905891804888, 0.8782623836172216]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 0.2283749473977937, 0.5]
+      params: [-0.13599959087070929, -0.06685477479985372, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.7302886192087168]
+      params: [0.20322775604315937, 0.5, 0.6455102858107558]
     - name: High
       type: trapezoid
-      params: [0.5867214117655014, 0.75, 1, 1]
+      params: [0.4194728814870312, 0.8006990964593905, 0.8709573037083128, 1.1225946671063691]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -529,13 +529,13 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-171.65315961899782, -150, -91.80111785245847, 0]
+      params: [-158.4719396011714, -126.74006138706382, -50.33107500804316, -7.863461978185518]
     - name: Zero
       type: triangle
-      params: [-75, 0, 79.93441970401366]
+      params: [-75, -1.7904906023896014, 71.13356140826394]
     - name: Up
       type: trapezoid
-      params: [0, 75, 144.95843331269845, 165.5096679314074]
+      params: [16.975236067723873, 88.34344152755396, 154.89028855113688, 165.5096679314074]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -544,19 +544,19 @@ systems:
   - if: {b_sense: Descend, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: High}
-    then: {dh_ca_m: Down}
+    then: {dh_ca_m: Up}
   - if: {b_sense: Zero, b_threat: Low}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Zero, b_threat: Medium}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Zero, b_threat: High}
-    then: {dh_ca_m: Zero}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: Low}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: High}
-    then: {dh_ca_m: Down}
+    then: {dh_ca_m: Up}
 - name: B4
   description: slow the vertical closure when threatening
   inputs:
@@ -565,26 +565,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.040722047831900796, 0, 0.25, 0.4966556688857395]
+      params: [-0.14272298254694887, 0.0319905560088408, 0.3270460285736878, 0.44678771654771215]
     - name: Medium
       type: triangle
-      params: [0.21067991459015234, 0.5377881461626196, 0.75]
+      params: [0.1870889165397799, 0.5569394708939492, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 1, 1.0818981190496295]
+      params: [0.48781816859519106, 0.75, 1, 1.0688174656996605]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.048284964440995, -10.116626127884428, -2.2782957564478825, 0]
+      params: [-10.89992996646826, -10.224907129659497, -5.481523677560858, 0]
     - name: Zero
       type: triangle
-      params: [-0.6496043388803647, 0, 3]
+      params: [-5.0822802391552795, 0.7386792861673181, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [0, 3.456658254025984, 10, 11.92485936427238]
+      params: [0, 0, 10.888933493176637, 12.9632700643633]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -593,13 +593,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-5, -4.297733085319323, -2.5, 0]
+      params: [-4.114429502260099, -3.895511093125858, -2.5, 0]
     - name: Zero
       type: triangle
-      params: [-2.5, -0.31647473084647715, 2.5]
+      params: [-2.2085278319785555, -0.38554565994244366, 2.682285058704841]
     - name: Increase
       type: trapezoid
-      params: [-0.45986381975088886, 3.148705788275177, 4.7525525307944285, 4.8223557019014605]
+      params: [0.7634411946608805, 2.1961425767525395, 5.389459406311369, 5.389459406311369]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -608,7 +608,7 @@ systems:
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Negative}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
@@ -616,7 +616,7 @@ systems:
   - if: {b_threat: Medium, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Zero}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Positive}
@@ -630,26 +630,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 28.577107793663046, 300, 600]
+      params: [-52.43769289392718, 6.169729853157812, 398.8662403601273, 600]
     - name: Medium
       type: triangle
-      params: [270.1876781446157, 624.3714750284803, 873.9263464193275]
+      params: [328.221032996592, 673.3038794171864, 878.0166881008389]
     - name: High
       type: trapezoid
-      params: [600, 887.6646526702655, 1230.3740825614436, 1363.1036872128639]
+      params: [499.90919770829186, 828.3414944036205, 1175.2176403600256, 1283.6406893292665]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-60.81811698206148, -58.80669302207111, -19.689577730279176, 5.192962682243993]
+      params: [-70.4617107037638, -60, -19.074031821531904, 31.598242531234742]
     - name: Zero
       type: triangle
-      params: [-20, 0, 20]
+      params: [-5.067878756336915, 1.7289445566842652, 32.242479799524254]
     - name: Positive
       type: trapezoid
-      params: [2.265315710430527, 16.288410993112354, 49.09624674722155, 72.4784848608013]
+      params: [0, 20, 59.66077916182632, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -657,18 +657,18 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 0.25, 0.5]
+      params: [-0.0017896915889317163, 0.022654862755078754, 0.20990141087146702, 0.6140382082311538]
     - name: Medium
       type: triangle
       params: [0.25, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.5595359274698828, 1, 1.0346261490335507]
+      params: [0.5731613834237536, 0.6966746965911681, 0.8411708859826413, 1.0679922719358983]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_h_m: Low, v_x_mps: Negative}
-    then: {c_h_urgency: Low}
+    then: {c_h_urgency: Medium}
   - if: {d_h_m: Low, v_x_mps: Zero}
     then: {c_h_urgency: High}
   - if: {d_h_m: Low, v_x_mps: Positive}
@@ -676,9 +676,9 @@ systems:
   - if: {d_h_m: Medium, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: Medium, v_x_mps: Zero}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: Low}
   - if: {d_h_m: Medium, v_x_mps: Positive}
-    then: {c_h_urgency: High}
+    then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Zero}
@@ -694,26 +694,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 6.605819241344017, 75, 150]
+      params: [0, 0, 68.85324857643593, 143.9238258523597]
     - name: Medium
       type: triangle
-      params: [75, 178.63967159018057, 225]
+      params: [100.0198929236834, 150, 206.2919025705132]
     - name: High
       type: trapezoid
-      params: [160.40187319297823, 225, 297.74953452717375, 306.5117575182735]
+      params: [204.54863153631283, 225, 250.21366878274046, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10, -10, -3, 0]
+      params: [-10.414845483863013, -9.91612186032086, -5.323905843542303, -0.9576107254592814]
     - name: Zero
       type: triangle
-      params: [-4.4078946253686695, 0, 2.397948589675913]
+      params: [-3.7489707185459755, 0.340374837642608, 2.084431068578857]
     - name: Positive
       type: trapezoid
-      params: [-0.023056720965680445, 3.710854296859152, 10, 10]
+      params: [0, 3, 10, 11.173863856418457]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -721,13 +721,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.025819817114838866, 0, 0.31689697455595645, 0.47092860833414363]
+      params: [-0.025819817114838866, 0.0012116601412660332, 0.3845652204710752, 0.5]
     - name: Medium
       type: triangle
-      params: [0.4021613205023119, 0.5, 0.72246228278337]
+      params: [0.18969560308320688, 0.6235346230647764, 0.6816939648346176]
     - name: High
       type: trapezoid
-      params: [0.5154064780883215, 0.75, 0.9449990992242704, 1]
+      params: [0.47496561049168146, 0.7429023138455733, 1, 1.0480414638464668]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -738,7 +738,7 @@ systems:
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
@@ -748,7 +748,7 @@ systems:
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: Low}
 - name: C3
   description: W_h, the horizontal weight; W_v = 1 - W_h
   inputs:
@@ -757,25 +757,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 0.22896496391936874, 0.48312431626202573]
+      params: [-0.10165359637356383, -0.015278148493079825, 0.290873367060624, 0.5569352214780351]
     - name: Medium
       type: triangle
-      params: [0.3360437206638319, 0.5, 0.75]
+      params: [0.20580100209860225, 0.5154073019885567, 0.8894504842505249]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7772724474201341, 0.9921778223955774, 0.9921778223955774]
+      params: [0.5, 0.75, 1, 1.3419321288943822]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.02836926573258133, 0.25, 0.4811787037195931]
+      params: [-0.019364375893109582, 0.05726606373325432, 0.20511246050645002, 0.4789069742193747]
     - name: Medium
       type: triangle
-      params: [0.25, 0.46993885324234885, 0.7841391567933973]
+      params: [0.30859338261806774, 0.45319551002554975, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.5237955374584777, 0.75, 1, 1.032684766284151]
+      params: [0.4859722496738809, 0.6076618833534703, 0.8550693503415572, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -783,20 +783,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.11075898944303272, 0.25, 0.5]
+      params: [-0.10683697200237696, 0, 0.25, 0.49923866261462707]
     - name: Medium
       type: triangle
-      params: [0.25775347739336185, 0.5192746420913479, 0.7388543553784314]
+      params: [0.25, 0.4590242637480197, 0.885408299216329]
     - name: High
       type: trapezoid
-      params: [0.4859528341186012, 0.75, 1, 1]
+      params: [0.5, 0.75, 1, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
-    then: {w_h: High}
-  - if: {c_h_urgency: Low, c_v_dominance: Medium}
     then: {w_h: Medium}
+  - if: {c_h_urgency: Low, c_v_dominance: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: High}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
@@ -804,10 +804,10 @@ systems:
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
-    then: {w_h: Medium}
+    then: {w_h: Low}
   - if: {c_h_urgency: High, c_v_dominance: Low}
-    then: {w_h: Medium}
-  - if: {c_h_urgency: High, c_v_dominance: Medium}
     then: {w_h: High}
-  - if: {c_h_urgency: High, c_v_dominance: High}
+  - if: {c_h_urgency: High, c_v_dominance: Medium}
     then: {w_h: Medium}
+  - if: {c_h_urgency: High, c_v_dominance: High}
+    then: {w_h: High}
