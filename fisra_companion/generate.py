@@ -18,11 +18,11 @@ Distributions (docs/generator.md):
 - equipage: cooperative (both avoid, radar + ADS-B), non-cooperative intruder
   (no avoidance, no ADS-B out; the ownship has radar only), radar-only, ADS-B-only;
 - a fraction ``no_conflict`` of encounters have miss distances of 800-1500 m (false alerts);
+  they are two-aircraft encounters (a converging draw is redrawn among the others);
 - a fraction ``symmetric`` of the conflicts are exact: no miss, equal speeds and
   distances beyond the CPA, head-ons exactly opposite, converging aircraft evenly
   spaced at one height. Each aircraft then sees the mirror image of what another
-  sees, the canonical case that a logic must break by convention (docs/generator.md);
-  they are two-aircraft encounters (a converging draw is redrawn among the others);
+  sees, a tie that only a convention can break (docs/generator.md);
 - every pair starts at least MIN_START_M apart horizontally: the geometry of a
   draw that starts closer (slow overtakes and climbs) is redrawn, its class,
   equipage and conflict kept, so no encounter begins in, or seconds from, an NMAC.
@@ -140,7 +140,12 @@ def min_start_separation(doc: dict) -> float:
 
 
 def geometry(
-    name: str, rng: np.random.Generator, cls: str, equip: str, conflict: bool, symmetric=False
+    name: str,
+    rng: np.random.Generator,
+    cls: str,
+    equip: str,
+    conflict: bool,
+    symmetric: bool = False,
 ) -> dict:
     """One draw of an encounter of the given class, equipage and conflict, with no
     check of its start (the drawing laws of the module docstring, unconditioned).
