@@ -150,7 +150,8 @@ def geometry(
     """One draw of an encounter of the given class, equipage and conflict, with no
     check of its start (the drawing laws of the module docstring, unconditioned).
     A symmetric draw zeroes what breaks the symmetry (one speed and one distance
-    beyond the CPA for all); an ordinary draw makes exactly the draws it always did."""
+    beyond the CPA for all; an overtake keeps its speeds and heading, so only its
+    miss is exact); an ordinary draw makes exactly the draws it always did."""
     t_cpa = rng.uniform(45, 70)
     alt = rng.uniform(120, 280)
     miss_h = rng.uniform(0, 120) if conflict else rng.uniform(800, 1500)

@@ -218,9 +218,10 @@ def test_vertical_escape_saves_a_late_noncooperative_head_on(tmp_path):
 
 def test_shipped_fis_resolves_every_library_encounter():
     """The shipped FIS is the product's default brain: whatever the GA's statistics,
-    it must not leave an NMAC in any of the canonical library encounters, which are
-    symmetric in a way the generated sets rarely are (a GA run that moved the bearing
-    terms off centre once left the cooperative head-on at 106 m)."""
+    it must not leave an NMAC in any of the canonical library encounters. They are
+    exact (one height, no miss, equal speeds), as random draws never are; a GA run
+    trained without exact conflicts (``fisra generate --symmetric``) left four of
+    them in an NMAC."""
     paths = sorted(SCENARIOS.glob("*.yaml"))
     out = json.loads(run_cli("fisra", "eval", *paths).stdout)["results"]
     assert len(out) == len(paths) >= 10
