@@ -17,13 +17,21 @@ With one threat this is the paper's logic exactly. ``multi_threat:
 nearest`` keeps the paper's choice (the nearest threat) for comparison.
 
 4. ``escape: vertical`` (the default) adds a vertical escape to the FIS: when
-   the threat has no ADS-B track, the flown candidate's worst normalised miss
-   is predicted under ESCAPE_BELOW, and the ``vertical`` baseline's climb or
-   descent is predicted to do better, the escape is flown, and held until
-   clear of conflict. Its sense is chosen at onset and held; it reverses only
-   toward the pair's tie-break (``baselines.coordinated_sense``), so that two
-   aircraft without a data link do not reverse together. ``escape: none`` is
-   the paper's FIS alone.
+   the flown candidate's worst normalised miss is predicted under ESCAPE_BELOW
+   and adding the ``vertical`` baseline's climb or descent to its turn and speed
+   is predicted to do better, that is flown, and held until clear of conflict,
+   whatever sensor sees the threat. Its sense is chosen at onset and held; it reverses only toward
+   the pair's tie-break (``baselines.coordinated_sense``), so that two aircraft
+   that both avoid, without a data link, take opposite senses and do not
+   reverse together. ``escape: none`` is the paper's FIS alone.
+
+Nothing here assumes that an intruder will manoeuvre: an ADS-B track says
+only where it is. Every prediction holds the intruder's velocity (as DAIDALUS,
+ACAS Xu's uncoordinated mode and AP_Avoidance do), and a pair stops being a
+threat once it is *resolved* (``resolved``): flying the desired command it is
+predicted to miss by the RA volume, or it diverges horizontally clear of the
+NMAC cylinder. The paper's thresholds alone would hold an RA while the range
+stays under DMOD, even with the intruder moving away.
 """
 
 from __future__ import annotations
@@ -34,17 +42,19 @@ import numpy as np
 
 from fisra_companion.core import baselines
 from fisra_companion.core.angles import wrap_pi
-from fisra_companion.core.detection import RA, detector
+from fisra_companion.core.detection import RA, TA, Volume, detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.geometry import Relative, relative
 from fisra_companion.core.resolution import ca_command, command_velocity, fis_inputs, predicted_miss
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.fis import FIS
+from fisra_companion.units import NMAC_HORIZONTAL_M
 
-# The escape starts when the FIS's command is predicted to miss by less than half
-# the RA volume (DMOD, ZTHR): tuned on a 500-encounter set of its own (seed 3),
-# 1.0 escaped often enough to cost more NMACs in converging encounters than it saved.
-ESCAPE_BELOW = 0.5
+# The escape starts when the FIS's command is predicted to miss by less than the RA
+# volume (DMOD, ZTHR). Since the escape keeps the FIS's turn, 0.5, 1.0 and 2.0 gave
+# the same NMACs on a 500-encounter set of the mixed traffic (seed 3); with the
+# escape on the desired heading (until release 5) 1.0 cost NMACs in converging ones.
+ESCAPE_BELOW = 1.0
 ESCAPES = ("vertical", "none")
 # An escape's sense is reversed when the other sense predicts a worst normalised miss
 # larger by this much (and the pair's tie-break gives it that sense). Tuned on the
@@ -102,7 +112,6 @@ class _Situation:
     int_pos: np.ndarray
     int_vel: np.ndarray
     fis_lane: np.ndarray | None
-    cooperative: np.ndarray
 
     @property
     def climb_max(self) -> np.ndarray:
@@ -140,17 +149,26 @@ class Avoidance:
         int_vel: np.ndarray,
         seen: np.ndarray,
         fis_lane: np.ndarray | None = None,
-        cooperative: np.ndarray | None = None,
     ) -> Decision:
         """One decision cycle. Shapes: own fields (N,), intruders (N, K, 3), seen (N, K).
         ``fis_lane`` (N,) maps each ownship to its parameter lane when the FIS has
-        per-lane parameters of shape (L,). ``cooperative`` (N, K) marks intruders
-        known by ADS-B (default: none), which the vertical escape leaves to the FIS."""
+        per-lane parameters of shape (L,)."""
         own_pos = np.stack([own.p_n, own.p_e, own.p_d], -1)
         own_vel = own.velocity_ned()
         rel = relative(own_pos[:, None], own_vel[:, None], int_pos, int_vel)  # (N, K)
         level = np.where(seen, self.detector.level(rel), 0)
-        ra = (level == RA) & equipped[:, None]
+        desired_vel = command_velocity(
+            desired, own.h, self.gains.k_h, np.broadcast_to(limits.climb_max_mps, own.h.shape)
+        )
+        dz = np.abs(desired.h_c - own.h)[:, None]  # the desired climb levels off there
+        done = resolved(
+            own_pos[:, None], desired_vel[:, None], int_pos, int_vel, self.detector.ra, dz
+        )
+        # An RA holds until its threat is resolved, even when the pair leaves the RA
+        # volume first (a vertical escape that takes it beyond ZTHR), as long as the
+        # pair is still at TA level: returning to the desired course would bring it back.
+        alert = (level == RA) | (self.avoiding[:, None] & (level >= TA))
+        ra = alert & equipped[:, None] & ~done
         threatened = ra.any(-1)
         self.alerted |= threatened
 
@@ -169,7 +187,6 @@ class Avoidance:
                 int_pos,
                 int_vel,
                 fis_lane,
-                np.zeros_like(ra) if cooperative is None else cooperative,
             )
             raw, chosen = self._resolve(sit)
 
@@ -294,20 +311,16 @@ class Avoidance:
         """Step 4 of the module docstring: the vertical escape, per threatened ownship."""
         r = np.nonzero(sit.ra.any(-1))[0]
         c = chosen[r]
-        blind = ~sit.cooperative[r, c]
-        # Only where an escape may fly: against a blind threat, or one already begun.
         held = self.escape_sense[r]
-        may = blind | (held != 0)
-        if not may.any():
-            return raw
-        r, c, blind, held = r[may], c[may], blind[may], held[may]
         h = sit.own.h[r]
         fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
         # Climbs level off at the commanded height, so a small W_v step is not
         # credited with an endless climb.
         fis_miss = self._worst_miss(sit, r, fis, np.abs(fis.h_c - h))
-        d = sit.desired
-        wanted = Command(d.psi_c[r], d.h_c[r], d.va_c[r])
+        # The escape adds a climb or descent to the FIS's turn and speed: against an
+        # intruder that avoids too, the turns the two FIS commands make compatible
+        # stay, and the vertical senses are made opposite below.
+        wanted = Command(fis.psi_c, sit.desired.h_c[r], fis.va_c)
         step = np.full(r.shape, baselines.VERTICAL_STEP_M)
         up, down = (
             self._worst_miss(sit, r, baselines.vertical_command(wanted, h, s), step)
@@ -331,9 +344,21 @@ class Avoidance:
         sense = np.where(held == 0, onset, np.where(flip, -held, held))
         vert = baselines.vertical_command(wanted, h, sense)
         vert_miss = np.where(sense > 0, up, down)
-        e = (held != 0) | (blind & (fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
+        e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
         self.escape_sense[r] = np.where(e, sense, 0.0)
         out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
         for f in ("psi_c", "h_c", "va_c"):
             getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))
         return out
+
+
+def resolved(own_pos, own_vel, int_pos, int_vel, ra: Volume, dz_max_m=None) -> np.ndarray:
+    """True where a pair needs no resolution: with the ownship on ``own_vel`` (the
+    desired command's velocity, its climb levelling off after ``dz_max_m``) and the
+    intruder holding its own, the straight-line miss is at least the RA volume, or
+    the pair diverges horizontally from beyond the NMAC cylinder's radius (straight
+    lines can then only open the range). Broadcasts (..., 3) NED arrays [m, m/s]."""
+    miss = predicted_miss(own_pos, own_vel, int_pos, int_vel, ra.dmod_m, ra.zthr_m, dz_max_m)
+    d, v = int_pos - own_pos, int_vel - own_vel
+    opening = (d[..., :2] * v[..., :2]).sum(-1) > 0
+    return (miss >= 1.0) | (opening & (np.hypot(d[..., 0], d[..., 1]) > NMAC_HORIZONTAL_M))

@@ -10,10 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fisra_companion.simulate import Run
-from fisra_companion.units import FT
-
-NMAC_HORIZONTAL_M = 500 * FT  # 152.4 m
-NMAC_VERTICAL_M = 100 * FT  # 30.48 m
+from fisra_companion.units import NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
 
 
 @dataclass(frozen=True)

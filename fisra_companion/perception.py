@@ -46,9 +46,8 @@ class SimulatedSensors:
         self.radar_t = np.full(pairs, -np.inf)
 
     def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, ...]:
-        """Perceived intruder positions and velocities (E, A, A, 3), ``seen`` and
-        ``cooperative`` (E, A, A; a live ADS-B track): entry [e, i, j] is what
-        aircraft i perceives of aircraft j."""
+        """Perceived intruder positions and velocities (E, A, A, 3) and ``seen``
+        (E, A, A): entry [e, i, j] is what aircraft i perceives of aircraft j."""
         pos = np.stack([s.p_n, s.p_e, s.p_d], -1)
         vel = s.velocity_ned()
         a = self.adsb
@@ -89,4 +88,4 @@ class SimulatedSensors:
                            np.where(adsb_seen[..., None], adsb_pos[:, None], coasted))  # fmt: skip
         int_vel = np.where(radar_seen[..., None], vel[:, None],
                            np.where(adsb_seen[..., None], self.last_vel[:, None], self.radar_vel))  # fmt: skip
-        return int_pos, int_vel, seen, adsb_seen & self.not_self
+        return int_pos, int_vel, seen

@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from fisra_companion.cli.common import UsageError, expand_folders
-from fisra_companion.generate import CLASSES, EQUIPAGE
+from fisra_companion.generate import CLASSES, EQUIPAGE, parse_equipage
 from fisra_companion.units import FT
 
 Z95 = 1.959963984540054  # the two-sided 95 % normal quantile
@@ -65,7 +65,8 @@ def classify(result: dict) -> tuple[str, str, bool]:
     desc = result.get("description") or ""
     if desc.startswith("generated: "):
         parts = [p.strip() for p in desc.removeprefix("generated: ").split(",")]
-        if len(parts) == 3 and parts[0] in CLASSES and parts[1] in EQUIPAGE:
+        known = parts[1:2] and (parts[1] in EQUIPAGE or parse_equipage(parts[1]))
+        if len(parts) == 3 and parts[0] in CLASSES and known:
             return parts[0], parts[1], parts[2] == "no conflict"
     slant = scoped(result["baseline"], "min_slant_m")
     return "other", "other", slant is not None and slant >= NON_CONFLICT_SLANT_M
@@ -137,12 +138,44 @@ def summarise(results: list[dict]) -> Summary:
     )
 
 
+SENSING = (
+    "ADS-B, no intruder avoids",
+    "ADS-B, some intruders avoid",
+    "radar needed",
+    "unobservable",
+)
+
+
+def sensing(equipage: str) -> str:
+    """What can show the intruders to the UAV (the first aircraft), from an equipage
+    label: ADS-B (the UAV receives it and every intruder broadcasts it; split by
+    whether any intruder avoids), radar (some intruder is seen by radar only), or
+    nothing (the UAV has no radar and some intruder no ADS-B Out: no logic can
+    resolve it, and its NMACs are unalerted). Legacy labels map by their meaning."""
+    legacy = {"cooperative": "ADS-B, some intruders avoid", "adsb-only": SENSING[1],
+              "noncooperative": "radar needed", "radar-only": "radar needed"}  # fmt: skip
+    if equipage in legacy:
+        return legacy[equipage]
+    parsed = parse_equipage(equipage)
+    if parsed is None:
+        return "other"
+    own, kinds = parsed
+    broadcast = all(k.endswith("adsb-out") for k in kinds)
+    if "adsb" in own and broadcast:
+        return SENSING[0] if all(k == "adsb-out" for k in kinds) else SENSING[1]
+    return "radar needed" if "radar" in own else "unobservable"
+
+
 def breakdown(results: list[dict], by: int) -> dict[str, Summary]:
-    """Summaries per encounter class (by=0) or equipage (by=1), in the generator's order."""
+    """Summaries per encounter class (by=0), equipage (by=1) or sensing (by=2,
+    ``sensing``), in the generator's order (new equipage labels sorted)."""
     groups: dict[str, list[dict]] = {}
     for r in results:
-        groups.setdefault(classify(r)[by], []).append(r)
-    order = [*(CLASSES if by == 0 else EQUIPAGE), "other"]
+        c = classify(r)
+        key = sensing(c[1]) if by == 2 else c[by]
+        groups.setdefault(key, []).append(r)
+    known = {0: CLASSES, 1: EQUIPAGE, 2: SENSING}[by]
+    order = [*known, *sorted(k for k in groups if k not in known and k != "other"), "other"]
     return {k: summarise(groups[k]) for k in order if k in groups}
 
 
@@ -243,16 +276,21 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
 def breakdown_table(by_logic: dict[str, list[dict]], by: int) -> tuple[list[str], list[list[str]]]:
     parts = {label: breakdown(results, by) for label, results in by_logic.items()}
     keys = list(dict.fromkeys(k for p in parts.values() for k in p))
-    head = ["class" if by == 0 else "equipage", "encounters", *parts]
+    head = [("class", "equipage", "what shows the intruders")[by], "encounters", *parts]
     rows = []
     for k in keys:
         n = max(p[k].encounters for p in parts.values() if k in p)
-        cells = [
-            f"{p[k].nmac}/{p[k].conflicts} ({_num(p[k].risk_ratio, 2)})" if k in p else "-"
-            for p in parts.values()
-        ]
-        rows.append([k, str(n), *cells])
+        cells = [_cell(p[k]) if k in p else "-" for p in parts.values()]
+        lost = by != 0 and sensing(k) == "unobservable"
+        rows.append([k + (" (no sensor can see it)" if lost else ""), str(n), *cells])
     return head, rows
+
+
+def _cell(s: Summary) -> str:
+    """NMACs / conflicts (risk ratio [95 % Wilson]), and how many of the NMACs were unalerted."""
+    lo, hi = s.risk_ratio_ci
+    text = f"{s.nmac}/{s.conflicts} ({_num(s.risk_ratio, 2)} [{_num(lo, 2)}, {_num(hi, 2)}])"
+    return text + (f", {s.nmac_unalerted} unalerted" if s.nmac_unalerted else "")
 
 
 def _plots(by_logic: dict[str, list[dict]], out: Path) -> list[Path]:
@@ -337,6 +375,10 @@ def write(by_logic: dict[str, list[dict]], out: Path, title: str) -> list[Path]:
         ("Summary", summary_table(by_logic)),
         ("NMACs / conflicts (risk ratio) by encounter class", breakdown_table(by_logic, 0)),
         ("NMACs / conflicts (risk ratio) by equipage", breakdown_table(by_logic, 1)),
+        (
+            "NMACs / conflicts (risk ratio) by what shows the intruders",
+            breakdown_table(by_logic, 2),
+        ),
     ]
     note = (
         "A conflict is an encounter with an NMAC (500 ft horizontally and 100 ft "

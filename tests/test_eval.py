@@ -100,8 +100,7 @@ def test_adsb_reports_arrive_late_and_are_extrapolated():
         p_n=[[0.0, 1000.0]], p_e=0.0, p_d=-300.0, v_a=20.0, psi=0.0, gamma=0.0, phi=0.0, phi_dot=0.0
     )
     assert not sensors.perceive(0.0, s)[2][0, 0, 1]  # the t=0 report has not arrived yet
-    pos, _vel, seen, cooperative = sensors.perceive(0.6, s)  # 0.6 s old: extrapolated 12 m north
-    assert cooperative[0, 0, 1]  # an ADS-B track: the FIS's vertical escape leaves it alone
+    pos, _vel, seen = sensors.perceive(0.6, s)  # 0.6 s old: extrapolated 12 m north
     assert seen[0, 0, 1] and pos[0, 0, 1, 0] == pytest.approx(1012.0)
 
 
@@ -197,8 +196,7 @@ aircraft:
 
 def test_vertical_escape_saves_a_late_noncooperative_head_on(tmp_path):
     """The manual FIS alone turns too little against a blind intruder seen late;
-    its vertical escape resolves the same encounter. Against ADS-B traffic the
-    escape never acts: with or without it, cooperative encounters fly the same."""
+    its vertical escape resolves the same encounter."""
     late = DATA / "noncoop-head-on-late.yaml"
     alone = evaluate(late, "--fis", MANUAL, "--escape", "none", "--trajectories", tmp_path / "a")
     escaped = evaluate(late, "--fis", MANUAL, "--trajectories", tmp_path / "e")
@@ -210,10 +208,6 @@ def test_vertical_escape_saves_a_late_noncooperative_head_on(tmp_path):
         return max(abs(a - alt[0]) for a in alt)
 
     assert height_change("e") > height_change("a") + 20  # it escaped vertically
-    cooperative = [SCENARIOS / f"{n}.yaml" for n in ("converging-4", "head-on", "crossing-90")]
-    assert evaluate(*cooperative, "--fis", MANUAL) == evaluate(
-        *cooperative, "--fis", MANUAL, "--escape", "none"
-    )
 
 
 def test_shipped_fis_resolves_every_library_encounter():

@@ -181,26 +181,14 @@ def test_results_do_not_depend_on_speedup(tmp_path):
     assert abs(s_fast - s_slow) <= max(40.0, 0.2 * s_slow), (s_fast, s_slow)
 
 
-@pytest.mark.parametrize("scenario", ["noncoop-radar", "converging-3"])
+@pytest.mark.parametrize("scenario", ["noncoop-radar", "converging-3", "adsb-head-on"])
 def test_hard_encounters_no_nmac(tmp_path, scenario):
-    truth, _ = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=10)
+    """``adsb-head-on``: one companion, against an intruder that broadcasts ADS-B and
+    never avoids (the geometry a real ArduPlane flew into an NMAC at 106 m)."""
+    truth, events = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=10)
     sep, nmac = min_separation(truth)
     assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
-
-
-def test_radar_tracks_of_adsb_aircraft_count_as_cooperative():
-    """The vertical escape leaves ADS-B traffic to the FIS, and the service keeps radar
-    and ADS-B of one aircraft as separate tracks: a radar track close to an ADS-B one,
-    in position and velocity, is that aircraft (converging-3 met with an NMAC until
-    this was so: its radar tracks looked blind and the escape broke the FIS's turns)."""
-    from fisra_companion.service.traffic import ASSOCIATE_M, ASSOCIATE_MPS, cooperative
-
-    keys = [("adsb", 1), ("radar", 1), ("radar", 2), ("radar", 3)]
-    pos = np.array([[[0, 0, 0], [0.9 * ASSOCIATE_M, 0, 0], [0, 2 * ASSOCIATE_M, 0], [0, 0, 10]]])
-    vel = np.zeros((1, 4, 3))
-    vel[0, 3] = [2 * ASSOCIATE_MPS, 0, 0]  # where it is, but not how it flies
-    assert cooperative(keys, pos, vel).tolist() == [[True, True, False, False]]
-    assert cooperative(keys[1:], pos[:, 1:], vel[:, 1:]).tolist() == [[False] * 3]
+    assert all(any(e["event"] == "ra" for e in ev) for ev in events.values()) and events
 
 
 @pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])

@@ -92,7 +92,7 @@ def _generate(args: argparse.Namespace) -> int:
     for flag, value in (("--no-conflict", args.no_conflict), ("--symmetric", args.symmetric)):
         if not 0.0 <= value <= 1.0:
             raise UsageError(f"{flag}: expected a fraction in [0, 1], got {value}")
-    mix = Mix(no_conflict=args.no_conflict, symmetric=args.symmetric)
+    mix = Mix(no_conflict=args.no_conflict, symmetric=args.symmetric, traffic=args.traffic)
     if args.mix:
         weights = dict(CLASSES_W := {c: 0.0 for c in CLASSES + EQUIPAGE})
         for item in args.mix.split(","):
@@ -107,18 +107,25 @@ def _generate(args: argparse.Namespace) -> int:
                 raise UsageError(f"--mix: {name}: expected NAME=WEIGHT, got {item!r}") from None
         cls = tuple(weights[c] for c in CLASSES)
         eq = tuple(weights[c] for c in EQUIPAGE)
+        if any(eq) and args.traffic != "legacy":
+            raise UsageError("--mix: equipage weights are for --traffic legacy only")
         mix = Mix(
             cls if any(cls) else Mix.classes,
             eq if any(eq) else Mix.equipage,
             args.no_conflict,
             args.symmetric,
+            args.traffic,
         )
-    paths = generate(args.count, args.seed, Path(args.out), args.prefix, mix)
+    if args.stratified and args.traffic != "mixed":
+        raise UsageError("--stratified: only with --traffic mixed")
+    paths = generate(args.count, args.seed, Path(args.out), args.prefix, mix, args.stratified)
     print(f"{len(paths)} scenarios in {args.out}")
     return 0
 
 
 def add_parsers(sub) -> None:
+    from fisra_companion.generate import TRAFFIC
+
     t = sub.add_parser("train", help="GA training of a FIS file (eq. 30-31)")
     t.add_argument(
         "--scenarios",
@@ -156,6 +163,12 @@ def add_parsers(sub) -> None:
     )
     gen.add_argument("--no-conflict", type=float, default=0.0, metavar="FRACTION",
                      help="fraction of encounters without a conflict (false-alert measurement)")  # fmt: skip
+    gen.add_argument("--traffic", choices=TRAFFIC, default="mixed",
+                     help="equipage model: mixed (per aircraft, most intruders do not avoid; "
+                          "the default) or legacy (the mix of earlier releases)")  # fmt: skip
+    gen.add_argument("--stratified", action="store_true",
+                     help="set each encounter's class and equipage cell in turn (60 cells) "
+                          "instead of drawing them: a training set that covers every cell")  # fmt: skip
     gen.add_argument("--symmetric", type=float, default=0.0, metavar="FRACTION",
                      help="fraction of the conflicts drawn exactly symmetric (no miss, equal speeds)")  # fmt: skip
     gen.set_defaults(func=_generate)

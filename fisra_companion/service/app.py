@@ -32,7 +32,7 @@ from fisra_companion.fis import FIS
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
 from fisra_companion.service.profiles import ArduPlaneProfile, Px4Profile, Resolution
-from fisra_companion.service.traffic import TrafficTable, cooperative
+from fisra_companion.service.traffic import TrafficTable
 
 log = logging.getLogger("fisra_companion.service")
 log.addHandler(logging.NullHandler())
@@ -301,7 +301,6 @@ class Service:
         seen = np.ones((1, len(keys)), bool)
         d = self.avoidance.decide(
             state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen,
-            cooperative=cooperative(keys, pos, vel),
         )  # fmt: skip
         avoiding = bool(d.avoiding[0])
         if avoiding != self.avoiding:

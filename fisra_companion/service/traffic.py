@@ -28,11 +28,6 @@ _MAX_SPEED_MPS = 150.0  # no small-UAS encounter involves faster traffic
 # another aircraft with the same ICAO address (or a spoofer), or a jump. [m]
 ADSB_GATE_M = 300.0
 ADSB_SLOTS = 3  # tracks kept per ICAO address (the others are dropped, oldest first)
-# A radar track within this distance and velocity difference of an ADS-B track is
-# taken as the same aircraft: it has ADS-B, so the FIS's vertical escape leaves it
-# alone. [m], [m/s]
-ASSOCIATE_M = 100.0
-ASSOCIATE_MPS = 15.0
 
 
 @dataclass
@@ -194,20 +189,3 @@ class TrafficTable:
         age = t_s - np.array([tr.t_s for tr in tracks])
         pos = np.array([tr.pos for tr in tracks]) + vel * age[:, None]  # Track.at, for all
         return keys, pos[None], vel[None]
-
-
-def cooperative(keys: list, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
-    """(1, K) bool: tracks of aircraft known by ADS-B. ``keys``, ``pos`` and ``vel`` as
-    ``TrafficTable.arrays`` returns them. A radar track counts when an ADS-B track is
-    within ASSOCIATE_M and ASSOCIATE_MPS of it: radar and ADS-B of one aircraft are
-    separate tracks here, and without this the radar one would look blind."""
-    adsb = np.array([k[0].startswith("adsb") for k in keys], bool)
-    if not adsb.any() or adsb.all():
-        return adsb[None]
-    p, v, radar = pos[0], vel[0], ~adsb
-    # (radar tracks, ADS-B tracks): a few radar tracks against many ADS-B ones.
-    near = np.linalg.norm(p[radar, None] - p[None, adsb], axis=-1) <= ASSOCIATE_M
-    alike = np.linalg.norm(v[radar, None] - v[None, adsb], axis=-1) <= ASSOCIATE_MPS
-    out = adsb.copy()
-    out[radar] = (near & alike).any(-1)
-    return out[None]

@@ -1,31 +1,34 @@
 format: fisra-scenario/1
 name: train-00000
-description: 'generated: crossing, adsb-only, conflict'
-duration_s: 92.8
+description: 'generated: head-on, radar+adsb vs avoids+adsb-out, symmetric conflict'
+duration_s: 85.7
 aircraft:
 - id: uav1
   start:
-    north_m: -986.49
-    east_m: -317.75
-    alt_m: 187.73
-    airspeed_mps: 24.458
-    heading_deg: 17.854
+    north_m: 192.37
+    east_m: -781.18
+    alt_m: 240.56
+    airspeed_mps: 21.638
+    heading_deg: 103.834
   target:
-    north_m: 1702.3
-    east_m: 548.31
-    alt_m: 187.73
+    north_m: -347.55
+    east_m: 1411.33
+    alt_m: 240.56
   sensors:
+  - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 347.79
-    east_m: 803.68
-    alt_m: 183.19
-    airspeed_mps: 21.957
-    heading_deg: 252.362
+    north_m: -192.37
+    east_m: 781.18
+    alt_m: 240.56
+    airspeed_mps: 21.638
+    heading_deg: 283.834
   target:
-    north_m: -325.08
-    east_m: -1312.61
-    alt_m: 183.19
+    north_m: 347.55
+    east_m: -1411.33
+    alt_m: 240.56
   sensors:
+  - radar
   - adsb

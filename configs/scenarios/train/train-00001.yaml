@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: train-00001
-description: 'generated: crossing, cooperative, symmetric conflict'
-duration_s: 91.6
+description: 'generated: crossing, radar+adsb vs avoids, symmetric conflict'
+duration_s: 98.5
 aircraft:
 - id: uav1
   start:
-    north_m: 1177.15
-    east_m: -143.17
-    alt_m: 240.06
-    airspeed_mps: 29.54
-    heading_deg: 173.065
+    north_m: -944.71
+    east_m: -95.71
+    alt_m: 164.3
+    airspeed_mps: 19.39
+    heading_deg: 5.785
   target:
-    north_m: -1712.17
-    east_m: 208.25
-    alt_m: 240.06
+    north_m: 1615.22
+    east_m: 163.63
+    alt_m: 164.3
   sensors:
   - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: -260.83
-    east_m: -1156.79
-    alt_m: 240.06
-    airspeed_mps: 29.54
-    heading_deg: 77.294
+    north_m: 165.47
+    east_m: 935.02
+    alt_m: 164.3
+    airspeed_mps: 19.39
+    heading_deg: 259.964
   target:
-    north_m: 379.38
-    east_m: 1682.55
-    alt_m: 240.06
+    north_m: -282.91
+    east_m: -1598.65
+    alt_m: 164.3
   sensors:
-  - radar
   - adsb
+  adsb_out: false

@@ -1,33 +1,37 @@
 format: fisra-scenario/1
 name: train-00003
-description: 'generated: overtaking, cooperative, conflict'
-duration_s: 97.8
+description: 'generated: vertical, radar+adsb vs dark, conflict'
+duration_s: 103.0
 aircraft:
 - id: uav1
   start:
-    north_m: -371.23
-    east_m: -833.14
-    alt_m: 240.48
-    airspeed_mps: 18.766
-    heading_deg: 65.983
+    north_m: -913.24
+    east_m: -1094.52
+    alt_m: 253.69
+    airspeed_mps: 29.564
+    heading_deg: 50.159
   target:
-    north_m: 484.87
-    east_m: 1088.19
-    alt_m: 240.48
+    north_m: 1213.86
+    east_m: 1454.82
+    alt_m: 253.69
   sensors:
   - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: -411.14
-    east_m: -1231.46
-    alt_m: 256.47
-    airspeed_mps: 31.925
-    heading_deg: 71.576
+    north_m: 971.92
+    east_m: -382.73
+    alt_m: 115.7
+    airspeed_mps: 19.806
+    heading_deg: 159.979
   target:
-    north_m: 335.39
-    east_m: 1009.57
-    alt_m: 256.47
+    north_m: -1326.61
+    east_m: 454.81
+    alt_m: 332.27
+  climb_max_mps: 1.964
   sensors:
   - radar
   - adsb
+  avoidance: false
+  adsb_out: false

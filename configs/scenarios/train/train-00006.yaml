@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: train-00006
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 94.5
+description: 'generated: crossing, radar vs adsb-out, symmetric conflict'
+duration_s: 104.8
 aircraft:
 - id: uav1
   start:
-    north_m: 777.98
-    east_m: -856.93
-    alt_m: 236.05
-    airspeed_mps: 27.723
-    heading_deg: 132.235
+    north_m: -426.93
+    east_m: -1071.02
+    alt_m: 241.48
+    airspeed_mps: 24.004
+    heading_deg: 68.267
   target:
-    north_m: -1037.62
-    east_m: 1142.92
-    alt_m: 236.05
+    north_m: 398.83
+    east_m: 1000.52
+    alt_m: 241.48
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -844.7
-    east_m: -302.87
-    alt_m: 232.61
-    airspeed_mps: 22.102
-    heading_deg: 23.736
+    north_m: 1058.55
+    east_m: -456.98
+    alt_m: 241.48
+    airspeed_mps: 24.004
+    heading_deg: 156.65
   target:
-    north_m: 1112.94
-    east_m: 557.95
-    alt_m: 232.61
+    north_m: -988.87
+    east_m: 426.9
+    alt_m: 241.48
   sensors:
-  - radar
   - adsb
+  avoidance: false

@@ -1,44 +1,32 @@
 format: fisra-scenario/1
 name: train-00008
-description: 'generated: converging, radar-only, conflict'
-duration_s: 99.9
+description: 'generated: vertical, adsb vs avoids+adsb-out, conflict'
+duration_s: 92.1
 aircraft:
 - id: uav1
   start:
-    north_m: 999.42
-    east_m: 546.73
-    alt_m: 255.81
-    airspeed_mps: 24.073
-    heading_deg: 207.485
+    north_m: 756.97
+    east_m: -514.42
+    alt_m: 239.71
+    airspeed_mps: 21.642
+    heading_deg: 145.801
   target:
-    north_m: -1594.66
-    east_m: -802.83
-    alt_m: 255.81
+    north_m: -1328.04
+    east_m: 902.51
+    alt_m: 239.71
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -783.61
-    east_m: 577.48
-    alt_m: 267.6
-    airspeed_mps: 19.789
-    heading_deg: 323.052
+    north_m: -1049.48
+    east_m: 621.53
+    alt_m: 365.85
+    airspeed_mps: 29.988
+    heading_deg: 331.859
   target:
-    north_m: 1580.72
-    east_m: -1200.8
-    alt_m: 267.6
+    north_m: 1619.83
+    east_m: -806.22
+    alt_m: 131.79
+  climb_max_mps: 2.698
   sensors:
-  - radar
-- id: uav3
-  start:
-    north_m: -84.63
-    east_m: -959.15
-    alt_m: 277.24
-    airspeed_mps: 19.494
-    heading_deg: 85.496
-  target:
-    north_m: 128.25
-    east_m: 1743.23
-    alt_m: 277.24
-  sensors:
-  - radar
+  - adsb

@@ -1,34 +1,32 @@
 format: fisra-scenario/1
 name: train-00010
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 94.5
+description: 'generated: head-on, adsb vs adsb-out, symmetric conflict'
+duration_s: 96.3
 aircraft:
 - id: uav1
   start:
-    north_m: 1045.81
-    east_m: -188.63
-    alt_m: 200.61
-    airspeed_mps: 26.979
-    heading_deg: 169.775
+    north_m: -590.27
+    east_m: -1099.54
+    alt_m: 273.17
+    airspeed_mps: 28.14
+    heading_deg: 61.772
   target:
-    north_m: -1000.68
-    east_m: 180.49
-    alt_m: 200.61
+    north_m: 917.01
+    east_m: 1708.17
+    alt_m: 273.17
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 42.37
-    east_m: -982.32
-    alt_m: 47.04
-    airspeed_mps: 23.313
-    heading_deg: 92.543
+    north_m: 590.27
+    east_m: 1099.54
+    alt_m: 273.17
+    airspeed_mps: 28.14
+    heading_deg: 241.772
   target:
-    north_m: -59.15
-    east_m: 1303.74
-    alt_m: 313.01
-  climb_max_mps: 2.81
+    north_m: -917.01
+    east_m: -1708.17
+    alt_m: 273.17
   sensors:
   - radar
-  - adsb
+  avoidance: false

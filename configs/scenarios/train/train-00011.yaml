@@ -1,47 +1,34 @@
 format: fisra-scenario/1
 name: train-00011
-description: 'generated: converging, cooperative, conflict'
-duration_s: 105.2
+description: 'generated: crossing, adsb vs dark, symmetric conflict'
+duration_s: 101.3
 aircraft:
 - id: uav1
   start:
-    north_m: 1031.71
-    east_m: 156.43
-    alt_m: 220.16
-    airspeed_mps: 19.531
-    heading_deg: 188.315
+    north_m: -394.95
+    east_m: -915.9
+    alt_m: 217.04
+    airspeed_mps: 19.876
+    heading_deg: 66.673
   target:
-    north_m: -1210.58
-    east_m: -171.3
-    alt_m: 220.16
+    north_m: 548.68
+    east_m: 1272.4
+    alt_m: 217.04
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -840.6
-    east_m: 972.37
-    alt_m: 229.6
-    airspeed_mps: 25.262
-    heading_deg: 310.957
+    north_m: -814.91
+    east_m: -575.14
+    alt_m: 217.04
+    airspeed_mps: 19.876
+    heading_deg: 35.213
   target:
-    north_m: 1219.23
-    east_m: -1400.82
-    alt_m: 229.6
+    north_m: 1132.1
+    east_m: 799.0
+    alt_m: 217.04
   sensors:
   - radar
   - adsb
-- id: uav3
-  start:
-    north_m: -335.87
-    east_m: -1248.41
-    alt_m: 214.48
-    airspeed_mps: 27.393
-    heading_deg: 74.86
-  target:
-    north_m: 327.54
-    east_m: 1203.46
-    alt_m: 214.48
-  sensors:
-  - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,61 +1,31 @@
 format: fisra-scenario/1
 name: train-00016
-description: 'generated: converging, cooperative, conflict'
-duration_s: 103.8
+description: 'generated: crossing, radar vs avoids+adsb-out, conflict'
+duration_s: 92.6
 aircraft:
 - id: uav1
   start:
-    north_m: -905.25
-    east_m: 1050.8
-    alt_m: 161.52
-    airspeed_mps: 29.122
-    heading_deg: 310.692
+    north_m: -589.46
+    east_m: -575.51
+    alt_m: 147.9
+    airspeed_mps: 18.444
+    heading_deg: 44.314
   target:
-    north_m: 1056.64
-    east_m: -1230.77
-    alt_m: 161.52
+    north_m: 752.5
+    east_m: 734.69
+    alt_m: 147.9
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -945.27
-    east_m: -408.62
-    alt_m: 173.03
-    airspeed_mps: 19.105
-    heading_deg: 23.326
+    north_m: -757.28
+    east_m: 832.17
+    alt_m: 141.72
+    airspeed_mps: 27.997
+    heading_deg: 314.529
   target:
-    north_m: 1493.19
-    east_m: 642.85
-    alt_m: 173.03
+    north_m: 1339.78
+    east_m: -1299.63
+    alt_m: 141.72
   sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 767.36
-    east_m: -1118.02
-    alt_m: 183.28
-    airspeed_mps: 27.442
-    heading_deg: 124.777
-  target:
-    north_m: -1098.76
-    east_m: 1569.24
-    alt_m: 183.28
-  sensors:
-  - radar
-  - adsb
-- id: uav4
-  start:
-    north_m: 805.77
-    east_m: 585.46
-    alt_m: 163.97
-    airspeed_mps: 18.287
-    heading_deg: 216.013
-  target:
-    north_m: -859.32
-    east_m: -624.9
-    alt_m: 163.97
-  sensors:
-  - radar
   - adsb

@@ -1,48 +1,33 @@
 format: fisra-scenario/1
 name: train-00017
-description: 'generated: converging, noncooperative, conflict'
-duration_s: 103.9
+description: 'generated: overtaking, radar vs avoids, conflict'
+duration_s: 90.1
 aircraft:
 - id: uav1
   start:
-    north_m: -1311.7
-    east_m: -430.09
-    alt_m: 132.73
-    airspeed_mps: 29.6
-    heading_deg: 18.091
+    north_m: 607.11
+    east_m: 588.52
+    alt_m: 176.54
+    airspeed_mps: 20.765
+    heading_deg: 224.109
   target:
-    north_m: 1386.46
-    east_m: 451.35
-    alt_m: 132.73
+    north_m: -974.68
+    east_m: -944.83
+    alt_m: 176.54
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: 1007.14
-    east_m: -689.75
-    alt_m: 127.03
-    airspeed_mps: 24.726
-    heading_deg: 145.849
+    north_m: 859.25
+    east_m: 1048.28
+    alt_m: 172.92
+    airspeed_mps: 34.0
+    heading_deg: 233.184
   target:
-    north_m: -1338.16
-    east_m: 901.19
-    alt_m: 127.03
+    north_m: -1101.98
+    east_m: -1571.82
+    alt_m: 172.92
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
-- id: uav3
-  start:
-    north_m: 379.09
-    east_m: 1190.1
-    alt_m: 143.87
-    airspeed_mps: 25.786
-    heading_deg: 252.385
-  target:
-    north_m: -479.01
-    east_m: -1512.56
-    alt_m: 143.87
-  sensors:
-  - radar
-  avoidance: false
+  - adsb
   adsb_out: false

@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: train-00018
-description: 'generated: head-on, cooperative, symmetric conflict'
-duration_s: 109.6
+description: 'generated: vertical, radar vs adsb-out, symmetric conflict'
+duration_s: 101.0
 aircraft:
 - id: uav1
   start:
-    north_m: -692.39
-    east_m: -837.07
-    alt_m: 120.44
-    airspeed_mps: 18.558
-    heading_deg: 50.404
+    north_m: -388.48
+    east_m: 1200.35
+    alt_m: 181.44
+    airspeed_mps: 27.767
+    heading_deg: 287.934
   target:
-    north_m: 680.98
-    east_m: 823.27
-    alt_m: 120.44
+    north_m: 451.62
+    east_m: -1395.43
+    alt_m: 181.44
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 692.39
-    east_m: 837.07
-    alt_m: 120.44
-    airspeed_mps: 18.558
-    heading_deg: 230.404
+    north_m: 1131.13
+    east_m: 558.84
+    alt_m: 4.93
+    airspeed_mps: 27.767
+    heading_deg: 206.292
   target:
-    north_m: -680.98
-    east_m: -823.27
-    alt_m: 120.44
+    north_m: -1314.96
+    east_m: -649.66
+    alt_m: 297.21
+  climb_max_mps: 2.894
   sensors:
   - radar
   - adsb
+  avoidance: false

@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: train-00022
-description: 'generated: overtaking, cooperative, symmetric conflict'
-duration_s: 93.8
+description: 'generated: overtaking, adsb vs adsb-out, conflict'
+duration_s: 89.1
 aircraft:
 - id: uav1
   start:
-    north_m: 937.51
-    east_m: -204.44
-    alt_m: 206.93
-    airspeed_mps: 21.78
-    heading_deg: 167.698
+    north_m: 621.12
+    east_m: -564.18
+    alt_m: 169.75
+    airspeed_mps: 20.247
+    heading_deg: 137.75
   target:
-    north_m: -1790.95
-    east_m: 390.55
-    alt_m: 206.93
+    north_m: -1428.34
+    east_m: 1297.4
+    alt_m: 169.75
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 1349.19
-    east_m: -363.5
-    alt_m: 206.93
+    north_m: 812.33
+    east_m: -992.12
+    alt_m: 162.91
     airspeed_mps: 34.0
-    heading_deg: 164.921
+    heading_deg: 132.052
   target:
-    north_m: -1769.92
-    east_m: 476.85
-    alt_m: 206.93
+    north_m: -1312.27
+    east_m: 1363.21
+    alt_m: 162.91
   sensors:
-  - radar
   - adsb
+  avoidance: false

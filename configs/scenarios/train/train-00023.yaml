@@ -1,47 +1,35 @@
 format: fisra-scenario/1
 name: train-00023
-description: 'generated: converging, cooperative, conflict'
-duration_s: 100.3
+description: 'generated: vertical, adsb vs dark, conflict'
+duration_s: 92.8
 aircraft:
 - id: uav1
   start:
-    north_m: -716.75
-    east_m: -774.92
-    alt_m: 157.21
-    airspeed_mps: 21.598
-    heading_deg: 47.552
+    north_m: 802.49
+    east_m: 489.61
+    alt_m: 160.83
+    airspeed_mps: 21.922
+    heading_deg: 211.388
   target:
-    north_m: 1219.73
-    east_m: 1342.21
-    alt_m: 157.21
+    north_m: -1445.78
+    east_m: -882.08
+    alt_m: 160.83
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 1353.71
-    east_m: -253.56
-    alt_m: 153.63
-    airspeed_mps: 29.366
-    heading_deg: 169.446
+    north_m: 961.91
+    east_m: -302.77
+    alt_m: 67.16
+    airspeed_mps: 26.604
+    heading_deg: 164.747
   target:
-    north_m: -1926.45
-    east_m: 357.55
-    alt_m: 153.63
+    north_m: -1572.4
+    east_m: 388.31
+    alt_m: 226.44
+  climb_max_mps: 1.64
   sensors:
   - radar
   - adsb
-- id: uav3
-  start:
-    north_m: -397.72
-    east_m: 915.01
-    alt_m: 166.38
-    airspeed_mps: 20.601
-    heading_deg: 293.561
-  target:
-    north_m: 530.53
-    east_m: -1213.57
-    alt_m: 166.38
-  sensors:
-  - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

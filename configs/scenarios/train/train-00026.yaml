@@ -1,47 +1,35 @@
 format: fisra-scenario/1
 name: train-00026
-description: 'generated: converging, cooperative, conflict'
-duration_s: 88.4
+description: 'generated: crossing, radar+adsb vs adsb-out, conflict'
+duration_s: 97.1
 aircraft:
 - id: uav1
   start:
-    north_m: -223.36
-    east_m: -778.22
-    alt_m: 219.63
-    airspeed_mps: 20.652
-    heading_deg: 76.019
+    north_m: -879.25
+    east_m: 956.75
+    alt_m: 245.98
+    airspeed_mps: 28.978
+    heading_deg: 312.583
   target:
-    north_m: 253.76
-    east_m: 1138.11
-    alt_m: 219.63
+    north_m: 1340.47
+    east_m: -1458.62
+    alt_m: 245.98
   sensors:
   - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 774.67
-    east_m: 382.99
-    alt_m: 216.67
-    airspeed_mps: 21.75
-    heading_deg: 207.303
+    north_m: 1111.17
+    east_m: -210.45
+    alt_m: 248.1
+    airspeed_mps: 25.582
+    heading_deg: 171.322
   target:
-    north_m: -1186.48
-    east_m: -629.36
-    alt_m: 216.67
+    north_m: -1733.37
+    east_m: 223.71
+    alt_m: 248.1
   sensors:
   - radar
   - adsb
-- id: uav3
-  start:
-    north_m: -641.36
-    east_m: 538.62
-    alt_m: 194.02
-    airspeed_mps: 19.947
-    heading_deg: 319.011
-  target:
-    north_m: 1269.81
-    east_m: -1122.11
-    alt_m: 194.02
-  sensors:
-  - radar
-  - adsb
+  avoidance: false

@@ -1,33 +1,38 @@
 format: fisra-scenario/1
 name: train-00027
-description: 'generated: crossing, cooperative, symmetric conflict'
-duration_s: 102.9
+description: 'generated: overtaking, radar+adsb vs dark, symmetric conflict'
+duration_s: 102.2
 aircraft:
 - id: uav1
   start:
-    north_m: -211.39
-    east_m: -1243.81
-    alt_m: 274.28
-    airspeed_mps: 27.663
-    heading_deg: 80.354
+    north_m: 83.7
+    east_m: 993.57
+    alt_m: 154.94
+    airspeed_mps: 18.905
+    heading_deg: 265.185
   target:
-    north_m: 213.0
-    east_m: 1253.24
-    alt_m: 274.28
+    north_m: -148.6
+    east_m: -1763.96
+    alt_m: 154.94
   sensors:
   - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 1249.09
-    east_m: 177.56
-    alt_m: 274.28
-    airspeed_mps: 27.663
-    heading_deg: 188.091
+    north_m: -155.76
+    east_m: 2251.26
+    alt_m: 154.94
+    airspeed_mps: 43.253
+    heading_deg: 273.958
   target:
-    north_m: -1258.56
-    east_m: -178.91
-    alt_m: 274.28
+    north_m: 122.18
+    east_m: -1765.99
+    alt_m: 154.94
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
-  - radar
   - adsb
+  avoidance: false
+  adsb_out: false

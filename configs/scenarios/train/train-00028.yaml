@@ -1,44 +1,32 @@
 format: fisra-scenario/1
 name: train-00028
-description: 'generated: converging, radar-only, conflict'
-duration_s: 87.4
+description: 'generated: vertical, radar vs avoids+adsb-out, conflict'
+duration_s: 99.7
 aircraft:
 - id: uav1
   start:
-    north_m: -574.74
-    east_m: 468.67
-    alt_m: 188.65
-    airspeed_mps: 18.242
-    heading_deg: 319.927
+    north_m: -1042.24
+    east_m: -157.85
+    alt_m: 200.37
+    airspeed_mps: 23.192
+    heading_deg: 8.612
   target:
-    north_m: 885.86
-    east_m: -760.09
-    alt_m: 188.65
+    north_m: 1145.36
+    east_m: 173.47
+    alt_m: 200.37
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: -59.38
-    east_m: -1011.99
-    alt_m: 176.12
-    airspeed_mps: 28.592
-    heading_deg: 86.599
+    north_m: 675.11
+    east_m: -640.09
+    alt_m: 29.94
+    airspeed_mps: 18.045
+    heading_deg: 136.775
   target:
-    north_m: 72.48
-    east_m: 1206.88
-    alt_m: 176.12
+    north_m: -875.44
+    east_m: 817.23
+    alt_m: 301.17
+  climb_max_mps: 2.52
   sensors:
-  - radar
-- id: uav3
-  start:
-    north_m: 853.47
-    east_m: 549.07
-    alt_m: 193.11
-    airspeed_mps: 28.482
-    heading_deg: 212.344
-  target:
-    north_m: -951.96
-    east_m: -594.2
-    alt_m: 193.11
-  sensors:
-  - radar
+  - adsb

@@ -1,34 +1,47 @@
 format: fisra-scenario/1
 name: train-00029
-description: 'generated: vertical, noncooperative, symmetric conflict'
-duration_s: 89.2
+description: 'generated: converging, radar vs adsb-out/avoids, conflict'
+duration_s: 104.8
 aircraft:
 - id: uav1
   start:
-    north_m: -33.27
-    east_m: 1015.62
-    alt_m: 239.91
-    airspeed_mps: 26.953
-    heading_deg: 271.876
+    north_m: -1230.1
+    east_m: -615.76
+    alt_m: 280.5
+    airspeed_mps: 27.59
+    heading_deg: 25.682
   target:
-    north_m: 44.5
-    east_m: -1358.33
-    alt_m: 239.91
+    north_m: 1714.78
+    east_m: 800.38
+    alt_m: 280.5
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: 557.37
-    east_m: -849.67
-    alt_m: 325.56
-    airspeed_mps: 26.953
-    heading_deg: 123.264
+    north_m: 977.28
+    east_m: -369.14
+    alt_m: 272.32
+    airspeed_mps: 19.33
+    heading_deg: 159.579
   target:
-    north_m: -745.45
-    east_m: 1136.38
-    alt_m: 170.28
-  climb_max_mps: 1.741
+    north_m: -1342.35
+    east_m: 494.5
+    alt_m: 272.32
   sensors:
   - radar
-  avoidance: false
   adsb_out: false
+- id: uav3
+  start:
+    north_m: -115.64
+    east_m: 1227.19
+    alt_m: 290.26
+    airspeed_mps: 26.541
+    heading_deg: 275.658
+  target:
+    north_m: 125.65
+    east_m: -1208.39
+    alt_m: 290.26
+  sensors:
+  - radar
+  - adsb
+  avoidance: false

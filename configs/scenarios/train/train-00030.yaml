@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00030
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 98.5
+description: 'generated: head-on, radar vs adsb-out, conflict'
+duration_s: 94.1
 aircraft:
 - id: uav1
   start:
-    north_m: -948.78
-    east_m: 90.23
-    alt_m: 262.04
-    airspeed_mps: 19.656
-    heading_deg: 354.567
+    north_m: -1040.56
+    east_m: 110.45
+    alt_m: 166.24
+    airspeed_mps: 24.528
+    heading_deg: 353.941
   target:
-    north_m: 1528.02
-    east_m: -145.32
-    alt_m: 262.04
+    north_m: 1630.95
+    east_m: -173.12
+    alt_m: 166.24
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: 907.16
-    east_m: 479.87
-    alt_m: 257.43
-    airspeed_mps: 23.091
-    heading_deg: 212.529
+    north_m: 1026.54
+    east_m: -246.74
+    alt_m: 147.88
+    airspeed_mps: 25.239
+    heading_deg: 171.177
   target:
-    north_m: -1190.29
-    east_m: -857.85
-    alt_m: 257.43
+    north_m: -1426.64
+    east_m: 134.02
+    alt_m: 147.88
   sensors:
   - radar
+  - adsb
   avoidance: false
-  adsb_out: false

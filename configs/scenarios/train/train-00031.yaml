@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: train-00031
-description: 'generated: overtaking, cooperative, conflict'
-duration_s: 93.2
+description: 'generated: crossing, radar vs dark, conflict'
+duration_s: 105.1
 aircraft:
 - id: uav1
   start:
-    north_m: -418.92
-    east_m: 803.96
-    alt_m: 217.1
-    airspeed_mps: 21.864
-    heading_deg: 297.523
+    north_m: -368.54
+    east_m: -1272.37
+    alt_m: 165.63
+    airspeed_mps: 28.34
+    heading_deg: 73.846
   target:
-    north_m: 481.75
-    east_m: -924.54
-    alt_m: 217.1
+    north_m: 354.26
+    east_m: 1223.07
+    alt_m: 165.63
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -776.77
-    east_m: 1194.31
-    alt_m: 198.64
-    airspeed_mps: 34.0
-    heading_deg: 306.186
+    north_m: 477.91
+    east_m: -1079.61
+    alt_m: 179.21
+    airspeed_mps: 23.192
+    heading_deg: 114.337
   target:
-    north_m: 1118.4
-    east_m: -1396.46
-    alt_m: 198.64
+    north_m: -551.6
+    east_m: 1196.58
+    alt_m: 179.21
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: val-00001
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 102.1
+description: 'generated: head-on, adsb vs adsb-out, conflict'
+duration_s: 102.3
 aircraft:
 - id: uav1
   start:
-    north_m: -1317.12
-    east_m: -91.73
-    alt_m: 182.66
-    airspeed_mps: 27.307
-    heading_deg: 3.984
+    north_m: 966.09
+    east_m: -857.68
+    alt_m: 137.15
+    airspeed_mps: 28.191
+    heading_deg: 138.402
   target:
-    north_m: 1919.57
-    east_m: 133.68
-    alt_m: 182.66
+    north_m: -1051.84
+    east_m: 933.81
+    alt_m: 137.15
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 837.55
-    east_m: 655.91
-    alt_m: 174.96
-    airspeed_mps: 21.818
-    heading_deg: 219.214
+    north_m: -948.24
+    east_m: 759.32
+    alt_m: 122.25
+    airspeed_mps: 25.733
+    heading_deg: 321.905
   target:
-    north_m: -1131.62
-    east_m: -950.94
-    alt_m: 174.96
+    north_m: 1201.56
+    east_m: -926.05
+    alt_m: 122.25
   sensors:
-  - radar
+  - adsb
   avoidance: false
-  adsb_out: false

@@ -1,34 +1,34 @@
 format: fisra-scenario/1
 name: val-00002
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 90.0
+description: 'generated: overtaking, adsb vs dark, conflict'
+duration_s: 93.5
 aircraft:
 - id: uav1
   start:
-    north_m: -608.78
-    east_m: -779.12
-    alt_m: 261.51
-    airspeed_mps: 24.199
-    heading_deg: 51.997
+    north_m: 864.3
+    east_m: 213.85
+    alt_m: 203.65
+    airspeed_mps: 19.826
+    heading_deg: 193.897
   target:
-    north_m: 1165.06
-    east_m: 1491.05
-    alt_m: 261.51
+    north_m: -1781.46
+    east_m: -440.78
+    alt_m: 203.65
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -878.65
-    east_m: -269.83
-    alt_m: 372.88
-    airspeed_mps: 25.121
-    heading_deg: 18.352
+    north_m: 1277.83
+    east_m: 385.97
+    alt_m: 183.69
+    airspeed_mps: 34.0
+    heading_deg: 197.832
   target:
-    north_m: 1600.11
-    east_m: 552.45
-    alt_m: 186.46
-  climb_max_mps: 1.876
+    north_m: -1301.57
+    east_m: -443.75
+    alt_m: 183.69
   sensors:
   - radar
   - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,61 +1,63 @@
 format: fisra-scenario/1
 name: val-00003
-description: 'generated: converging, cooperative, conflict'
-duration_s: 93.5
+description: 'generated: converging, radar+adsb vs adsb-out/avoids+adsb-out, conflict'
+duration_s: 100.5
 aircraft:
 - id: uav1
   start:
-    north_m: 1070.07
-    east_m: 359.77
-    alt_m: 215.58
-    airspeed_mps: 28.022
-    heading_deg: 198.526
+    north_m: -889.85
+    east_m: -502.52
+    alt_m: 214.59
+    airspeed_mps: 20.72
+    heading_deg: 29.496
   target:
-    north_m: -1313.59
-    east_m: -438.99
-    alt_m: 215.58
+    north_m: 1469.79
+    east_m: 832.26
+    alt_m: 214.59
   sensors:
   - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: -396.03
-    east_m: 857.85
-    alt_m: 211.63
-    airspeed_mps: 22.886
-    heading_deg: 294.753
+    north_m: 657.46
+    east_m: -1235.24
+    alt_m: 194.53
+    airspeed_mps: 29.126
+    heading_deg: 118.071
   target:
-    north_m: 501.43
-    east_m: -1088.58
-    alt_m: 211.63
+    north_m: -816.51
+    east_m: 1528.66
+    alt_m: 194.53
   sensors:
   - radar
   - adsb
 - id: uav3
   start:
-    north_m: -850.22
-    east_m: -86.74
-    alt_m: 206.77
-    airspeed_mps: 19.352
-    heading_deg: 6.375
+    north_m: 1172.3
+    east_m: 304.95
+    alt_m: 185.94
+    airspeed_mps: 27.93
+    heading_deg: 195.643
   target:
-    north_m: 1011.62
-    east_m: 121.28
-    alt_m: 206.77
+    north_m: -1058.92
+    east_m: -319.82
+    alt_m: 185.94
   sensors:
   - radar
   - adsb
+  avoidance: false
 - id: uav4
   start:
-    north_m: 368.71
-    east_m: -930.85
-    alt_m: 202.17
-    airspeed_mps: 23.862
-    heading_deg: 111.529
+    north_m: -317.35
+    east_m: 1026.8
+    alt_m: 199.02
+    airspeed_mps: 21.821
+    heading_deg: 286.666
   target:
-    north_m: -597.1
-    east_m: 1517.32
-    alt_m: 202.17
+    north_m: 276.4
+    east_m: -956.57
+    alt_m: 199.02
   sensors:
   - radar
   - adsb

@@ -1,31 +1,33 @@
 format: fisra-scenario/1
 name: val-00004
-description: 'generated: crossing, adsb-only, conflict'
-duration_s: 99.4
+description: 'generated: crossing, radar+adsb vs avoids+adsb-out, conflict'
+duration_s: 92.6
 aircraft:
 - id: uav1
   start:
-    north_m: 138.37
-    east_m: 935.36
-    alt_m: 218.76
-    airspeed_mps: 18.504
-    heading_deg: 261.585
+    north_m: 944.94
+    east_m: -230.82
+    alt_m: 218.13
+    airspeed_mps: 24.756
+    heading_deg: 166.273
   target:
-    north_m: -282.01
-    east_m: -1906.42
-    alt_m: 218.76
+    north_m: -1033.63
+    east_m: 252.49
+    alt_m: 218.13
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 944.6
-    east_m: -320.8
-    alt_m: 242.0
-    airspeed_mps: 21.554
-    heading_deg: 163.872
+    north_m: 454.32
+    east_m: -922.9
+    alt_m: 238.61
+    airspeed_mps: 27.248
+    heading_deg: 117.005
   target:
-    north_m: -1765.47
-    east_m: 462.86
-    alt_m: 242.0
+    north_m: -564.84
+    east_m: 1076.88
+    alt_m: 238.61
   sensors:
+  - radar
   - adsb

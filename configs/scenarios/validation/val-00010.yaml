@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: val-00010
-description: 'generated: head-on, noncooperative, conflict'
-duration_s: 102.4
+description: 'generated: crossing, radar+adsb vs adsb-out, conflict'
+duration_s: 95.6
 aircraft:
 - id: uav1
   start:
-    north_m: -890.77
-    east_m: -907.44
-    alt_m: 133.91
-    airspeed_mps: 28.697
-    heading_deg: 45.531
+    north_m: -650.6
+    east_m: -840.4
+    alt_m: 225.46
+    airspeed_mps: 25.412
+    heading_deg: 52.255
   target:
-    north_m: 807.84
-    east_m: 822.96
-    alt_m: 133.91
+    north_m: 769.51
+    east_m: 994.0
+    alt_m: 225.46
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 722.53
-    east_m: 753.21
-    alt_m: 138.33
-    airspeed_mps: 20.895
-    heading_deg: 229.287
+    north_m: 248.97
+    east_m: 846.01
+    alt_m: 218.13
+    airspeed_mps: 19.905
+    heading_deg: 260.669
   target:
-    north_m: -865.53
-    east_m: -1092.23
-    alt_m: 138.33
+    north_m: -85.34
+    east_m: -1188.51
+    alt_m: 218.13
   sensors:
   - radar
+  - adsb
   avoidance: false
-  adsb_out: false

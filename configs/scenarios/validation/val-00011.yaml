@@ -1,31 +1,35 @@
 format: fisra-scenario/1
 name: val-00011
-description: 'generated: overtaking, adsb-only, conflict'
-duration_s: 103.5
+description: 'generated: head-on, radar+adsb vs adsb-out, conflict'
+duration_s: 86.5
 aircraft:
 - id: uav1
   start:
-    north_m: -920.73
-    east_m: 487.2
-    alt_m: 275.63
-    airspeed_mps: 20.604
-    heading_deg: 332.115
+    north_m: -61.91
+    east_m: -830.36
+    alt_m: 166.28
+    airspeed_mps: 21.606
+    heading_deg: 85.736
   target:
-    north_m: 1019.57
-    east_m: -539.5
-    alt_m: 275.63
+    north_m: 130.53
+    east_m: 1750.73
+    alt_m: 166.28
   sensors:
+  - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: -1287.65
-    east_m: 833.59
-    alt_m: 263.61
-    airspeed_mps: 34.0
-    heading_deg: 328.129
+    north_m: 173.38
+    east_m: 723.45
+    alt_m: 150.35
+    airspeed_mps: 18.678
+    heading_deg: 259.507
   target:
-    north_m: 1317.24
-    east_m: -785.96
-    alt_m: 263.61
+    north_m: -209.91
+    east_m: -1346.04
+    alt_m: 150.35
   sensors:
+  - radar
   - adsb
+  avoidance: false

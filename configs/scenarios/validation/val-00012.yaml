@@ -1,34 +1,36 @@
 format: fisra-scenario/1
 name: val-00012
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 103.4
+description: 'generated: vertical, radar+adsb vs dark, conflict'
+duration_s: 86.3
 aircraft:
 - id: uav1
   start:
-    north_m: 1292.77
-    east_m: 566.24
-    alt_m: 261.15
-    airspeed_mps: 29.554
-    heading_deg: 203.654
+    north_m: 143.9
+    east_m: 799.02
+    alt_m: 203.54
+    airspeed_mps: 21.626
+    heading_deg: 259.791
   target:
-    north_m: -1582.67
-    east_m: -693.21
-    alt_m: 261.15
+    north_m: -253.42
+    east_m: -1407.19
+    alt_m: 203.54
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -787.61
-    east_m: 625.12
-    alt_m: 82.4
-    airspeed_mps: 18.168
-    heading_deg: 322.209
+    north_m: -810.57
+    east_m: -677.27
+    alt_m: 256.84
+    airspeed_mps: 29.344
+    heading_deg: 41.475
   target:
-    north_m: 1509.27
-    east_m: -1155.97
-    alt_m: 364.29
-  climb_max_mps: 2.579
+    north_m: 1054.91
+    east_m: 971.72
+    alt_m: 154.81
+  climb_max_mps: 1.218
   sensors:
   - radar
   - adsb
+  avoidance: false
+  adsb_out: false

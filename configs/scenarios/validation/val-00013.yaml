@@ -1,33 +1,36 @@
 format: fisra-scenario/1
 name: val-00013
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 86.9
+description: 'generated: vertical, radar+adsb vs dark, conflict'
+duration_s: 90.9
 aircraft:
 - id: uav1
   start:
-    north_m: -166.82
-    east_m: 781.72
-    alt_m: 239.23
-    airspeed_mps: 20.921
-    heading_deg: 282.046
+    north_m: -368.77
+    east_m: -877.11
+    alt_m: 146.48
+    airspeed_mps: 22.7
+    heading_deg: 67.197
   target:
-    north_m: 282.81
-    east_m: -1325.21
-    alt_m: 239.23
+    north_m: 743.91
+    east_m: 1769.39
+    alt_m: 146.48
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 627.39
-    east_m: -586.9
-    alt_m: 249.21
-    airspeed_mps: 23.62
-    heading_deg: 137.232
+    north_m: -954.15
+    east_m: -414.42
+    alt_m: 17.97
+    airspeed_mps: 26.741
+    heading_deg: 23.801
   target:
-    north_m: -878.27
-    east_m: 805.8
-    alt_m: 249.21
+    north_m: 1365.94
+    east_m: 608.9
+    alt_m: 259.76
+  climb_max_mps: 2.832
   sensors:
   - radar
+  - adsb
   avoidance: false
   adsb_out: false

@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: val-00014
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 100.4
+description: 'generated: vertical, radar+adsb vs adsb-out, conflict'
+duration_s: 108.8
 aircraft:
 - id: uav1
   start:
-    north_m: -496.2
-    east_m: -919.71
-    alt_m: 165.3
-    airspeed_mps: 21.183
-    heading_deg: 61.652
+    north_m: 1009.61
+    east_m: -575.22
+    alt_m: 244.23
+    airspeed_mps: 22.117
+    heading_deg: 150.328
   target:
-    north_m: 898.65
-    east_m: 1665.66
-    alt_m: 165.3
+    north_m: -917.27
+    east_m: 522.61
+    alt_m: 244.23
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -344.74
-    east_m: 833.22
-    alt_m: 157.56
-    airspeed_mps: 18.141
-    heading_deg: 299.001
+    north_m: 132.4
+    east_m: 1199.24
+    alt_m: 157.64
+    airspeed_mps: 22.415
+    heading_deg: 264.325
   target:
-    north_m: 1065.29
-    east_m: -1710.44
-    alt_m: 157.56
+    north_m: -131.63
+    east_m: -1457.64
+    alt_m: 303.69
+  climb_max_mps: 1.486
   sensors:
   - radar
-  - adsb
+  avoidance: false

@@ -1,48 +1,35 @@
 format: fisra-scenario/1
 name: val-00017
-description: 'generated: converging, noncooperative, conflict'
+description: 'generated: crossing, radar+adsb vs dark, conflict'
 duration_s: 91.4
 aircraft:
 - id: uav1
   start:
-    north_m: 387.97
-    east_m: -808.77
-    alt_m: 143.04
-    airspeed_mps: 21.209
-    heading_deg: 115.321
+    north_m: -955.49
+    east_m: 284.9
+    alt_m: 163.61
+    airspeed_mps: 25.775
+    heading_deg: 343.397
   target:
-    north_m: -737.19
-    east_m: 1569.24
-    alt_m: 143.04
+    north_m: 1143.36
+    east_m: -340.92
+    alt_m: 163.61
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: 603.24
-    east_m: 626.68
-    alt_m: 140.16
-    airspeed_mps: 20.178
-    heading_deg: 226.193
+    north_m: 812.35
+    east_m: 146.49
+    alt_m: 149.56
+    airspeed_mps: 19.13
+    heading_deg: 194.04
   target:
-    north_m: -1199.14
-    east_m: -1252.38
-    alt_m: 140.16
+    north_m: -1775.78
+    east_m: -500.74
+    alt_m: 149.56
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
-- id: uav3
-  start:
-    north_m: -1035.44
-    east_m: 204.35
-    alt_m: 132.16
-    airspeed_mps: 27.067
-    heading_deg: 348.977
-  target:
-    north_m: 1342.55
-    east_m: -258.87
-    alt_m: 132.16
-  sensors:
-  - radar
+  - adsb
   avoidance: false
   adsb_out: false

@@ -1,47 +1,33 @@
 format: fisra-scenario/1
 name: val-00019
-description: 'generated: converging, cooperative, conflict'
-duration_s: 96.1
+description: 'generated: crossing, adsb vs adsb-out, conflict'
+duration_s: 103.3
 aircraft:
 - id: uav1
   start:
-    north_m: 948.21
-    east_m: 354.62
-    alt_m: 221.69
-    airspeed_mps: 23.55
-    heading_deg: 201.031
+    north_m: 382.04
+    east_m: 1194.98
+    alt_m: 164.79
+    airspeed_mps: 28.053
+    heading_deg: 252.271
   target:
-    north_m: -1150.36
-    east_m: -452.24
-    alt_m: 221.69
+    north_m: -329.83
+    east_m: -1031.68
+    alt_m: 164.79
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -829.15
-    east_m: 762.65
-    alt_m: 242.93
-    airspeed_mps: 26.24
-    heading_deg: 317.695
+    north_m: 948.26
+    east_m: -719.86
+    alt_m: 158.35
+    airspeed_mps: 25.968
+    heading_deg: 146.524
   target:
-    north_m: 1013.49
-    east_m: -914.31
-    alt_m: 242.93
+    north_m: -1405.19
+    east_m: 836.43
+    alt_m: 158.35
   sensors:
   - radar
   - adsb
-- id: uav3
-  start:
-    north_m: -153.93
-    east_m: -1272.97
-    alt_m: 236.63
-    airspeed_mps: 28.992
-    heading_deg: 82.878
-  target:
-    north_m: 242.02
-    east_m: 1896.06
-    alt_m: 236.63
-  sensors:
-  - radar
-  - adsb
+  avoidance: false

@@ -1,47 +1,36 @@
 format: fisra-scenario/1
 name: val-00021
-description: 'generated: converging, cooperative, conflict'
-duration_s: 91.1
+description: 'generated: overtaking, radar+adsb vs adsb-out, conflict'
+duration_s: 108.6
 aircraft:
 - id: uav1
   start:
-    north_m: 140.34
-    east_m: -865.77
-    alt_m: 133.69
-    airspeed_mps: 20.68
-    heading_deg: 100.489
+    north_m: -1107.33
+    east_m: -296.49
+    alt_m: 127.09
+    airspeed_mps: 21.246
+    heading_deg: 14.99
   target:
-    north_m: -347.8
-    east_m: 1770.7
-    alt_m: 133.69
+    north_m: 1244.15
+    east_m: 333.13
+    alt_m: 127.09
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 668.29
-    east_m: 458.35
-    alt_m: 123.71
-    airspeed_mps: 19.103
-    heading_deg: 213.736
+    north_m: -2523.54
+    east_m: -229.78
+    alt_m: 140.52
+    airspeed_mps: 46.424
+    heading_deg: 7.115
   target:
-    north_m: -1460.54
-    east_m: -963.33
-    alt_m: 123.71
+    north_m: 1677.44
+    east_m: 294.57
+    alt_m: 140.52
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
-  - radar
   - adsb
-- id: uav3
-  start:
-    north_m: -883.36
-    east_m: 541.11
-    alt_m: 126.27
-    airspeed_mps: 27.361
-    heading_deg: 327.78
-  target:
-    north_m: 869.66
-    east_m: -563.67
-    alt_m: 126.27
-  sensors:
-  - radar
-  - adsb
+  avoidance: false

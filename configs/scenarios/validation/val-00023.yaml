@@ -1,34 +1,52 @@
 format: fisra-scenario/1
 name: val-00023
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 106.9
+description: 'generated: converging, radar+adsb vs dark, conflict'
+duration_s: 99.7
 aircraft:
 - id: uav1
   start:
-    north_m: -792.95
-    east_m: -1035.37
-    alt_m: 152.29
-    airspeed_mps: 26.979
-    heading_deg: 52.553
+    north_m: 262.71
+    east_m: -1217.27
+    alt_m: 210.05
+    airspeed_mps: 29.273
+    heading_deg: 101.868
   target:
-    north_m: 763.37
-    east_m: 996.75
-    alt_m: 152.29
+    north_m: -235.11
+    east_m: 1151.59
+    alt_m: 210.05
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 626.79
-    east_m: -1283.37
-    alt_m: 348.17
-    airspeed_mps: 28.571
-    heading_deg: 118.128
+    north_m: 527.02
+    east_m: 832.32
+    alt_m: 211.7
+    airspeed_mps: 20.537
+    heading_deg: 237.649
   target:
-    north_m: -556.54
-    east_m: 930.23
-    alt_m: 38.65
-  climb_max_mps: 2.841
+    north_m: -673.28
+    east_m: -1062.59
+    alt_m: 211.7
   sensors:
   - radar
-  - adsb
+  avoidance: false
+  adsb_out: false
+- id: uav3
+  start:
+    north_m: -2465.65
+    east_m: 171.27
+    alt_m: 214.24
+    airspeed_mps: 58.927
+    heading_deg: 356.057
+  target:
+    north_m: 1513.96
+    east_m: -103.05
+    alt_m: 214.24
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
+  sensors:
+  - radar
+  avoidance: false
+  adsb_out: false

@@ -1,47 +1,33 @@
 format: fisra-scenario/1
 name: val-00024
-description: 'generated: converging, cooperative, conflict'
-duration_s: 105.1
+description: 'generated: head-on, radar+adsb vs avoids+adsb-out, conflict'
+duration_s: 108.5
 aircraft:
 - id: uav1
   start:
-    north_m: -806.75
-    east_m: 678.9
-    alt_m: 259.91
-    airspeed_mps: 20.342
-    heading_deg: 320.626
+    north_m: 932.99
+    east_m: -1074.72
+    alt_m: 240.24
+    airspeed_mps: 27.738
+    heading_deg: 130.962
   target:
-    north_m: 792.67
-    east_m: -633.65
-    alt_m: 259.91
+    north_m: -1114.69
+    east_m: 1284.02
+    alt_m: 240.24
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -133.04
-    east_m: -1215.06
-    alt_m: 264.71
-    airspeed_mps: 24.991
-    heading_deg: 84.545
+    north_m: -650.41
+    east_m: 897.56
+    alt_m: 253.76
+    airspeed_mps: 19.322
+    heading_deg: 310.357
   target:
-    north_m: 95.56
-    east_m: 1178.7
-    alt_m: 264.71
-  sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 1099.87
-    east_m: 344.24
-    alt_m: 285.49
-    airspeed_mps: 20.942
-    heading_deg: 196.283
-  target:
-    north_m: -1807.21
-    east_m: -504.89
-    alt_m: 285.49
+    north_m: 1198.86
+    east_m: -1278.67
+    alt_m: 253.76
   sensors:
   - radar
   - adsb

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00025
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 110.0
+description: 'generated: head-on, adsb vs avoids+adsb-out, conflict'
+duration_s: 90.1
 aircraft:
 - id: uav1
   start:
-    north_m: -485.95
-    east_m: -1203.51
-    alt_m: 169.13
-    airspeed_mps: 24.441
-    heading_deg: 68.012
+    north_m: -204.11
+    east_m: 997.16
+    alt_m: 268.67
+    airspeed_mps: 26.032
+    heading_deg: 281.568
   target:
-    north_m: 585.25
-    east_m: 1449.45
-    alt_m: 169.13
+    north_m: 300.05
+    east_m: -1465.84
+    alt_m: 268.67
   sensors:
-  - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 309.67
-    east_m: -1509.15
-    alt_m: 175.13
-    airspeed_mps: 29.965
-    heading_deg: 102.573
+    north_m: 178.44
+    east_m: -858.45
+    alt_m: 281.59
+    airspeed_mps: 22.155
+    heading_deg: 106.941
   target:
-    north_m: -267.79
-    east_m: 1079.92
-    alt_m: 175.13
+    north_m: -441.07
+    east_m: 1175.35
+    alt_m: 281.59
   sensors:
   - radar
   - adsb

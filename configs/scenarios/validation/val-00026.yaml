@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00026
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 85.6
+description: 'generated: overtaking, adsb vs adsb-out, conflict'
+duration_s: 100.5
 aircraft:
 - id: uav1
   start:
-    north_m: -731.58
-    east_m: 296.33
-    alt_m: 127.78
-    airspeed_mps: 21.087
-    heading_deg: 337.949
+    north_m: -935.21
+    east_m: -205.48
+    alt_m: 271.74
+    airspeed_mps: 18.407
+    heading_deg: 12.392
   target:
-    north_m: 1367.09
-    east_m: -553.74
-    alt_m: 127.78
+    north_m: 1744.68
+    east_m: 383.33
+    alt_m: 271.74
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 707.86
-    east_m: -336.15
-    alt_m: 146.88
-    airspeed_mps: 21.271
-    heading_deg: 160.371
+    north_m: -1202.53
+    east_m: -377.13
+    alt_m: 293.33
+    airspeed_mps: 24.34
+    heading_deg: 17.646
   target:
-    north_m: -1176.27
-    east_m: 335.84
-    alt_m: 146.88
+    north_m: 1486.3
+    east_m: 478.17
+    alt_m: 293.33
   sensors:
   - radar
   - adsb
+  avoidance: false

@@ -1,32 +1,33 @@
 format: fisra-scenario/1
 name: val-00028
-description: 'generated: vertical, radar-only, conflict'
-duration_s: 103.7
+description: 'generated: crossing, radar+adsb vs adsb-out, conflict'
+duration_s: 94.8
 aircraft:
 - id: uav1
   start:
-    north_m: 1144.41
-    east_m: 186.36
-    alt_m: 190.78
-    airspeed_mps: 22.909
-    heading_deg: 189.249
+    north_m: 862.92
+    east_m: 314.5
+    alt_m: 207.55
+    airspeed_mps: 20.226
+    heading_deg: 200.025
   target:
-    north_m: -1826.98
-    east_m: -297.5
-    alt_m: 190.78
+    north_m: -1601.17
+    east_m: -583.56
+    alt_m: 207.55
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -779.84
-    east_m: -650.73
-    alt_m: 319.2
-    airspeed_mps: 19.449
-    heading_deg: 40.152
+    north_m: -710.3
+    east_m: -613.62
+    alt_m: 193.37
+    airspeed_mps: 20.903
+    heading_deg: 45.322
   target:
-    north_m: 895.07
-    east_m: 762.29
-    alt_m: 114.62
-  climb_max_mps: 1.904
+    north_m: 1355.52
+    east_m: 1475.58
+    alt_m: 193.37
   sensors:
   - radar
+  avoidance: false

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00033
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 95.8
+description: 'generated: crossing, radar+adsb vs adsb-out, conflict'
+duration_s: 96.4
 aircraft:
 - id: uav1
   start:
-    north_m: -869.18
-    east_m: 112.86
-    alt_m: 186.93
-    airspeed_mps: 18.361
-    heading_deg: 352.602
+    north_m: 1146.54
+    east_m: -417.64
+    alt_m: 153.12
+    airspeed_mps: 29.331
+    heading_deg: 159.985
   target:
-    north_m: 1357.02
-    east_m: -176.2
-    alt_m: 186.93
+    north_m: -1269.97
+    east_m: 462.6
+    alt_m: 153.12
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 1052.4
-    east_m: -22.39
-    alt_m: 203.14
-    airspeed_mps: 23.492
-    heading_deg: 179.726
+    north_m: 218.8
+    east_m: 1101.98
+    alt_m: 131.99
+    airspeed_mps: 24.591
+    heading_deg: 262.493
   target:
-    north_m: -1842.46
-    east_m: -8.56
-    alt_m: 203.14
+    north_m: -98.8
+    east_m: -1308.29
+    alt_m: 131.99
   sensors:
   - radar
-  - adsb
+  avoidance: false

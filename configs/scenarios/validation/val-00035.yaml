@@ -1,63 +1,32 @@
 format: fisra-scenario/1
 name: val-00035
-description: 'generated: converging, noncooperative, conflict'
-duration_s: 99.7
+description: 'generated: crossing, radar vs avoids+adsb-out, conflict'
+duration_s: 100.8
 aircraft:
 - id: uav1
   start:
-    north_m: 262.71
-    east_m: -1217.27
-    alt_m: 210.05
-    airspeed_mps: 29.273
-    heading_deg: 101.868
+    north_m: -1304.56
+    east_m: 105.01
+    alt_m: 130.99
+    airspeed_mps: 27.764
+    heading_deg: 355.398
   target:
-    north_m: -235.11
-    east_m: 1151.59
-    alt_m: 210.05
+    north_m: 1852.32
+    east_m: -149.1
+    alt_m: 130.99
   sensors:
   - radar
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 872.58
-    east_m: 457.16
-    alt_m: 211.7
-    airspeed_mps: 20.537
-    heading_deg: 207.649
+    north_m: -109.62
+    east_m: 1128.55
+    alt_m: 129.33
+    airspeed_mps: 24.387
+    heading_deg: 277.362
   target:
-    north_m: -1114.36
-    east_m: -583.73
-    alt_m: 211.7
+    north_m: 292.1
+    east_m: -1980.81
+    alt_m: 129.33
   sensors:
-  - radar
-  avoidance: false
-  adsb_out: false
-- id: uav3
-  start:
-    north_m: -570.2
-    east_m: 1173.45
-    alt_m: 214.24
-    airspeed_mps: 29.356
-    heading_deg: 296.057
-  target:
-    north_m: 668.3
-    east_m: -1359.48
-    alt_m: 214.24
-  sensors:
-  - radar
-  avoidance: false
-  adsb_out: false
-- id: uav4
-  start:
-    north_m: -1049.72
-    east_m: -188.34
-    alt_m: 230.24
-    airspeed_mps: 23.293
-    heading_deg: 10.065
-  target:
-    north_m: 1117.27
-    east_m: 196.3
-    alt_m: 230.24
-  sensors:
-  - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

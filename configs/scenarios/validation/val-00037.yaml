@@ -1,61 +1,47 @@
 format: fisra-scenario/1
 name: val-00037
-description: 'generated: converging, cooperative, conflict'
-duration_s: 89.5
+description: 'generated: converging, adsb vs adsb-out/avoids, conflict'
+duration_s: 98.1
 aircraft:
 - id: uav1
   start:
-    north_m: -60.7
-    east_m: -884.05
-    alt_m: 157.83
-    airspeed_mps: 22.155
-    heading_deg: 88.054
+    north_m: -852.12
+    east_m: 656.68
+    alt_m: 167.85
+    airspeed_mps: 23.941
+    heading_deg: 323.618
   target:
-    north_m: 20.11
-    east_m: 1493.74
-    alt_m: 157.83
+    north_m: 1172.99
+    east_m: -835.38
+    alt_m: 167.85
   sensors:
-  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 937.06
-    east_m: -45.31
-    alt_m: 143.36
-    airspeed_mps: 23.384
-    heading_deg: 177.296
+    north_m: 156.5
+    east_m: -1005.37
+    alt_m: 180.2
+    airspeed_mps: 20.661
+    heading_deg: 100.037
   target:
-    north_m: -1863.78
-    east_m: 86.97
-    alt_m: 143.36
+    north_m: -356.51
+    east_m: 1893.09
+    alt_m: 180.2
   sensors:
   - radar
   - adsb
+  avoidance: false
 - id: uav3
   start:
-    north_m: -136.74
-    east_m: 1072.31
-    alt_m: 141.11
-    airspeed_mps: 27.86
-    heading_deg: 276.664
+    north_m: 917.61
+    east_m: 362.59
+    alt_m: 182.6
+    airspeed_mps: 20.289
+    heading_deg: 200.319
   target:
-    north_m: 176.56
-    east_m: -1609.2
-    alt_m: 141.11
+    north_m: -1308.73
+    east_m: -461.82
+    alt_m: 182.6
   sensors:
-  - radar
   - adsb
-- id: uav4
-  start:
-    north_m: -1000.02
-    east_m: -227.96
-    alt_m: 165.71
-    airspeed_mps: 24.413
-    heading_deg: 13.323
-  target:
-    north_m: 1673.77
-    east_m: 405.25
-    alt_m: 165.71
-  sensors:
-  - radar
-  - adsb
+  adsb_out: false

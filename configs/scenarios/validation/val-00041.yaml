@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00041
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 86.4
+description: 'generated: vertical, radar vs adsb-out, conflict'
+duration_s: 95.8
 aircraft:
 - id: uav1
   start:
-    north_m: -218.95
-    east_m: -739.74
-    alt_m: 273.95
-    airspeed_mps: 19.483
-    heading_deg: 73.512
+    north_m: -726.34
+    east_m: -518.83
+    alt_m: 175.87
+    airspeed_mps: 18.967
+    heading_deg: 35.539
   target:
-    north_m: 526.7
-    east_m: 1779.51
-    alt_m: 273.95
+    north_m: 1197.0
+    east_m: 855.03
+    alt_m: 175.87
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: -56.76
-    east_m: 817.79
-    alt_m: 261.04
-    airspeed_mps: 22.829
-    heading_deg: 275.498
+    north_m: -309.24
+    east_m: 1143.07
+    alt_m: 58.63
+    airspeed_mps: 29.801
+    heading_deg: 286.257
   target:
-    north_m: 126.11
-    east_m: -1082.06
-    alt_m: 261.04
+    north_m: 364.05
+    east_m: -1165.81
+    alt_m: 244.76
+  climb_max_mps: 1.722
   sensors:
   - radar
   avoidance: false
-  adsb_out: false

@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: val-00043
-description: 'generated: head-on, noncooperative, conflict'
-duration_s: 92.3
+description: 'generated: vertical, adsb vs adsb-out, conflict'
+duration_s: 107.1
 aircraft:
 - id: uav1
   start:
-    north_m: 1153.18
-    east_m: 98.74
-    alt_m: 151.75
-    airspeed_mps: 28.533
-    heading_deg: 184.894
+    north_m: -1151.66
+    east_m: -698.65
+    alt_m: 201.49
+    airspeed_mps: 26.791
+    heading_deg: 31.243
   target:
-    north_m: -1635.43
-    east_m: -140.03
-    alt_m: 151.75
+    north_m: 1375.83
+    east_m: 834.63
+    alt_m: 201.49
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -846.52
-    east_m: 118.56
-    alt_m: 141.63
-    airspeed_mps: 19.305
-    heading_deg: 356.979
+    north_m: -127.16
+    east_m: 1186.34
+    alt_m: 335.36
+    airspeed_mps: 23.435
+    heading_deg: 276.176
   target:
-    north_m: 1415.26
-    east_m: -0.8
-    alt_m: 141.63
+    north_m: 144.83
+    east_m: -1327.18
+    alt_m: 134.18
+  climb_max_mps: 1.683
   sensors:
   - radar
+  - adsb
   avoidance: false
-  adsb_out: false

@@ -1,34 +1,32 @@
 format: fisra-scenario/1
 name: val-00044
-description: 'generated: vertical, cooperative, conflict'
-duration_s: 90.3
+description: 'generated: head-on, radar vs adsb-out, conflict'
+duration_s: 109.6
 aircraft:
 - id: uav1
   start:
-    north_m: -305.28
-    east_m: 952.43
-    alt_m: 157.64
-    airspeed_mps: 24.333
-    heading_deg: 287.772
+    north_m: 159.98
+    east_m: -1077.01
+    alt_m: 253.41
+    airspeed_mps: 18.137
+    heading_deg: 98.449
   target:
-    north_m: 589.08
-    east_m: -1837.88
-    alt_m: 157.64
+    north_m: -256.22
+    east_m: 1724.88
+    alt_m: 253.41
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -670.51
-    east_m: 510.65
-    alt_m: 52.59
-    airspeed_mps: 18.825
-    heading_deg: 323.095
+    north_m: -274.98
+    east_m: 1197.33
+    alt_m: 253.87
+    airspeed_mps: 23.633
+    heading_deg: 288.181
   target:
-    north_m: 1532.43
-    east_m: -1143.66
-    alt_m: 231.3
-  climb_max_mps: 1.841
+    north_m: 493.84
+    east_m: -1143.7
+    alt_m: 253.87
   sensors:
-  - radar
   - adsb
+  avoidance: false

@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: val-00045
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 88.3
+description: 'generated: head-on, radar+adsb vs avoids, conflict'
+duration_s: 108.0
 aircraft:
 - id: uav1
   start:
-    north_m: -976.12
-    east_m: 301.87
-    alt_m: 161.37
-    airspeed_mps: 26.416
-    heading_deg: 342.815
+    north_m: -1043.75
+    east_m: 834.78
+    alt_m: 209.31
+    airspeed_mps: 28.376
+    heading_deg: 321.348
   target:
-    north_m: 1658.56
-    east_m: -512.92
-    alt_m: 161.37
+    north_m: 795.9
+    east_m: -636.55
+    alt_m: 209.31
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: 739.84
-    east_m: 599.66
-    alt_m: 180.23
-    airspeed_mps: 26.324
-    heading_deg: 224.729
+    north_m: 902.49
+    east_m: -920.67
+    alt_m: 191.67
+    airspeed_mps: 24.115
+    heading_deg: 136.569
   target:
-    north_m: -1104.87
-    east_m: -1227.69
-    alt_m: 180.23
+    north_m: -1438.01
+    east_m: 1295.0
+    alt_m: 191.67
   sensors:
   - radar
   - adsb
+  adsb_out: false

@@ -1,31 +1,32 @@
 format: fisra-scenario/1
 name: val-00048
-description: 'generated: overtaking, adsb-only, conflict'
-duration_s: 93.8
+description: 'generated: overtaking, radar+adsb vs avoids+adsb-out, conflict'
+duration_s: 104.0
 aircraft:
 - id: uav1
   start:
-    north_m: -672.18
-    east_m: 525.6
-    alt_m: 179.18
-    airspeed_mps: 18.607
-    heading_deg: 321.977
+    north_m: -1040.95
+    east_m: 161.65
+    alt_m: 149.32
+    airspeed_mps: 19.701
+    heading_deg: 351.173
   target:
-    north_m: 1143.86
-    east_m: -894.42
-    alt_m: 179.18
+    north_m: 1941.63
+    east_m: -301.52
+    alt_m: 149.32
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: -730.83
-    east_m: 842.9
-    alt_m: 180.22
-    airspeed_mps: 28.059
-    heading_deg: 315.275
+    north_m: -1616.13
+    east_m: 101.87
+    alt_m: 160.72
+    airspeed_mps: 34.0
+    heading_deg: 358.454
   target:
-    north_m: 1393.05
-    east_m: -1260.66
-    alt_m: 180.22
+    north_m: 1340.84
+    east_m: 22.04
+    alt_m: 160.72
   sensors:
-  - adsb
+  - radar

@@ -1,32 +1,34 @@
 format: fisra-scenario/1
 name: val-00050
-description: 'generated: vertical, adsb-only, conflict'
-duration_s: 93.2
+description: 'generated: crossing, radar+adsb vs dark, conflict'
+duration_s: 88.4
 aircraft:
 - id: uav1
   start:
-    north_m: -665.69
-    east_m: 780.09
-    alt_m: 248.06
-    airspeed_mps: 25.859
-    heading_deg: 310.476
+    north_m: -407.1
+    east_m: -689.23
+    alt_m: 155.76
+    airspeed_mps: 19.742
+    heading_deg: 59.431
   target:
-    north_m: 751.9
-    east_m: -881.11
-    alt_m: 248.06
+    north_m: 785.76
+    east_m: 1330.3
+    alt_m: 155.76
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 283.44
-    east_m: -919.52
-    alt_m: 353.57
-    airspeed_mps: 22.439
-    heading_deg: 111.135
+    north_m: -240.57
+    east_m: 691.98
+    alt_m: 136.31
+    airspeed_mps: 19.267
+    heading_deg: 297.029
   target:
-    north_m: -585.22
-    east_m: 1327.57
-    alt_m: 153.4
-  climb_max_mps: 2.366
+    north_m: 685.77
+    east_m: -1123.8
+    alt_m: 136.31
   sensors:
-  - adsb
+  - radar
+  avoidance: false
+  adsb_out: false

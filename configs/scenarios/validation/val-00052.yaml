@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: val-00052
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 108.2
+description: 'generated: vertical, radar vs avoids+adsb-out, conflict'
+duration_s: 95.9
 aircraft:
 - id: uav1
   start:
-    north_m: 1082.93
-    east_m: -125.42
-    alt_m: 188.78
-    airspeed_mps: 19.393
-    heading_deg: 173.394
+    north_m: -501.84
+    east_m: 1019.44
+    alt_m: 277.79
+    airspeed_mps: 26.357
+    heading_deg: 296.21
   target:
-    north_m: -1328.68
-    east_m: 153.88
-    alt_m: 188.78
+    north_m: 692.78
+    east_m: -1407.31
+    alt_m: 277.79
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -1056.67
-    east_m: 829.76
-    alt_m: 189.35
-    airspeed_mps: 26.892
-    heading_deg: 322.84
+    north_m: -319.56
+    east_m: -825.96
+    alt_m: 99.65
+    airspeed_mps: 18.046
+    heading_deg: 70.646
   target:
-    north_m: 1092.9
-    east_m: -799.48
-    alt_m: 189.35
+    north_m: 439.32
+    east_m: 1334.56
+    alt_m: 393.83
+  climb_max_mps: 2.901
   sensors:
   - radar
-  - adsb

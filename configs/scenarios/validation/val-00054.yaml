@@ -1,44 +1,36 @@
 format: fisra-scenario/1
 name: val-00054
-description: 'generated: converging, radar-only, conflict'
-duration_s: 91.0
+description: 'generated: crossing, radar vs adsb-out, conflict'
+duration_s: 90.5
 aircraft:
 - id: uav1
   start:
-    north_m: -722.13
-    east_m: 639.82
-    alt_m: 281.3
-    airspeed_mps: 24.267
-    heading_deg: 320.164
+    north_m: -71.58
+    east_m: 1075.31
+    alt_m: 220.01
+    airspeed_mps: 26.982
+    heading_deg: 273.808
   target:
-    north_m: 1063.04
-    east_m: -849.41
-    alt_m: 281.3
+    north_m: 113.92
+    east_m: -1711.31
+    alt_m: 220.01
   sensors:
   - radar
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 17.59
-    east_m: -901.03
-    alt_m: 269.7
-    airspeed_mps: 21.236
-    heading_deg: 91.471
+    north_m: 814.41
+    east_m: 1632.53
+    alt_m: 216.93
+    airspeed_mps: 43.999
+    heading_deg: 245.866
   target:
-    north_m: -51.12
-    east_m: 1774.4
-    alt_m: 269.7
+    north_m: -736.55
+    east_m: -1829.19
+    alt_m: 216.93
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
   - radar
-- id: uav3
-  start:
-    north_m: 1037.23
-    east_m: 362.32
-    alt_m: 270.55
-    airspeed_mps: 29.833
-    heading_deg: 199.269
-  target:
-    north_m: -1048.31
-    east_m: -366.76
-    alt_m: 270.55
-  sensors:
-  - radar
+  avoidance: false

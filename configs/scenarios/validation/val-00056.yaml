@@ -1,61 +1,33 @@
 format: fisra-scenario/1
 name: val-00056
-description: 'generated: converging, cooperative, conflict'
-duration_s: 102.1
+description: 'generated: head-on, radar+adsb vs avoids+adsb-out, conflict'
+duration_s: 94.2
 aircraft:
 - id: uav1
   start:
-    north_m: -1167.31
-    east_m: -491.48
-    alt_m: 179.1
-    airspeed_mps: 27.591
-    heading_deg: 22.924
+    north_m: 880.1
+    east_m: 74.15
+    alt_m: 216.18
+    airspeed_mps: 19.302
+    heading_deg: 184.816
   target:
-    north_m: 1299.78
-    east_m: 551.86
-    alt_m: 179.1
+    north_m: -1713.44
+    east_m: -144.35
+    alt_m: 216.18
   sensors:
   - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 599.18
-    east_m: -1111.73
-    alt_m: 188.05
-    airspeed_mps: 29.031
-    heading_deg: 118.324
+    north_m: -1254.35
+    east_m: -63.35
+    alt_m: 233.05
+    airspeed_mps: 29.464
+    heading_deg: 8.255
   target:
-    north_m: -470.23
-    east_m: 872.41
-    alt_m: 188.05
+    north_m: 1871.72
+    east_m: 390.2
+    alt_m: 233.05
   sensors:
-  - radar
-  - adsb
-- id: uav3
-  start:
-    north_m: 1018.49
-    east_m: 707.21
-    alt_m: 188.36
-    airspeed_mps: 27.594
-    heading_deg: 214.082
-  target:
-    north_m: -1013.7
-    east_m: -667.77
-    alt_m: 188.36
-  sensors:
-  - radar
-  - adsb
-- id: uav4
-  start:
-    north_m: -814.41
-    east_m: 987.57
-    alt_m: 188.32
-    airspeed_mps: 27.34
-    heading_deg: 309.476
-  target:
-    north_m: 1023.38
-    east_m: -1243.77
-    alt_m: 188.32
-  sensors:
-  - radar
   - adsb

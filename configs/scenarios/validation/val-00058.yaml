@@ -1,31 +1,32 @@
 format: fisra-scenario/1
 name: val-00058
-description: 'generated: overtaking, radar-only, conflict'
-duration_s: 108.5
+description: 'generated: overtaking, radar vs adsb-out, conflict'
+duration_s: 107.6
 aircraft:
 - id: uav1
   start:
-    north_m: 718.55
-    east_m: 863.26
-    alt_m: 170.82
-    airspeed_mps: 20.422
-    heading_deg: 230.227
+    north_m: -850.22
+    east_m: -668.32
+    alt_m: 138.23
+    airspeed_mps: 19.4
+    heading_deg: 38.169
   target:
-    north_m: -863.14
-    east_m: -1036.98
-    alt_m: 170.82
+    north_m: 1052.28
+    east_m: 827.16
+    alt_m: 138.23
   sensors:
   - radar
 - id: uav2
   start:
-    north_m: 962.75
-    east_m: 1201.22
-    alt_m: 174.34
-    airspeed_mps: 30.957
-    heading_deg: 231.312
+    north_m: -1240.38
+    east_m: -650.64
+    alt_m: 156.87
+    airspeed_mps: 27.948
+    heading_deg: 28.828
   target:
-    north_m: -730.36
-    east_m: -913.06
-    alt_m: 174.34
+    north_m: 1764.38
+    east_m: 1003.16
+    alt_m: 156.87
   sensors:
   - radar
+  avoidance: false

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00062
-description: 'generated: overtaking, noncooperative, conflict'
-duration_s: 86.2
+description: 'generated: overtaking, radar+adsb vs adsb-out, conflict'
+duration_s: 99.7
 aircraft:
 - id: uav1
   start:
-    north_m: -747.3
-    east_m: 64.54
-    alt_m: 249.46
-    airspeed_mps: 18.874
-    heading_deg: 355.064
+    north_m: -466.46
+    east_m: -831.94
+    alt_m: 208.37
+    airspeed_mps: 18.86
+    heading_deg: 60.721
   target:
-    north_m: 1782.43
-    east_m: -153.93
-    alt_m: 249.46
+    north_m: 799.37
+    east_m: 1425.69
+    alt_m: 208.37
   sensors:
   - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -1091.19
-    east_m: 8.13
-    alt_m: 251.48
-    airspeed_mps: 31.123
-    heading_deg: 0.164
+    north_m: -826.65
+    east_m: -1140.0
+    alt_m: 217.54
+    airspeed_mps: 31.851
+    heading_deg: 57.665
   target:
-    north_m: 1337.81
-    east_m: 15.07
-    alt_m: 251.48
+    north_m: 881.74
+    east_m: 1558.78
+    alt_m: 217.54
   sensors:
   - radar
   avoidance: false
-  adsb_out: false

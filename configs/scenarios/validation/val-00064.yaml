@@ -1,33 +1,35 @@
 format: fisra-scenario/1
 name: val-00064
-description: 'generated: overtaking, cooperative, conflict'
-duration_s: 86.4
+description: 'generated: vertical, radar+adsb vs avoids, conflict'
+duration_s: 99.6
 aircraft:
 - id: uav1
   start:
-    north_m: -679.86
-    east_m: 426.17
-    alt_m: 181.65
-    airspeed_mps: 20.557
-    heading_deg: 327.919
+    north_m: -1150.78
+    east_m: 88.94
+    alt_m: 186.07
+    airspeed_mps: 26.269
+    heading_deg: 355.581
   target:
-    north_m: 1553.79
-    east_m: -973.99
-    alt_m: 181.65
+    north_m: 1229.22
+    east_m: -95.0
+    alt_m: 186.07
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -1099.29
-    east_m: 634.64
-    alt_m: 173.9
-    airspeed_mps: 34.0
-    heading_deg: 333.823
+    north_m: 750.26
+    east_m: 646.53
+    alt_m: 50.06
+    airspeed_mps: 21.679
+    heading_deg: 224.408
   target:
-    north_m: 1757.63
-    east_m: -769.74
-    alt_m: 173.9
+    north_m: -900.83
+    east_m: -970.82
+    alt_m: 291.73
+  climb_max_mps: 2.641
   sensors:
   - radar
   - adsb
+  adsb_out: false

@@ -1,57 +1,65 @@
 format: fisra-scenario/1
 name: val-00067
-description: 'generated: converging, radar-only, conflict'
-duration_s: 99.6
+description: 'generated: converging, adsb vs adsb-out/avoids+adsb-out/dark, conflict'
+duration_s: 88.9
 aircraft:
 - id: uav1
   start:
-    north_m: -724.0
-    east_m: 920.82
-    alt_m: 211.32
-    airspeed_mps: 25.743
-    heading_deg: 306.876
+    north_m: 876.19
+    east_m: -500.41
+    alt_m: 251.56
+    airspeed_mps: 26.322
+    heading_deg: 150.29
   target:
-    north_m: 919.88
-    east_m: -1270.52
-    alt_m: 211.32
+    north_m: -1315.93
+    east_m: 750.44
+    alt_m: 251.56
   sensors:
-  - radar
+  - adsb
 - id: uav2
   start:
-    north_m: -650.78
-    east_m: -872.76
-    alt_m: 215.75
-    airspeed_mps: 21.901
-    heading_deg: 53.513
+    north_m: 541.58
+    east_m: 1799.4
+    alt_m: 270.39
+    airspeed_mps: 49.595
+    heading_deg: 253.247
   target:
-    north_m: 1119.65
-    east_m: 1520.94
-    alt_m: 215.75
+    north_m: -453.13
+    east_m: -1504.97
+    alt_m: 270.39
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
-  - radar
+  - adsb
+  avoidance: false
 - id: uav3
   start:
-    north_m: 940.33
-    east_m: -748.97
-    alt_m: 206.54
-    airspeed_mps: 27.32
-    heading_deg: 140.278
+    north_m: -774.37
+    east_m: 249.65
+    alt_m: 270.51
+    airspeed_mps: 19.57
+    heading_deg: 342.162
   target:
-    north_m: -991.61
-    east_m: 856.21
-    alt_m: 206.54
+    north_m: 1775.11
+    east_m: -570.75
+    alt_m: 270.51
   sensors:
   - radar
+  - adsb
+  avoidance: false
+  adsb_out: false
 - id: uav4
   start:
-    north_m: 843.94
-    east_m: 1027.71
-    alt_m: 207.87
-    airspeed_mps: 29.675
-    heading_deg: 230.435
+    north_m: -308.56
+    east_m: -783.88
+    alt_m: 257.26
+    airspeed_mps: 22.0
+    heading_deg: 68.51
   target:
-    north_m: -1281.05
-    east_m: -1544.13
-    alt_m: 207.87
+    north_m: 393.93
+    east_m: 1000.43
+    alt_m: 257.26
   sensors:
   - radar
+  - adsb

@@ -1,61 +1,55 @@
 format: fisra-scenario/1
 name: val-00071
-description: 'generated: converging, cooperative, conflict'
-duration_s: 109.1
+description: 'generated: converging, adsb vs adsb-out, conflict'
+duration_s: 88.5
 aircraft:
 - id: uav1
   start:
-    north_m: -1401.66
-    east_m: -383.12
-    alt_m: 199.02
-    airspeed_mps: 29.479
-    heading_deg: 17.353
+    north_m: -742.07
+    east_m: -565.13
+    alt_m: 243.71
+    airspeed_mps: 24.048
+    heading_deg: 36.97
   target:
-    north_m: 1329.08
-    east_m: 470.16
-    alt_m: 199.02
+    north_m: 1258.46
+    east_m: 940.76
+    alt_m: 243.71
   sensors:
-  - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: -8.34
-    east_m: -1145.14
-    alt_m: 183.29
-    airspeed_mps: 19.158
-    heading_deg: 89.175
+    north_m: 1858.82
+    east_m: -688.92
+    alt_m: 267.22
+    airspeed_mps: 53.778
+    heading_deg: 160.278
   target:
-    north_m: 29.78
-    east_m: 1503.18
-    alt_m: 183.29
+    north_m: -1540.33
+    east_m: 529.62
+    alt_m: 267.22
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
   - radar
   - adsb
+  avoidance: false
 - id: uav3
   start:
-    north_m: 1451.05
-    east_m: 21.65
-    alt_m: 181.0
-    airspeed_mps: 28.928
-    heading_deg: 181.731
+    north_m: -40.82
+    east_m: 1773.98
+    alt_m: 258.46
+    airspeed_mps: 43.94
+    heading_deg: 271.326
   target:
-    north_m: -1462.81
-    east_m: -66.39
-    alt_m: 181.0
+    north_m: 38.63
+    east_m: -1658.86
+    alt_m: 258.46
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
   - radar
   - adsb
-- id: uav4
-  start:
-    north_m: -41.56
-    east_m: 1324.11
-    alt_m: 199.97
-    airspeed_mps: 26.557
-    heading_deg: 271.602
-  target:
-    north_m: 22.76
-    east_m: -975.48
-    alt_m: 199.97
-  sensors:
-  - radar
-  - adsb
+  avoidance: false

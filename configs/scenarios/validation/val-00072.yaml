@@ -1,61 +1,36 @@
 format: fisra-scenario/1
 name: val-00072
-description: 'generated: converging, cooperative, conflict'
-duration_s: 105.6
+description: 'generated: overtaking, radar vs adsb-out, conflict'
+duration_s: 94.8
 aircraft:
 - id: uav1
   start:
-    north_m: 830.9
-    east_m: 1070.81
-    alt_m: 227.74
-    airspeed_mps: 26.932
-    heading_deg: 232.023
+    north_m: -843.97
+    east_m: 463.94
+    alt_m: 190.03
+    airspeed_mps: 21.307
+    heading_deg: 331.202
   target:
-    north_m: -1126.05
-    east_m: -1436.04
-    alt_m: 227.74
+    north_m: 1694.98
+    east_m: -931.75
+    alt_m: 190.03
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: -778.72
-    east_m: 808.8
-    alt_m: 240.79
-    airspeed_mps: 21.562
-    heading_deg: 313.909
+    north_m: -1636.28
+    east_m: 1337.1
+    alt_m: 185.84
+    airspeed_mps: 50.035
+    heading_deg: 322.716
   target:
-    north_m: 1032.28
-    east_m: -1072.53
-    alt_m: 240.79
+    north_m: 1567.28
+    east_m: -1101.99
+    alt_m: 185.84
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
   - radar
   - adsb
-- id: uav3
-  start:
-    north_m: -1104.62
-    east_m: -748.67
-    alt_m: 242.67
-    airspeed_mps: 26.756
-    heading_deg: 34.205
-  target:
-    north_m: 1418.42
-    east_m: 966.3
-    alt_m: 242.67
-  sensors:
-  - radar
-  - adsb
-- id: uav4
-  start:
-    north_m: 982.54
-    east_m: -911.84
-    alt_m: 221.14
-    airspeed_mps: 29.43
-    heading_deg: 137.134
-  target:
-    north_m: -816.68
-    east_m: 758.14
-    alt_m: 221.14
-  sensors:
-  - radar
-  - adsb
+  avoidance: false

@@ -1,31 +1,38 @@
 format: fisra-scenario/1
 name: val-00077
-description: 'generated: head-on, adsb-only, conflict'
-duration_s: 102.1
+description: 'generated: head-on, radar+adsb vs dark, conflict'
+duration_s: 85.9
 aircraft:
 - id: uav1
   start:
-    north_m: -932.32
-    east_m: -850.56
-    alt_m: 257.95
-    airspeed_mps: 26.488
-    heading_deg: 42.374
+    north_m: -653.78
+    east_m: 317.78
+    alt_m: 157.74
+    airspeed_mps: 18.405
+    heading_deg: 334.077
   target:
-    north_m: 1253.0
-    east_m: 1143.12
-    alt_m: 257.95
+    north_m: 1241.47
+    east_m: -603.44
+    alt_m: 157.74
   sensors:
+  - radar
   - adsb
 - id: uav2
   start:
-    north_m: 701.81
-    east_m: 869.9
-    alt_m: 255.88
-    airspeed_mps: 23.165
-    heading_deg: 231.918
+    north_m: 1711.02
+    east_m: -618.34
+    alt_m: 168.88
+    airspeed_mps: 52.783
+    heading_deg: 162.541
   target:
-    north_m: -922.71
-    east_m: -1203.29
-    alt_m: 255.88
+    north_m: -1467.06
+    east_m: 381.19
+    alt_m: 168.88
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
+  - radar
   - adsb
+  avoidance: false
+  adsb_out: false

@@ -1,33 +1,33 @@
 format: fisra-scenario/1
 name: val-00079
-description: 'generated: head-on, noncooperative, conflict'
-duration_s: 92.6
+description: 'generated: crossing, radar vs avoids+adsb-out, conflict'
+duration_s: 98.7
 aircraft:
 - id: uav1
   start:
-    north_m: -128.85
-    east_m: -943.36
-    alt_m: 254.16
-    airspeed_mps: 23.779
-    heading_deg: 82.222
+    north_m: 312.98
+    east_m: 1189.4
+    alt_m: 212.0
+    airspeed_mps: 28.39
+    heading_deg: 255.258
   target:
-    north_m: 151.5
-    east_m: 1109.18
-    alt_m: 254.16
+    north_m: -348.14
+    east_m: -1323.03
+    alt_m: 212.0
   sensors:
   - radar
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 233.86
-    east_m: 815.2
-    alt_m: 268.27
-    airspeed_mps: 19.148
-    heading_deg: 258.363
+    north_m: -1139.44
+    east_m: 259.82
+    alt_m: 231.05
+    airspeed_mps: 26.392
+    heading_deg: 349.575
   target:
-    north_m: -195.8
-    east_m: -1271.02
-    alt_m: 268.27
+    north_m: 1010.08
+    east_m: -135.65
+    alt_m: 231.05
   sensors:
   - radar
-  avoidance: false
-  adsb_out: false
+  - adsb

@@ -1,33 +1,32 @@
 format: fisra-scenario/1
 name: val-00081
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 87.5
+description: 'generated: vertical, radar vs avoids+adsb-out, conflict'
+duration_s: 86.4
 aircraft:
 - id: uav1
   start:
-    north_m: -689.59
-    east_m: 749.27
-    alt_m: 145.65
-    airspeed_mps: 29.746
-    heading_deg: 312.625
+    north_m: -1058.88
+    east_m: -157.2
+    alt_m: 178.62
+    airspeed_mps: 29.27
+    heading_deg: 8.444
   target:
-    north_m: 686.26
-    east_m: -745.64
-    alt_m: 145.65
+    north_m: 1648.7
+    east_m: 244.76
+    alt_m: 178.62
   sensors:
   - radar
-  - adsb
 - id: uav2
   start:
-    north_m: 686.63
-    east_m: -802.06
-    alt_m: 165.4
-    airspeed_mps: 28.049
-    heading_deg: 134.595
+    north_m: -135.87
+    east_m: 873.81
+    alt_m: 58.72
+    airspeed_mps: 24.782
+    heading_deg: 279.878
   target:
-    north_m: -1230.76
-    east_m: 1142.61
-    alt_m: 165.4
+    north_m: 256.84
+    east_m: -1381.49
+    alt_m: 281.71
+  climb_max_mps: 2.577
   sensors:
-  - radar
   - adsb

@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: val-00084
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 107.6
+description: 'generated: crossing, adsb vs adsb-out, conflict'
+duration_s: 99.6
 aircraft:
 - id: uav1
   start:
-    north_m: -913.94
-    east_m: -718.41
-    alt_m: 138.23
-    airspeed_mps: 22.199
-    heading_deg: 38.169
+    north_m: 795.8
+    east_m: -744.3
+    alt_m: 251.66
+    airspeed_mps: 24.305
+    heading_deg: 136.915
   target:
-    north_m: 1052.28
-    east_m: 827.16
-    alt_m: 138.23
+    north_m: -888.61
+    east_m: 831.11
+    alt_m: 251.66
   sensors:
-  - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: 1058.01
-    east_m: 514.93
-    alt_m: 156.87
-    airspeed_mps: 21.376
-    heading_deg: 208.828
+    north_m: -534.99
+    east_m: -1068.61
+    alt_m: 258.17
+    airspeed_mps: 28.728
+    heading_deg: 66.841
   target:
-    north_m: -1699.54
-    east_m: -1002.8
-    alt_m: 156.87
+    north_m: 588.73
+    east_m: 1558.36
+    alt_m: 258.17
   sensors:
   - radar
   - adsb
+  avoidance: false

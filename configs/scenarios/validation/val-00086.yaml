@@ -1,33 +1,34 @@
 format: fisra-scenario/1
 name: val-00086
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 101.3
+description: 'generated: crossing, radar+adsb vs adsb-out, conflict'
+duration_s: 86.1
 aircraft:
 - id: uav1
   start:
-    north_m: 785.31
-    east_m: -731.36
-    alt_m: 255.3
-    airspeed_mps: 21.443
-    heading_deg: 137.037
+    north_m: -849.25
+    east_m: 556.28
+    alt_m: 252.27
+    airspeed_mps: 27.612
+    heading_deg: 326.774
   target:
-    north_m: -1437.99
-    east_m: 1339.19
-    alt_m: 255.3
+    north_m: 1415.25
+    east_m: -927.03
+    alt_m: 252.27
   sensors:
   - radar
   - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: -954.68
-    east_m: 761.25
-    alt_m: 264.63
-    airspeed_mps: 28.002
-    heading_deg: 325.389
+    north_m: -895.83
+    east_m: -661.8
+    alt_m: 245.32
+    airspeed_mps: 29.944
+    heading_deg: 37.54
   target:
-    north_m: 974.31
-    east_m: -570.03
-    alt_m: 264.63
+    north_m: 1293.89
+    east_m: 1020.86
+    alt_m: 245.32
   sensors:
   - radar
-  - adsb
+  avoidance: false

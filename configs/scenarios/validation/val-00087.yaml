@@ -1,33 +1,36 @@
 format: fisra-scenario/1
 name: val-00087
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 106.7
+description: 'generated: vertical, radar+adsb vs adsb-out, conflict'
+duration_s: 89.7
 aircraft:
 - id: uav1
   start:
-    north_m: -214.55
-    east_m: 1342.01
-    alt_m: 121.24
-    airspeed_mps: 29.509
-    heading_deg: 279.083
+    north_m: 932.81
+    east_m: -434.85
+    alt_m: 134.7
+    airspeed_mps: 26.963
+    heading_deg: 155.006
   target:
-    north_m: 168.79
-    east_m: -1055.79
-    alt_m: 121.24
+    north_m: -1259.12
+    east_m: 586.97
+    alt_m: 134.7
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -956.42
-    east_m: 822.49
-    alt_m: 135.36
-    airspeed_mps: 23.919
-    heading_deg: 319.431
+    north_m: -1810.11
+    east_m: -197.43
+    alt_m: -92.85
+    airspeed_mps: 44.641
+    heading_deg: 7.493
   target:
-    north_m: 1444.03
-    east_m: -1232.72
-    alt_m: 135.36
+    north_m: 1613.96
+    east_m: 252.91
+    alt_m: 314.9
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 4.505
   sensors:
   - radar
-  - adsb
+  avoidance: false

@@ -1,33 +1,35 @@
 format: fisra-scenario/1
 name: val-00090
-description: 'generated: crossing, cooperative, conflict'
-duration_s: 87.0
+description: 'generated: vertical, radar+adsb vs avoids, conflict'
+duration_s: 89.7
 aircraft:
 - id: uav1
   start:
-    north_m: 343.4
-    east_m: -651.41
-    alt_m: 131.65
-    airspeed_mps: 18.069
-    heading_deg: 117.796
+    north_m: -521.98
+    east_m: 667.22
+    alt_m: 219.76
+    airspeed_mps: 20.806
+    heading_deg: 308.037
   target:
-    north_m: -596.85
-    east_m: 1132.21
-    alt_m: 131.65
+    north_m: 934.69
+    east_m: -1194.75
+    alt_m: 219.76
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -799.09
-    east_m: -379.66
-    alt_m: 150.64
-    airspeed_mps: 25.289
-    heading_deg: 26.637
+    north_m: 941.92
+    east_m: 553.64
+    alt_m: 146.88
+    airspeed_mps: 29.062
+    heading_deg: 211.822
   target:
-    north_m: 1020.13
-    east_m: 532.79
-    alt_m: 150.64
+    north_m: -1312.8
+    east_m: -845.56
+    alt_m: 265.19
+  climb_max_mps: 1.136
   sensors:
   - radar
   - adsb
+  adsb_out: false

@@ -1,33 +1,37 @@
 format: fisra-scenario/1
 name: val-00094
-description: 'generated: head-on, cooperative, conflict'
-duration_s: 104.4
+description: 'generated: crossing, radar+adsb vs adsb-out, conflict'
+duration_s: 92.2
 aircraft:
 - id: uav1
   start:
-    north_m: 1409.06
-    east_m: 39.82
-    alt_m: 243.68
-    airspeed_mps: 29.954
-    heading_deg: 181.619
+    north_m: 625.53
+    east_m: 739.7
+    alt_m: 239.92
+    airspeed_mps: 24.042
+    heading_deg: 229.781
   target:
-    north_m: -1497.69
-    east_m: -42.32
-    alt_m: 243.68
+    north_m: -837.73
+    east_m: -990.64
+    alt_m: 239.92
   sensors:
   - radar
   - adsb
 - id: uav2
   start:
-    north_m: -1166.13
-    east_m: 167.59
-    alt_m: 219.09
-    airspeed_mps: 23.288
-    heading_deg: 354.101
+    north_m: -336.05
+    east_m: 1903.5
+    alt_m: 257.55
+    airspeed_mps: 46.471
+    heading_deg: 280.378
   target:
-    north_m: 1691.83
-    east_m: -127.67
-    alt_m: 219.09
+    north_m: 200.05
+    east_m: -1023.84
+    alt_m: 257.55
+  v_min_mps: 35.0
+  v_max_mps: 65.0
+  climb_max_mps: 5.0
   sensors:
   - radar
   - adsb
+  avoidance: false

@@ -1,33 +1,36 @@
 format: fisra-scenario/1
 name: val-00098
-description: 'generated: crossing, noncooperative, conflict'
-duration_s: 106.6
+description: 'generated: head-on, radar+adsb vs dark, conflict'
+duration_s: 88.0
 aircraft:
 - id: uav1
   start:
-    north_m: -610.59
-    east_m: 1057.27
-    alt_m: 217.82
-    airspeed_mps: 24.262
-    heading_deg: 300.007
+    north_m: 874.43
+    east_m: -69.65
+    alt_m: 256.7
+    airspeed_mps: 22.166
+    heading_deg: 175.446
   target:
-    north_m: 702.32
-    east_m: -1216.11
-    alt_m: 217.82
+    north_m: -1786.35
+    east_m: 142.29
+    alt_m: 256.7
   sensors:
   - radar
+  - adsb
+  adsb_out: false
 - id: uav2
   start:
-    north_m: -1088.59
-    east_m: -565.92
-    alt_m: 204.12
-    airspeed_mps: 24.633
-    heading_deg: 28.058
+    north_m: -778.33
+    east_m: 99.79
+    alt_m: 278.23
+    airspeed_mps: 18.923
+    heading_deg: 356.225
   target:
-    north_m: 1038.7
-    east_m: 567.96
-    alt_m: 204.12
+    north_m: 1975.76
+    east_m: -81.93
+    alt_m: 278.23
   sensors:
   - radar
+  - adsb
   avoidance: false
   adsb_out: false

@@ -1,0 +1,15 @@
+format: fisra-scenario/1
+name: adsb-crossing-90
+description: 'A UAV (radar + ADS-B In) crosses at 90 deg an intruder that broadcasts ADS-B and never avoids, meeting mid-way at one height.'
+duration_s: 150
+aircraft:
+- id: uav1
+  start: {north_m: 0.0, east_m: 0.0, alt_m: 300, airspeed_mps: 25, heading_deg: 0}
+  target: {north_m: 4000.0, east_m: 0.0, alt_m: 300}
+  sensors: [radar, adsb]
+- id: intruder
+  start: {north_m: 2000.0, east_m: -2000.0, alt_m: 300, airspeed_mps: 25, heading_deg: 90}
+  target: {north_m: 2000.0, east_m: 2000.0, alt_m: 300}
+  avoidance: false
+  adsb_out: true
+  sensors: [radar]
