@@ -3,7 +3,7 @@
 Flies the paper's head-on encounter twice in the bundled SITL (real
 processes, real UDP): once with nobody avoiding, once with one
 ``fisra-companion`` per aircraft. Prints the minimum separation of each
-run and writes a trajectory plot.
+run and writes the encounter figure of each (``figure.draw``).
 """
 
 from __future__ import annotations
@@ -104,36 +104,23 @@ def run(out_dir: Path, speedup: float, port: int, fis: str | None, scenario: Pat
         rows.append((label, h, v, nmac))
         print(f"  {label:22s} minimum separation {np.hypot(h, v):7.1f} m (horizontal {h:6.1f} m, vertical {v:5.1f} m)"
               f"{'  NMAC' if nmac else ''}")  # fmt: skip
-    plot = _plot(without, with_ca, out_dir / "demo-trajectories.png", sc.name)
-    if plot:
-        print(f"  trajectory plot: {plot}")
+    avoids = {sc.aircraft[k].id for k in equipped}
+    logic = f"fisra-companion ({Path(fis).name if fis else 'trained.yaml'})"
+    for label, truth, name, shown in (
+        ("without avoidance", without, "encounter-without-avoidance.png", "no avoidance"),
+        ("with fisra-companion", with_ca, "encounter-with-companions.png", logic),
+    ):
+        png = _figure(truth, out_dir / name, sc.name, shown, avoids)
+        if png:
+            print(f"  figure {label}: {png}")
     return 0
 
 
-def _plot(without: Path, with_ca: Path, path: Path, name: str) -> Path | None:
+def _figure(truth: Path, path: Path, name: str, logic: str, avoids: set[str]) -> Path | None:
     try:
-        import matplotlib
+        from fisra_companion import figure
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        return figure.draw(trajectory.read(truth), path, name, logic, avoids)
     except ImportError:
-        print("  (no plot: pip install 'fisra-companion[plots]')")
+        print("  (no figure: pip install 'fisra-companion[plots]')")
         return None
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5), dpi=110)
-    for ax, (label, truth) in zip(
-        axes, (("without avoidance", without), ("with fisra-companion", with_ca)), strict=True
-    ):
-        for ident, c in trajectory.read(truth).items():
-            line = ax.plot(c["east_m"], c["north_m"], label=ident)[0]
-            avoid = c["avoiding"] > 0
-            ax.scatter(
-                c["east_m"][avoid], c["north_m"][avoid], s=4, color=line.get_color(), alpha=0.5
-            )
-        ax.set(title=f"{name}: {label}", xlabel="east [m]", ylabel="north [m]")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path

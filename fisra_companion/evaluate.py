@@ -164,14 +164,49 @@ def resolve_logic(logic: str, fis_path: str | None, escape: str | None = None) -
     return Logic("fis", load_model(path), label, escape)
 
 
+def worst(results: list[dict], n: int) -> list[int]:
+    """Indices of the ``n`` encounters with the smallest minimum slant range among
+    pairs with an aircraft that avoids (all pairs for files without that figure)."""
+    slant = [r.get("min_slant_equipped_m", r["min_slant_m"]) for r in results]
+    key = [np.inf if s is None else s for s in slant]
+    return sorted(range(len(results)), key=lambda k: (key[k], k))[:n]
+
+
+def plot_encounters(
+    scenarios: list[Scenario], logic: Logic, seed: int, out_dir: Path
+) -> list[Path]:
+    """Fly ``scenarios`` again with every field recorded and draw each one's encounter
+    figure into ``out_dir`` (``<scenario>.png``). One chunk of its own: with sensor
+    noise or ADS-B dropout the draws then differ from the evaluated run's (the
+    defaults have neither, and the flight is the same)."""
+    import tempfile
+
+    from fisra_companion import figure
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = []
+    with tempfile.TemporaryDirectory() as tmp:
+        evaluate(scenarios, logic, seed, trajectories_dir=tmp)
+        for sc in scenarios:
+            avoids = set() if logic.name == "none" else {a.id for a in sc.aircraft if a.avoidance}
+            tracks = trajectory.read(Path(tmp) / f"{sc.name}.csv")
+            paths.append(
+                figure.draw(tracks, out_dir / f"{sc.name}.png", sc.name, logic.label, avoids)
+            )
+    return paths
+
+
 def evaluate_files(
     paths: list[str | Path],
     logic: Logic,
     trajectories_dir: str | None = None,
     seed: int = 0,
     client=None,
+    plots_dir: str | None = None,
+    plots_worst: int = 10,
 ) -> dict:
-    """The ``fisra eval --json`` document for scenario files."""
+    """The ``fisra eval --json`` document for scenario files; with ``plots_dir``, the
+    encounter figures of the ``plots_worst`` closest encounters there too."""
     scenarios = [load_scenario(p) for p in paths]
     names = [s.name for s in scenarios]
     if len(set(names)) != len(names):
@@ -180,4 +215,9 @@ def evaluate_files(
     if trajectories_dir and client is not None:
         raise UsageError("--trajectories: not with --workers/--dask (workers cannot write here)")
     results = evaluate(scenarios, logic, seed, client, trajectories_dir)
-    return {"logic": logic.label, "seed": seed, "encounters": len(results), "results": results}
+    doc = {"logic": logic.label, "seed": seed, "encounters": len(results), "results": results}
+    if plots_dir:
+        chosen = [scenarios[k] for k in worst(results, plots_worst)]
+        pngs = plot_encounters(chosen, logic, seed, Path(plots_dir))
+        doc["plots"] = [str(p.resolve()) for p in pngs]  # closest first, for ``fisra report``
+    return doc

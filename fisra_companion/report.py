@@ -182,16 +182,21 @@ def breakdown(results: list[dict], by: int) -> dict[str, Summary]:
 # --- input ---------------------------------------------------------------------------------
 
 
-def load(inputs: list[str]) -> dict[str, list[dict]]:
+def load(inputs: list[str], figures: dict[str, list[Path]] | None = None) -> dict[str, list[dict]]:
     """Results per logic label from ``fisra eval --json`` files (or folders of
-    ``*.json``). Files with the same label are shards and are joined."""
+    ``*.json``). Files with the same label are shards and are joined. With
+    ``figures``, the encounter figures each file lists (``fisra eval --plots``)
+    are added to it per label, those that exist."""
     files = expand_folders(inputs, "*.json")
     missing = next((p for p in files if not p.is_file()), None)
     if missing is not None:
         raise UsageError(f"{missing}: no such file or folder")
     by_logic: dict[str, list[dict]] = {}
     for f in files:
-        label, results = _read(f)
+        label, results, plots = _read(f)
+        if figures is not None:
+            listed = (p if p.is_absolute() else f.parent / p for p in map(Path, plots))
+            figures.setdefault(label, []).extend(p for p in listed if p.is_file())
         joined = by_logic.setdefault(label, [])
         names = {r["scenario"] for r in joined}
         dup = next((r["scenario"] for r in results if r["scenario"] in names), None)
@@ -208,7 +213,8 @@ def _ordered(by_logic: dict[str, list[dict]]) -> dict[str, list[dict]]:
     return {lab: by_logic[lab] for lab in labels}
 
 
-def _read(path: Path) -> tuple[str, list[dict]]:
+def _read(path: Path) -> tuple[str, list[dict], list[str]]:
+    """(label, results, the encounter figures it lists) of one ``fisra eval --json`` file."""
     try:
         doc = json.loads(path.read_text())
     except json.JSONDecodeError as exc:
@@ -224,7 +230,7 @@ def _read(path: Path) -> tuple[str, list[dict]]:
                 f"{path}: results[{i}]: missing {missing}; expected the output of this "
                 "version's `fisra eval --json`"
             )
-    return doc["logic"], doc["results"]
+    return doc["logic"], doc["results"], [p for p in doc.get("plots", []) if isinstance(p, str)]
 
 
 # --- output --------------------------------------------------------------------------------
@@ -365,12 +371,19 @@ def _html_table(head: list[str], rows: list[list[str]]) -> str:
     return f"<table><thead><tr>{th}</tr></thead><tbody>{body}</tbody></table>"
 
 
-def write(by_logic: dict[str, list[dict]], out: Path, title: str) -> list[Path]:
-    """Write ``report.md``, ``report.html`` and the figures into ``out``."""
+def write(
+    by_logic: dict[str, list[dict]],
+    out: Path,
+    title: str,
+    encounters: dict[str, list[Path]] | None = None,
+) -> list[Path]:
+    """Write ``report.md``, ``report.html`` and the figures into ``out``; the
+    ``encounters`` figures per label (the closest encounters) are copied in too."""
     if not by_logic:
         raise UsageError("no results to report")
     out.mkdir(parents=True, exist_ok=True)
     figures = _plots(by_logic, out)
+    closest = _copy_encounters(encounters or {}, out)
     sections = [
         ("Summary", summary_table(by_logic)),
         ("NMACs / conflicts (risk ratio) by encounter class", breakdown_table(by_logic, 0)),
@@ -398,6 +411,15 @@ def write(by_logic: dict[str, list[dict]], out: Path, title: str) -> list[Path]:
         body += ["<h2>Figures</h2>"] + [f'<img src="{p.name}" alt="{p.stem}">' for p in figures]
     else:
         md += ["(No figures: matplotlib is not installed.)", ""]
+    for label, pngs in closest.items():
+        heading = f"Closest encounters: {label}"
+        rel = [p.relative_to(out).as_posix() for p in pngs]
+        md += [f"## {heading}", ""] + [f"![{Path(r).stem}]({r})" for r in rel] + [""]
+        body += [f"<h2>{html.escape(heading)}</h2>"]
+        body += [
+            f'<img src="{html.escape(r)}" alt="{html.escape(Path(r).stem)}" width="900">'
+            for r in rel
+        ]
     style = "table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px}"
     page = (
         f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
@@ -405,4 +427,19 @@ def write(by_logic: dict[str, list[dict]], out: Path, title: str) -> list[Path]:
     )
     (out / "report.md").write_text("\n".join(md))
     (out / "report.html").write_text(page)
-    return [out / "report.md", out / "report.html", *figures]
+    copied = [p for pngs in closest.values() for p in pngs]
+    return [out / "report.md", out / "report.html", *figures, *copied]
+
+
+def _copy_encounters(encounters: dict[str, list[Path]], out: Path) -> dict[str, list[Path]]:
+    """Copy each label's encounter figures into ``out/encounters/<k>/`` (k: the label's
+    index, since labels hold characters no folder name should)."""
+    import shutil
+
+    copied = {}
+    for k, (label, pngs) in enumerate(encounters.items()):
+        if pngs:
+            folder = out / "encounters" / str(k)
+            folder.mkdir(parents=True, exist_ok=True)
+            copied[label] = [Path(shutil.copy2(p, folder / p.name)) for p in pngs]
+    return copied

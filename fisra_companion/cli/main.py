@@ -23,9 +23,12 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     with dask_client(args.workers, args.dask) as client:
         # A missing file is left to the scenario loader's one-line error.
         paths = expand_folders(args.scenarios, "*.yaml")
+        if args.plots_worst < 1:
+            raise UsageError(f"--plots-worst: expected a positive count, got {args.plots_worst}")
         report = evaluate.evaluate_files(
-            paths, logic, args.trajectories, seed=args.seed, client=client
-        )
+            paths, logic, args.trajectories, seed=args.seed, client=client,
+            plots_dir=args.plots, plots_worst=args.plots_worst,
+        )  # fmt: skip
     text = json.dumps(report, indent=2, sort_keys=True)
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
@@ -38,7 +41,9 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 def _cmd_report(args: argparse.Namespace) -> int:
     from fisra_companion import report
 
-    for p in report.write(report.load(args.inputs), Path(args.out), args.title):
+    figures: dict[str, list[Path]] = {}
+    by_logic = report.load(args.inputs, figures)
+    for p in report.write(by_logic, Path(args.out), args.title, figures):
         print(p)
     return 0
 
@@ -86,6 +91,10 @@ def build_parser() -> Parser:
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
+    e.add_argument("--plots", metavar="DIR",
+                   help="draw the encounter figure of the closest encounters here (<scenario>.png)")  # fmt: skip
+    e.add_argument("--plots-worst", type=int, default=10, metavar="N",
+                   help="how many of the closest encounters --plots draws (default 10)")  # fmt: skip
     d = e.add_mutually_exclusive_group()
     d.add_argument("--workers", type=int, metavar="N", help="spread chunks on a local Dask cluster")
     d.add_argument("--dask", metavar="ADDRESS", help="spread chunks on a running Dask scheduler")
