@@ -13,8 +13,7 @@ ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "configs"
 SCENARIOS = CONFIGS / "scenarios"
 DATA = Path(__file__).resolve().parent / "data"
-SHARED = ROOT.parent / "shared"
-REFERENCE = SHARED / "reference"
+REFERENCE = DATA / "reference"  # copies of shared/reference/, with provenance
 
 
 def script(name: str) -> str:
