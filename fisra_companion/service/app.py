@@ -30,21 +30,22 @@ from fisra_companion.core.dynamics import Command, Limits
 from fisra_companion.core.geometry import relative
 from fisra_companion.fis import FIS
 from fisra_companion.service.config import ServiceConfig
-from fisra_companion.service.ownship import Ownship
+from fisra_companion.service.ownship import (
+    POS_HORIZ_ABS,
+    UNINITIALIZED,
+    Ownship,
+    PositionStatus,
+)
 from fisra_companion.service.profiles import ArduPlaneProfile, Px4Profile, Resolution
+from fisra_companion.service.streams import MSG_IDS, Streams
+from fisra_companion.service.tlog import Tlog
 from fisra_companion.service.traffic import TrafficTable
 
 log = logging.getLogger("fisra_companion.service")
 log.addHandler(logging.NullHandler())
 
 _AUTOPILOT_TYPES = {mav.MAV_TYPE_FIXED_WING, mav.MAV_TYPE_GENERIC, mav.MAV_TYPE_QUADROTOR}
-_STREAMS_US = {"GLOBAL_POSITION_INT": 100_000, "ATTITUDE": 100_000, "VFR_HUD": 250_000,
-               "NAV_CONTROLLER_OUTPUT": 250_000, "ADSB_VEHICLE": 500_000, "OBSTACLE_DISTANCE_3D": 100_000}  # fmt: skip
-_MSG_IDS = {"GLOBAL_POSITION_INT": 33, "ATTITUDE": 30, "VFR_HUD": 74, "NAV_CONTROLLER_OUTPUT": 62,
-            "ADSB_VEHICLE": 246, "OBSTACLE_DISTANCE_3D": 11037}  # fmt: skip
-
-
-_TRAFFIC_IDS = {_MSG_IDS["ADSB_VEHICLE"], _MSG_IDS["OBSTACLE_DISTANCE_3D"]}
+_TRAFFIC_IDS = {MSG_IDS["ADSB_VEHICLE"], MSG_IDS["OBSTACLE_DISTANCE_3D"]}
 
 
 _BACKLOG_MAX = 5000  # traffic datagrams held at most (10 s of 500 targets at 1 Hz)
@@ -57,6 +58,9 @@ def _is_traffic(data: bytes) -> bool:
     return len(data) >= 6 and data[0] == 0xFE and data[5] in _TRAFFIC_IDS  # MAVLink 1
 
 
+LOG_PERIOD_S = 10.0  # a rejection reason is logged at most this often
+
+
 @dataclass
 class Counters:
     received: int = 0
@@ -66,13 +70,16 @@ class Counters:
     rejected: dict = field(default_factory=dict)
     _logged: dict = field(default_factory=dict)
 
-    def reject(self, why: str) -> None:
-        """Count a rejected input; log each reason at most once per 10 s."""
+    def reject(self, why: str, detail: str = "") -> None:
+        """Count a rejected input under its reason ``why``, one of a few fixed strings
+        (so the keys stay bounded); log each reason at most once per LOG_PERIOD_S,
+        with the latest ``detail`` (the values that made it)."""
         self.rejected[why] = self.rejected.get(why, 0) + 1
         now = time.monotonic()
-        if now - self._logged.get(why, -math.inf) >= 10.0:
+        if now - self._logged.get(why, -math.inf) >= LOG_PERIOD_S:
             self._logged[why] = now
-            log.warning("rejected input: %s (%d so far)", why, self.rejected[why])
+            log.warning("rejected input: %s%s (%d so far)", why, f" ({detail})" if detail else "",
+                        self.rejected[why])  # fmt: skip
 
     def as_dict(self) -> dict:
         return {"received": self.received, "bad_data": self.bad_data, "ignored_source": self.ignored_source,
@@ -88,12 +95,14 @@ class Service:
         self.fis_name = fis_name
         self.conn = mavutil.mavlink_connection(url, source_system=1, source_component=cfg.component_id,
                                                dialect="ardupilotmega", autoreconnect=True)  # fmt: skip
-        if tlog_path:
-            self.conn.setup_logfile(str(tlog_path))
+        self.tlog = Tlog(tlog_path) if tlog_path else None
         if signing_key is not None:
             self.conn.setup_signing(signing_key, sign_outgoing=True, allow_unsigned_callback=None)
         self.events = open(log_path, "a", buffering=1) if log_path else None  # noqa: SIM115
         self.own = Ownship()
+        self.position = PositionStatus()
+        self.position_valid = False
+        self.told_no_position = False
         self.home_amsl_m: float | None = None
         self.traffic = TrafficTable(cfg)
         self.counters = Counters()
@@ -117,11 +126,9 @@ class Service:
         self.next_decision_s = -math.inf
         self.avoiding = False
         self.telemetry_lost = False
-        self.streams_requested_at: float | None = None
+        self.streams = Streams(self.send, lambda: self.target)
         self.stream_seen: dict[str, float] = {}
         self.stream_warned: set[str] = set()
-        self.interval_acked = False
-        self.fallback_sent = False
         self.last_collision_report: dict = {}
         self.last_levels: dict = {}
         self.stats_written_s = time.monotonic()
@@ -136,6 +143,8 @@ class Service:
             self.conn.mav.send(msg)
         except OSError as exc:  # no peer yet (udpin before the first datagram)
             log.debug("send failed: %s", exc)
+        if self.tlog:
+            self.tlog.write(msg.get_msgbuf())
 
     def report(self, event: str, text: str, severity: int = mav.MAV_SEVERITY_WARNING) -> None:
         """A state change: one log line, one JSON line, one STATUSTEXT."""
@@ -153,6 +162,8 @@ class Service:
         if kind == "BAD_DATA":
             self.counters.bad_data += 1
             return
+        if self.tlog:
+            self.tlog.write(m.get_msgbuf())
         src = (m.get_srcSystem(), m.get_srcComponent())
         if kind == "HEARTBEAT":
             self._heartbeat(m, src, now)
@@ -170,7 +181,7 @@ class Service:
                 OverflowError,
                 ZeroDivisionError,
             ) as exc:  # absurd values: count, never crash
-                self.counters.reject(f"{kind}: {exc}")
+                self.counters.reject(f"{kind}: {type(exc).__name__}", str(exc))
 
     def _heartbeat(self, m, src, now: float) -> None:
         if (
@@ -199,20 +210,32 @@ class Service:
         mode_changed = self.own.mode is not None and m.custom_mode != self.own.mode
         self.own.mode = m.custom_mode
         self.own.armed = bool(m.base_mode & mav.MAV_MODE_FLAG_SAFETY_ARMED)
-        if self.streams_requested_at is None:
-            self._request_streams(now)
+        if self.streams.started_at is None:
+            self.streams.start(now)
         if mode_changed:
             log.info("mode %d", m.custom_mode)
 
     def _on_global_position_int(self, m, now: float) -> None:
         t = m.time_boot_ms / 1000.0
+        if self.position.reported and not self.position.valid(self.own.streak):
+            self.counters.reject("GLOBAL_POSITION_INT: position not valid yet (autopilot)")
+            return
         vel = (m.vx / 100.0, m.vy / 100.0, m.vz / 100.0)
+        resets = self.own.resets
         why = self.own.accept_fix(
             m.lat / 1e7, m.lon / 1e7, m.relative_alt / 1000.0, vel, t, now, self.cfg.v_max_mps
         )
         if why:
-            self.counters.reject(f"GLOBAL_POSITION_INT: {why}")
+            self.counters.reject(f"GLOBAL_POSITION_INT: {why[0]}", why[1])
             return
+        if self.own.resets != resets:  # a new local frame: tracks in the old one are void
+            self.traffic.tracks.clear()
+            self.report("position", "position reset: new reference", mav.MAV_SEVERITY_WARNING)
+        if not self.position_valid:
+            if not self.position.valid(self.own.streak):
+                return  # no word from the autopilot: FALLBACK_FIXES consistent fixes first
+            self.position_valid = True
+            self.report("position", "position valid", mav.MAV_SEVERITY_NOTICE)
         self.home_amsl_m = (m.alt - m.relative_alt) / 1000.0
         if self.telemetry_lost:
             self.telemetry_lost = False
@@ -220,6 +243,32 @@ class Service:
         if t >= self.next_decision_s - 1e-6:
             self.next_decision_s = max(self.next_decision_s + 1.0 / self.cfg.decision_rate_hz, t)
             self.decide(now)
+
+    def _on_ekf_status_report(self, m, now: float) -> None:
+        ok = bool(m.flags & POS_HORIZ_ABS) and not m.flags & UNINITIALIZED
+        self._position_status(estimator_ok=ok)
+
+    def _on_estimator_status(self, m, now: float) -> None:
+        self._position_status(estimator_ok=bool(m.flags & POS_HORIZ_ABS))
+
+    def _on_gps_raw_int(self, m, now: float) -> None:
+        self._position_status(gps_fix_type=int(m.fix_type))
+
+    def _on_home_position(self, m, now: float) -> None:
+        self.position.home = True
+
+    def _position_status(self, **word) -> None:
+        """The autopilot's word on its position. When it withdraws validity, the
+        reference goes: the next valid fix starts a new one."""
+        for k, v in word.items():
+            setattr(self.position, k, v)
+        if self.position_valid and not self.position.valid(self.own.streak):
+            self.position_valid = False
+            self.own.forget()
+            self.traffic.tracks.clear()
+            self.report(
+                "position", "no position: autopilot says invalid", mav.MAV_SEVERITY_CRITICAL
+            )
 
     def _on_attitude(self, m, now: float) -> None:
         if not all(math.isfinite(x) for x in (m.roll, m.pitch, m.yaw, m.rollspeed)):
@@ -246,9 +295,7 @@ class Service:
 
     def _on_command_ack(self, m, now: float) -> None:
         if m.command == mav.MAV_CMD_SET_MESSAGE_INTERVAL:
-            self.interval_acked = m.result == mav.MAV_RESULT_ACCEPTED
-            if not self.interval_acked:
-                self._fallback_streams()
+            self.streams.on_ack(m.result, now)
         self.profile.on_ack(m, now)
 
     def _on_adsb_vehicle(self, m, now: float) -> None:
@@ -263,24 +310,6 @@ class Service:
         why = self.traffic.radar(m, self.own)
         if why:
             self.counters.reject(f"OBSTACLE_DISTANCE_3D: {why}")
-
-    # --- streams ----------------------------------------------------------------------------
-
-    def _request_streams(self, now: float) -> None:
-        self.streams_requested_at = now
-        for name, us in _STREAMS_US.items():
-            self.send(mav.MAVLink_command_long_message(*self.target, mav.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
-                                                       _MSG_IDS[name], us, 0, 0, 0, 0, 0))  # fmt: skip
-
-    def _fallback_streams(self) -> None:
-        if not self.fallback_sent:
-            self.fallback_sent = True
-            log.warning("SET_MESSAGE_INTERVAL not accepted: falling back to REQUEST_DATA_STREAM")
-            self.send(
-                mav.MAVLink_request_data_stream_message(
-                    *self.target, mav.MAV_DATA_STREAM_ALL, 10, 1
-                )
-            )
 
     # --- the decision ------------------------------------------------------------------------
 
@@ -377,19 +406,23 @@ class Service:
         self.send(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID,
                                                 0, 0, mav.MAV_STATE_ACTIVE, 3))  # fmt: skip
         self.profile.check_timeouts(now)
+        if self.tlog:
+            self.tlog.flush()
         if now - self.stats_written_s >= self.cfg.stats_period_s:
             self.stats_written_s = now
             self.write_stats()
+        if self.target is not None and not self.position_valid and not self.told_no_position:
+            self.told_no_position = True
+            self.report("position", "no position yet: not commanding", mav.MAV_SEVERITY_WARNING)
         fix = self.own.fix_wall_s
         if fix is not None and now - fix > self.cfg.telemetry_timeout_s and not self.telemetry_lost:
             self.telemetry_lost = True
             self.report("telemetry", f"ownship telemetry silent for {now - fix:.1f} s: not commanding",
                         mav.MAV_SEVERITY_CRITICAL)  # fmt: skip
-        if self.streams_requested_at is not None:
-            if not self.interval_acked and now - self.streams_requested_at > 2.0:
-                self._fallback_streams()
+        if self.streams.started_at is not None:
+            self.streams.tick(now)
             for name in ("GLOBAL_POSITION_INT", "ATTITUDE", "VFR_HUD", "NAV_CONTROLLER_OUTPUT"):
-                silent = now - self.stream_seen.get(name, self.streams_requested_at)
+                silent = now - self.stream_seen.get(name, self.streams.started_at)
                 if silent > self.cfg.stream_silent_s and name not in self.stream_warned:
                     self.stream_warned.add(name)
                     log.warning("stream %s silent for %.0f s after it was requested", name, silent)
@@ -431,6 +464,8 @@ class Service:
                 self.conn.close()
             if self.events:
                 self.events.close()
+            if self.tlog:
+                self.tlog.close()
         return 0
 
     def _drain(self, now: float) -> None:

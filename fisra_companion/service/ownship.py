@@ -1,16 +1,50 @@
 """The ownship estimate from the autopilot's telemetry, in a local NED frame
-anchored at the first good fix; and the mission target remembered from
-NAV_CONTROLLER_OUTPUT while the autopilot flies its mission."""
+anchored at the first good fix; whether that fix can be trusted, from the
+autopilot's own word (``PositionStatus``); and the mission target remembered
+from NAV_CONTROLLER_OUTPUT while the autopilot flies its mission."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from fisra_companion.core.dynamics import State
 from fisra_companion.geo import Origin, geodetic_to_ned
+
+# EKF_STATUS_REPORT (ArduPilot) and ESTIMATOR_STATUS (PX4) share these bits.
+POS_HORIZ_ABS = 16  # EKF_POS_HORIZ_ABS / ESTIMATOR_POS_HORIZ_ABS
+UNINITIALIZED = 1024  # EKF_UNINITIALIZED (ArduPilot only)
+FIX_3D = 3  # GPS_RAW_INT fix_type: GPS_FIX_TYPE_3D_FIX and better
+# Autopilots that report none of these: the fix is trusted after this many
+# consecutive plausible fixes, each consistent with the one before (1 s at 10 Hz).
+FALLBACK_FIXES = 10
+# Fixes that contradict the reference but agree with each other, this many in a
+# row, replace it: the jump check must never latch onto a bad reference.
+JUMP_CONFIRM = 5
+
+
+@dataclass
+class PositionStatus:
+    """What the autopilot says of its position estimate. ``None``: never reported."""
+
+    estimator_ok: bool | None = None  # absolute horizontal position, initialised
+    gps_fix_type: int | None = None
+    home: bool = False  # HOME_POSITION seen (reported, not required)
+
+    @property
+    def reported(self) -> bool:
+        return self.estimator_ok is not None or self.gps_fix_type is not None
+
+    def valid(self, streak: int) -> bool:
+        """Whether fixes may be used: by the autopilot's word where it gives one
+        (estimator and GPS both, as far as each is reported), else after
+        FALLBACK_FIXES consecutive consistent fixes (``streak``)."""
+        if not self.reported:
+            return streak >= FALLBACK_FIXES
+        gps_ok = self.gps_fix_type is None or self.gps_fix_type >= FIX_3D
+        return self.estimator_ok is not False and gps_ok
 
 
 @dataclass
@@ -32,31 +66,61 @@ class Ownship:
     target_ne: tuple[float, float] | None = None  # the mission waypoint, local NED
     target_alt_m: float | None = None
     rejected_fixes: int = 0
+    streak: int = 0  # consecutive accepted fixes
+    resets: int = 0  # references replaced by consistent contradicting fixes
+    _contradicting: list = field(default_factory=list)  # (lat, lon, t_s) since the last accepted
 
     def accept_fix(
         self, lat_deg, lon_deg, rel_alt_m, vel_ned, t_s: float, wall_s: float, v_max_mps: float
-    ) -> str | None:
-        """Update from GLOBAL_POSITION_INT; returns why a fix was rejected, or None."""
+    ) -> tuple[str, str] | None:
+        """Update from GLOBAL_POSITION_INT; returns (reason, detail) of a rejection,
+        or None. The reason is one of a few fixed strings (a counter key)."""
         if not (-90 <= lat_deg <= 90 and -180 <= lon_deg <= 180) or (lat_deg == 0 and lon_deg == 0):
-            self.rejected_fixes += 1
-            return "lat/lon out of range or 0/0"
+            return self._reject("lat/lon out of range or 0/0", f"{lat_deg:.7f}, {lon_deg:.7f}")
         if not all(math.isfinite(x) for x in (*vel_ned, rel_alt_m)) or abs(rel_alt_m) > 20000:
-            self.rejected_fixes += 1
-            return "altitude or velocity not plausible"
+            return self._reject("altitude or velocity not plausible", f"alt {rel_alt_m} m")
         if self.origin is None:
             self.origin = Origin(lat_deg, lon_deg, 0.0)
         n, e, _ = geodetic_to_ned(self.origin, lat_deg, lon_deg, 0.0)
         if self.fix_wall_s is not None:
             dt = max(t_s - self.vehicle_time_s, 0.0)
             jump = math.hypot(float(n) - self.north_m, float(e) - self.east_m)
-            if jump > 2.0 * v_max_mps * dt + 30.0:
-                self.rejected_fixes += 1
-                return f"position jumped {jump:.0f} m in {dt:.2f} s"
+            if jump > _jump_limit(v_max_mps, dt):
+                if not self._confirms(lat_deg, lon_deg, t_s, v_max_mps):
+                    return self._reject("position jumped", f"{jump:.0f} m in {dt:.2f} s")
+                # Consistent fixes contradict the reference: it was the bad one.
+                self.resets += 1
+                self.origin = Origin(lat_deg, lon_deg, 0.0)
+                n, e = 0.0, 0.0
+        self._contradicting.clear()
+        self.streak += 1
         self.north_m, self.east_m, self.alt_m = float(n), float(e), rel_alt_m
         self.vel_ned = tuple(float(v) for v in vel_ned)
         self.vehicle_time_s = t_s
         self.fix_wall_s = wall_s
         return None
+
+    def _reject(self, reason: str, detail: str) -> tuple[str, str]:
+        self.rejected_fixes += 1
+        self.streak = 0
+        return reason, detail
+
+    def _confirms(self, lat_deg, lon_deg, t_s: float, v_max_mps: float) -> bool:
+        """Whether this contradicting fix makes JUMP_CONFIRM in a row that agree with
+        each other (each within the jump limit of the one before)."""
+        run = self._contradicting
+        if run:
+            lat0, lon0, t0 = run[-1]
+            n, e, _ = geodetic_to_ned(Origin(lat0, lon0, 0.0), lat_deg, lon_deg, 0.0)
+            if math.hypot(float(n), float(e)) > _jump_limit(v_max_mps, max(t_s - t0, 0.0)):
+                run.clear()
+        run.append((lat_deg, lon_deg, t_s))
+        return len(run) >= JUMP_CONFIRM
+
+    def forget(self) -> None:
+        """Drop the reference (the autopilot says its position is not valid)."""
+        self.origin, self.fix_wall_s, self.streak = None, None, 0
+        self._contradicting.clear()
 
     def ground_speed(self) -> float:
         return math.hypot(self.vel_ned[0], self.vel_ned[1])
@@ -80,3 +144,8 @@ class Ownship:
 
     def position_ned(self) -> np.ndarray:
         return np.array([self.north_m, self.east_m, -self.alt_m])
+
+
+def _jump_limit(v_max_mps: float, dt_s: float) -> float:
+    """The largest plausible move between two fixes dt_s apart [m]."""
+    return 2.0 * v_max_mps * dt_s + 30.0

@@ -46,6 +46,13 @@ def build_parser() -> Parser:
         "--gps-noise", type=float, default=0.0, metavar="M", help="1-sigma position noise"
     )
     p.add_argument(
+        "--gps-delay",
+        type=float,
+        default=0.0,
+        metavar="S",
+        help="vehicle seconds before the GPS fix, booting as ArduPlane does (default 0)",
+    )
+    p.add_argument(
         "--signing-key", metavar="FILE", help="MAVLink 2 signing key; unsigned commands are ignored"
     )
     return p
@@ -64,12 +71,14 @@ def _run(args) -> int:
         raise UsageError(
             "expected --speedup > 0, --latency >= 0, --gps-noise >= 0 and --port in 1..65535"
         )
+    if not 0.0 <= args.gps_delay < 1e6:
+        raise UsageError(f"--gps-delay: expected vehicle seconds >= 0, got {args.gps_delay}")
     scenario = load_scenario(args.scenario)
     faults = Faults(args.loss, args.latency / 1000.0, args.adsb_dropout, args.gps_noise)
     key = read_signing_key(args.signing_key, private=False) if args.signing_key else None
     sitl = Sitl(scenario, speedup=args.speedup, base_port=args.port, truth=args.truth and Path(args.truth),
                 out_url=args.out, duration_s=args.duration, seed=args.seed, faults=faults, signing_key=key,
-                log=lambda m: print(m, file=sys.stderr))  # fmt: skip
+                log=lambda m: print(m, file=sys.stderr), gps_delay_s=args.gps_delay)  # fmt: skip
     return sitl.run()
 
 

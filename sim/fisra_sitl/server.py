@@ -30,9 +30,14 @@ from fisra_companion.core.dynamics import Command, Gains
 from fisra_companion.core.sensing import RadarConfig, ned_to_frd, radar_sees
 from fisra_companion.geo import DEFAULT_ORIGIN, Origin, geodetic_to_ned, ned_to_geodetic
 from fisra_companion.scenario import Scenario
-from fisra_sitl.vehicle import AUTO, CIRCLE, GUIDED, LOITER, RTL, Vehicle
+from fisra_sitl.vehicle import AUTO, CIRCLE, GUIDED, LOITER, RTL, STREAMS, Vehicle
 
 LOITER_RADIUS_M = 80.0
+# ArduPlane before and after the fix (shared/reference/arduplane/arduplane-boot.tlog).
+GPS_FIX_TYPE = 6
+EKF_FLAGS_BEFORE_FIX = 0x400  # EKF_UNINITIALIZED
+EKF_FLAGS_FIXED = 0x33F  # attitude, velocities, positions (EKF_POS_HORIZ_ABS 0x10 among them)
+ZERO_FIX_S = 2.0  # lat/lon exactly 0/0 this long, then dead reckoning drifting near 0/0
 ICAO_BASE = 0xF10000  # ICAO addresses of simulated aircraft: ICAO_BASE + index
 
 
@@ -110,6 +115,7 @@ class Sitl:
         faults: Faults = Faults(),
         signing_key: bytes | None = None,
         log=print,
+        gps_delay_s: float = 0.0,
     ):
         self.sc = scenario
         self.speedup = speedup
@@ -117,6 +123,7 @@ class Sitl:
         self.log = log
         self.duration_s = duration_s if duration_s is not None else scenario.duration_s
         self.faults = faults
+        self.gps_delay_s = gps_delay_s
         self.rng = np.random.default_rng(seed)
         o = scenario.origin
         self.origin = Origin(o.lat_deg, o.lon_deg, o.alt_m) if o else DEFAULT_ORIGIN
@@ -129,7 +136,10 @@ class Sitl:
             if not a.avoidance:
                 continue
             url = out_url if (k == 0 and out_url) else f"udpout:127.0.0.1:{base_port + k}"
-            v = Vehicle(k, a.sysid or k + 1, a.v_min_mps, a.v_max_mps)
+            streams = frozenset(
+                n for n in STREAMS if n != "OBSTACLE_DISTANCE_3D" or "radar" in a.sensors
+            )
+            v = Vehicle(k, a.sysid or k + 1, a.v_min_mps, a.v_max_mps, streams)
             self.vehicles[k] = (v, Link(url, v.sysid, faults, self.rng, signing_key))
         self.t_s = 0.0
         self.rows: list[tuple] = []
@@ -239,6 +249,7 @@ class Sitl:
         send_adsb = t + 1e-9 >= self.next_adsb_s
         if send_adsb:
             self.next_adsb_s += 1.0
+        fixed = t + 1e-9 >= self.gps_delay_s
         for k, (veh, link) in self.vehicles.items():
             n, e, d = s.p_n[0, k], s.p_e[0, k], s.p_d[0, k]
             if self.faults.gps_noise_m > 0:
@@ -246,7 +257,7 @@ class Sitl:
                     n + self.rng.normal(0, self.faults.gps_noise_m),
                     e + self.rng.normal(0, self.faults.gps_noise_m),
                 )
-            lat, lon, alt = ned_to_geodetic(self.origin, n, e, d)
+            lat, lon, alt = ned_to_geodetic(self.origin, n, e, d) if fixed else _before_fix(t)
             vel = s.velocity_ned()[0, k]
             hdg = math.degrees(wrap_2pi(float(s.psi[0, k])))
             base_mode = mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | mav.MAV_MODE_FLAG_SAFETY_ARMED
@@ -276,6 +287,7 @@ class Sitl:
                                                        int(hdg) % 360, 50, float(alt), float(-vel[2])))  # fmt: skip
             if veh.due("NAV_CONTROLLER_OUTPUT", t):
                 out.append(self._nav_output(k, veh))
+            out += self._position_status(veh, t, fixed, lat, lon, alt, vel)
             for m in out:
                 link.send(m, now_wall)
             # ADS-B In only for an aircraft that has it (its scenario ``sensors``), as in fast time.
@@ -286,6 +298,29 @@ class Sitl:
             if veh.due("OBSTACLE_DISTANCE_3D", t) and "radar" in self.sc.aircraft[k].sensors:
                 for m in self._radar_tracks(k, boot_ms):
                     link.send(m, now_wall)
+
+    def _position_status(self, veh: Vehicle, t: float, fixed: bool, lat, lon, alt, vel) -> list:
+        """GPS_RAW_INT, EKF_STATUS_REPORT and HOME_POSITION as ArduPlane sends them:
+        before the fix, fix type 0 then 1 and the EKF uninitialised; at the fix, type 6
+        (as ArduPlane's SITL reports), the EKF's absolute position, and home."""
+        out = []
+        usec = int(t * 1e6)
+        if veh.due("GPS_RAW_INT", t):
+            fix_type = GPS_FIX_TYPE if fixed else (0 if t < self.gps_delay_s / 2 else 1)
+            out.append(mav.MAVLink_gps_raw_int_message(
+                usec, fix_type, round(float(lat) * 1e7), round(float(lon) * 1e7),
+                round(float(alt) * 1000), 121, 200, round(math.hypot(vel[0], vel[1]) * 100),
+                round(math.degrees(wrap_2pi(math.atan2(vel[1], vel[0]))) * 100) % 36000,
+                10 if fixed else 0))  # fmt: skip
+        if veh.due("EKF_STATUS_REPORT", t):
+            flags = EKF_FLAGS_FIXED if fixed else EKF_FLAGS_BEFORE_FIX
+            out.append(mav.MAVLink_ekf_status_report_message(flags, 0.01, 0.01, 0.01, 0.01, 0.0))
+        if fixed and veh.due("HOME_POSITION", t):
+            o = self.origin
+            out.append(mav.MAVLink_home_position_message(
+                round(o.lat_deg * 1e7), round(o.lon_deg * 1e7), round(o.alt_m * 1000),
+                0.0, 0.0, 0.0, [1.0, 0.0, 0.0, 0.0], 0.0, 0.0, 0.0, usec))  # fmt: skip
+        return out
 
     def _nav_output(self, k: int, veh: Vehicle):
         s, tgt = self.state, self.batch.targets_ned[0, k]
@@ -427,3 +462,10 @@ class Sitl:
         self.log(f"fisra-sitl: {self.t_s:.1f} s simulated in {wall:.1f} s wall ({self.t_s / max(wall, 1e-9):.1f}x)"
                  + (" - could not keep pace" if late_steps else ""))  # fmt: skip
         return 0
+
+
+def _before_fix(t_s: float) -> tuple[float, float, float]:
+    """(lat, lon [deg], alt [m]) that ArduPlane reports before its EKF has an origin:
+    exactly 0/0, then a few centimetres of drift per second from 0/0."""
+    drift = max(t_s - ZERO_FIX_S, 0.0)
+    return 1.0e-5 * drift, -2.2e-6 * drift, 0.0

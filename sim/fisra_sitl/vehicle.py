@@ -27,12 +27,19 @@ STREAMS = {
     "NAV_CONTROLLER_OUTPUT": mav.MAV_DATA_STREAM_EXTENDED_STATUS,
     "ADSB_VEHICLE": mav.MAV_DATA_STREAM_EXTRA3,
     "OBSTACLE_DISTANCE_3D": None,  # the radar's own rate
+    "GPS_RAW_INT": mav.MAV_DATA_STREAM_EXTENDED_STATUS,
+    "EKF_STATUS_REPORT": mav.MAV_DATA_STREAM_EXTRA3,
+    "HOME_POSITION": None,  # once at the fix, then every 10 s
 }
 MSG_IDS = {
     "HEARTBEAT": 0, "SYS_STATUS": 1, "GLOBAL_POSITION_INT": 33, "ATTITUDE": 30, "VFR_HUD": 74,
     "NAV_CONTROLLER_OUTPUT": 62, "ADSB_VEHICLE": 246, "OBSTACLE_DISTANCE_3D": 11037,
+    "GPS_RAW_INT": 24, "EKF_STATUS_REPORT": 193, "HOME_POSITION": 242,
 }  # fmt: skip
-DEFAULT_INTERVAL_S = {name: 1.0 for name in STREAMS} | {"OBSTACLE_DISTANCE_3D": 0.1}
+DEFAULT_INTERVAL_S = {name: 1.0 for name in STREAMS} | {
+    "OBSTACLE_DISTANCE_3D": 0.1,
+    "HOME_POSITION": 10.0,
+}
 GUIDED_ONLY = (
     mav.MAV_CMD_GUIDED_CHANGE_SPEED,
     mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE,
@@ -56,6 +63,9 @@ class Vehicle:
     sysid: int
     v_min_mps: float
     v_max_mps: float
+    # What it streams: like ArduPlane, SET_MESSAGE_INTERVAL for anything else is DENIED
+    # (ArduPlane does not stream OBSTACLE_DISTANCE_3D: an aircraft without radar here).
+    streams: frozenset[str] = frozenset(STREAMS)
     mode: int = AUTO
     guided: Guided = field(default_factory=Guided)
     loiter_centre: tuple[float, float] = (0.0, 0.0)
@@ -118,7 +128,7 @@ class Vehicle:
             return mav.MAV_RESULT_ACCEPTED
         if cmd == mav.MAV_CMD_SET_MESSAGE_INTERVAL:
             name = next((n for n, i in MSG_IDS.items() if i == int(p[0])), None)
-            if name is None:
+            if name is None or name not in self.streams:
                 return mav.MAV_RESULT_DENIED
             us = p[1]
             self.interval_s[name] = (
