@@ -49,10 +49,13 @@ def _intervals(t: np.ndarray, on: np.ndarray) -> list[tuple[float, float]]:
 
 
 def _unwrap_deg(deg: np.ndarray) -> np.ndarray:
-    """Headings without the 360-to-0 jumps (NaN gaps kept)."""
+    """Headings without the 360-to-0 jumps, starting within (-180, 180] so that
+    flown and commanded headings share one scale (NaN gaps kept)."""
     ok = np.isfinite(deg)
     out = np.full(deg.shape, np.nan)
-    out[ok] = np.degrees(np.unwrap(np.radians(deg[ok])))
+    if ok.any():
+        u = np.degrees(np.unwrap(np.radians(deg[ok])))
+        out[ok] = u - 360.0 * np.round(u[0] / 360.0)
     return out
 
 

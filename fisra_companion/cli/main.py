@@ -38,6 +38,43 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from fisra_companion import replay
+    from fisra_companion.fis import load_fis
+    from fisra_companion.resources import shipped_fis
+    from fisra_companion.service.config import load_config
+
+    fis_path = Path(args.fis) if args.fis else shipped_fis()
+    cfg = load_config(args.config)
+    fis = load_fis(fis_path)
+    try:
+        r = replay.replay(args.tlog, fis, cfg, fis_path.name)
+    except FileNotFoundError as exc:
+        raise UsageError(str(exc)) from None
+    doc = r.as_json(str(args.tlog))
+    valid = doc["position_valid_at_boot_s"]
+    print(f"{args.tlog}: {doc['frames']} frames, {doc['decisions']} decisions; position valid at "
+          + (f"{valid:.1f} s after boot" if valid is not None else "no time (never)"))  # fmt: skip
+    for e in doc["events"]:
+        extra = f" {e['command']}" if e["event"] == "ra" else ""
+        print(f"  {e['t_boot_s']:8.1f} s  {e['event']:9s} {e['text']}{extra}")
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(doc, indent=2) + "\n")
+    if args.plot:
+        from fisra_companion import figure
+
+        tracks = r.tracks()
+        if len(tracks) < 2:
+            raise UsageError(f"--plot: {args.tlog} holds no traffic to draw the encounter with")
+        print(
+            figure.draw(
+                tracks, args.plot, Path(args.tlog).name, f"replay, {fis_path.name}", {"ownship"}
+            )
+        )
+    return 0
+
+
 def _cmd_report(args: argparse.Namespace) -> int:
     from fisra_companion import report
 
@@ -99,6 +136,16 @@ def build_parser() -> Parser:
     d.add_argument("--workers", type=int, metavar="N", help="spread chunks on a local Dask cluster")
     d.add_argument("--dask", metavar="ADDRESS", help="spread chunks on a running Dask scheduler")
     e.set_defaults(func=_cmd_eval)
+
+    rp = sub.add_parser("replay", help="the service in shadow mode on a recorded flight (tlog)")
+    rp.add_argument(
+        "tlog", metavar="FLIGHT.tlog", help="a tlog from Mission Planner, QGC, MAVProxy"
+    )
+    rp.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
+    rp.add_argument("--config", metavar="FILE", help="service config YAML (as fisra-companion)")
+    rp.add_argument("--json", metavar="OUT", help="write position validity and the events here")
+    rp.add_argument("--plot", metavar="PNG", help="draw the flight and its traffic here")
+    rp.set_defaults(func=_cmd_replay)
 
     r = sub.add_parser("report", help="risk-ratio report (Markdown, HTML, plots) from eval JSON")
     r.add_argument("inputs", nargs="+", metavar="JSON_OR_DIR",

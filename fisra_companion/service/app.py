@@ -86,15 +86,26 @@ class Counters:
                 "decisions": self.decisions, "rejected": dict(self.rejected)}  # fmt: skip
 
 
+def track_name(key: tuple[str, int]) -> str:
+    """A traffic track as a pilot reads it: the ICAO address in hex, or radar:ID."""
+    kind, ident = key
+    return f"{int(ident):06X}" if kind.startswith("adsb") else f"radar:{ident}"
+
+
 class Service:
     def __init__(self, url: str, fis: FIS, cfg: ServiceConfig = ServiceConfig(), advisory: bool = False,
                  log_path: Path | None = None, tlog_path: Path | None = None, signing_key: bytes | None = None,
-                 fis_name: str = ""):  # fmt: skip
+                 fis_name: str = "", conn=None):  # fmt: skip
+        """``url``: a pymavlink connection string; or ``conn``, a connection made
+        elsewhere (``fisra replay`` passes one that only sinks what is sent)."""
         self.cfg = cfg
         self.advisory = advisory
         self.fis_name = fis_name
-        self.conn = mavutil.mavlink_connection(url, source_system=1, source_component=cfg.component_id,
-                                               dialect="ardupilotmega", autoreconnect=True)  # fmt: skip
+        self.conn = conn or mavutil.mavlink_connection(url, source_system=1, source_component=cfg.component_id,
+                                                       dialect="ardupilotmega", autoreconnect=True)  # fmt: skip
+        self.boot_s = 0.0  # vehicle time [s]: the latest time_boot_ms from the autopilot
+        self.listeners: list = []  # callables given every event dict (``fisra replay``)
+        self.last_decision = None  # (track keys, Decision) of the latest cycle
         self.tlog = Tlog(tlog_path) if tlog_path else None
         if signing_key is not None:
             self.conn.setup_signing(signing_key, sign_outgoing=True, allow_unsigned_callback=None)
@@ -146,12 +157,17 @@ class Service:
         if self.tlog:
             self.tlog.write(msg.get_msgbuf())
 
-    def report(self, event: str, text: str, severity: int = mav.MAV_SEVERITY_WARNING) -> None:
-        """A state change: one log line, one JSON line, one STATUSTEXT."""
+    def report(
+        self, event: str, text: str, severity: int = mav.MAV_SEVERITY_WARNING, **fields
+    ) -> None:
+        """A state change: one log line, one JSON line (with ``fields``), one STATUSTEXT."""
         log.warning("%s", text)
+        doc = {"t_wall": round(time.time(), 3), "t_vehicle": round(self.boot_s, 3),
+               "event": event, "text": text, **fields}  # fmt: skip
         if self.events:
-            self.events.write(json.dumps({"t_wall": round(time.time(), 3), "t_vehicle": round(self.own.vehicle_time_s, 3),
-                                          "event": event, "text": text}) + "\n")  # fmt: skip
+            self.events.write(json.dumps(doc) + "\n")
+        for listener in self.listeners:
+            listener(doc)
         self.send(mav.MAVLink_statustext_message(severity, f"FISRA: {text}"[:50].encode(), 0, 0))
 
     # --- input ----------------------------------------------------------------------------
@@ -172,6 +188,9 @@ class Service:
             self.counters.ignored_source += 1
             return
         self.stream_seen[kind] = now
+        boot_ms = getattr(m, "time_boot_ms", None)
+        if isinstance(boot_ms, int):
+            self.boot_s = boot_ms / 1000.0
         handler = getattr(self, f"_on_{kind.lower()}", None)
         if handler is not None:
             try:
@@ -217,7 +236,7 @@ class Service:
 
     def _on_global_position_int(self, m, now: float) -> None:
         t = m.time_boot_ms / 1000.0
-        if self.position.reported and not self.position.valid(self.own.streak):
+        if self.position.word() is False:
             self.counters.reject("GLOBAL_POSITION_INT: position not valid yet (autopilot)")
             return
         vel = (m.vx / 100.0, m.vy / 100.0, m.vz / 100.0)
@@ -331,13 +350,20 @@ class Service:
         d = self.avoidance.decide(
             state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen,
         )  # fmt: skip
+        self.last_decision = (keys, d)
         avoiding = bool(d.avoiding[0])
+        command = {"heading_deg": round(math.degrees(float(d.command.psi_c[0])) % 360, 1) % 360,
+                   "alt_m": round(float(d.command.h_c[0]), 1),
+                   "airspeed_mps": round(float(d.command.va_c[0]), 2)}  # fmt: skip
         if avoiding != self.avoiding:
             n = int((d.level[0] == RA).sum())
             if avoiding:
-                self.report("ra", f"RA: resolving {n} threat(s)", mav.MAV_SEVERITY_ALERT)
+                k = int(d.threat[0])
+                threat = track_name(keys[k]) if k >= 0 else None
+                self.report("ra", f"RA: {threat or n} ({n} threat(s))", mav.MAV_SEVERITY_ALERT,
+                            threat=threat, command=command)  # fmt: skip
             else:
-                self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE)
+                self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE, command=command)
             self.avoiding = avoiding
         self._report_threats(keys, pos, vel, d.level[0], now)
         res = Resolution(
@@ -365,6 +391,9 @@ class Service:
                 continue
             if level > prev:
                 log.warning("%s %s: %s", "RA" if level == RA else "TA", *key)
+                if level == TA:
+                    self.report("ta", f"TA: {track_name(key)}", mav.MAV_SEVERITY_WARNING,
+                                threat=track_name(key))  # fmt: skip
             if now - self.last_collision_report.get(key, -math.inf) < 1.0:
                 continue
             self.last_collision_report[key] = now
@@ -406,8 +435,6 @@ class Service:
         self.send(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID,
                                                 0, 0, mav.MAV_STATE_ACTIVE, 3))  # fmt: skip
         self.profile.check_timeouts(now)
-        if self.tlog:
-            self.tlog.flush()
         if now - self.stats_written_s >= self.cfg.stats_period_s:
             self.stats_written_s = now
             self.write_stats()

@@ -33,18 +33,24 @@ class PositionStatus:
     gps_fix_type: int | None = None
     home: bool = False  # HOME_POSITION seen (reported, not required)
 
-    @property
-    def reported(self) -> bool:
-        return self.estimator_ok is not None or self.gps_fix_type is not None
+    def word(self) -> bool | None:
+        """The autopilot's word on its fixes: True when its estimator has an absolute
+        horizontal position, or its GPS a 3D fix and it has set home (ArduPlane's
+        position before its EKF aligns: 9 s to 21 s after boot in the recording);
+        False when what it reports rules that out; None when it reports nothing that
+        decides (no estimator, no home, and no GPS or a GPS with a 3D fix)."""
+        gps_ok = self.gps_fix_type is None or self.gps_fix_type >= FIX_3D
+        if self.estimator_ok or (self.home and gps_ok):
+            return True
+        if self.estimator_ok is False or not gps_ok:
+            return False
+        return None
 
     def valid(self, streak: int) -> bool:
-        """Whether fixes may be used: by the autopilot's word where it gives one
-        (estimator and GPS both, as far as each is reported), else after
-        FALLBACK_FIXES consecutive consistent fixes (``streak``)."""
-        if not self.reported:
-            return streak >= FALLBACK_FIXES
-        gps_ok = self.gps_fix_type is None or self.gps_fix_type >= FIX_3D
-        return self.estimator_ok is not False and gps_ok
+        """Whether fixes may be used: the autopilot's word, else (an autopilot that
+        says nothing) FALLBACK_FIXES consecutive consistent fixes (``streak``)."""
+        word = self.word()
+        return word if word is not None else streak >= FALLBACK_FIXES
 
 
 @dataclass

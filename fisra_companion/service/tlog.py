@@ -11,15 +11,15 @@ from pathlib import Path
 
 
 class Tlog:
+    """Unbuffered: each record is one append, so a record never splits (two
+    services may share a file) and a killed service loses nothing."""
+
     def __init__(self, path: str | Path):
-        self.file = open(path, "ab")  # noqa: SIM115 (closed by close())
+        self.file = open(path, "ab", buffering=0)  # noqa: SIM115 (closed by close())
 
     def write(self, frame: bytes, wall_s: float | None = None) -> None:
         usec = int((time.time() if wall_s is None else wall_s) * 1e6)
         self.file.write(struct.pack(">Q", usec) + bytes(frame))
-
-    def flush(self) -> None:
-        self.file.flush()
 
     def close(self) -> None:
         self.file.close()

@@ -244,7 +244,7 @@ class Sitl:
 
     def _send_streams(self, now_wall: float) -> None:
         t = self.t_s
-        boot_ms = int(t * 1000) & 0xFFFFFFFF
+        boot_ms = round(t * 1000) & 0xFFFFFFFF  # t is a multiple of dt, up to float error
         s = self.state
         send_adsb = t + 1e-9 >= self.next_adsb_s
         if send_adsb:
