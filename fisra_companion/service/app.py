@@ -29,6 +29,7 @@ from fisra_companion.core.detection import RA, TA
 from fisra_companion.core.dynamics import Command, Limits
 from fisra_companion.core.geometry import relative
 from fisra_companion.fis import FIS
+from fisra_companion.geo import geodetic_to_ned
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import (
     POS_HORIZ_ABS,
@@ -36,7 +37,7 @@ from fisra_companion.service.ownship import (
     Ownship,
     PositionStatus,
 )
-from fisra_companion.service.profiles import ArduPlaneProfile, Px4Profile, Resolution
+from fisra_companion.service.profiles import Profile, Resolution
 from fisra_companion.service.streams import MSG_IDS, Streams
 from fisra_companion.service.tlog import Tlog
 from fisra_companion.service.traffic import TrafficTable
@@ -59,6 +60,8 @@ def _is_traffic(data: bytes) -> bool:
 
 
 LOG_PERIOD_S = 10.0  # a rejection reason is logged at most this often
+STATUSTEXT_CHARS = 50  # MAVLink's STATUSTEXT text field
+STATUSTEXT_PREFIX = "FISRA: "
 
 
 @dataclass
@@ -121,19 +124,15 @@ class Service:
             (cfg.target_system, cfg.target_component or 1) if cfg.target_system else None
         )
         acfg = AvoidanceConfig(thresholds=cfg.thresholds, decision_period_s=1.0 / cfg.decision_rate_hz,
-                               clear_s=cfg.clear_s, smoothing_s=cfg.smoothing_s, min_alt_m=cfg.min_alt_m,
+                               clear_s=cfg.clear_s, smoothing_s=cfg.smoothing_s,
+                               min_alt_m=cfg.min_alt_m + cfg.min_alt_margin_m,
                                track_timeout_s=cfg.track_timeout_s, escape=cfg.escape)  # fmt: skip
         self.avoidance = Avoidance(fis, 1, acfg)
         self.limits = Limits(
             v_min_mps=cfg.v_min_mps, v_max_mps=cfg.v_max_mps, climb_max_mps=cfg.climb_max_mps
         )
-        profile_cls = Px4Profile if cfg.profile == "px4" else ArduPlaneProfile
-        kw = (
-            {"origin": lambda: (self.own.origin, self.own.north_m, self.own.east_m)}
-            if cfg.profile == "px4"
-            else {}
-        )
-        self.profile = profile_cls(cfg, self.send, lambda: self.target or (1, 1), self.report, **kw)
+        self.profile = Profile(cfg, self.send, lambda: self.target or (1, 1), self.report, cfg.profile,
+                               lambda: (self.own.origin, self.own.north_m, self.own.east_m))  # fmt: skip
         self.next_decision_s = -math.inf
         self.avoiding = False
         self.telemetry_lost = False
@@ -158,17 +157,27 @@ class Service:
             self.tlog.write(msg.get_msgbuf())
 
     def report(
-        self, event: str, text: str, severity: int = mav.MAV_SEVERITY_WARNING, **fields
+        self,
+        event: str,
+        text: str,
+        severity: int = mav.MAV_SEVERITY_WARNING,
+        detail: str | None = None,
+        **fields,
     ) -> None:
-        """A state change: one log line, one JSON line (with ``fields``), one STATUSTEXT."""
-        log.warning("%s", text)
+        """A state change: one log line, one JSON line (with ``fields``), one STATUSTEXT.
+        ``text`` is what the pilot reads on the GCS, at most STATUSTEXT_CHARS with its
+        prefix; ``detail``, the long form, goes to the log line and the JSON only."""
+        log.warning("%s", detail or text)
         doc = {"t_wall": round(time.time(), 3), "t_vehicle": round(self.boot_s, 3),
-               "event": event, "text": text, **fields}  # fmt: skip
+               "event": event, "text": text, **({"detail": detail} if detail else {}), **fields}  # fmt: skip
         if self.events:
             self.events.write(json.dumps(doc) + "\n")
         for listener in self.listeners:
             listener(doc)
-        self.send(mav.MAVLink_statustext_message(severity, f"FISRA: {text}"[:50].encode(), 0, 0))
+        line = f"{STATUSTEXT_PREFIX}{text}"
+        if len(line) > STATUSTEXT_CHARS:  # a bug, not a pilot's problem: never cut silently
+            log.error("STATUSTEXT over %d characters, cut: %r", STATUSTEXT_CHARS, line)
+        self.send(mav.MAVLink_statustext_message(severity, line[:STATUSTEXT_CHARS].encode(), 0, 0))
 
     # --- input ----------------------------------------------------------------------------
 
@@ -306,11 +315,27 @@ class Service:
     def _on_nav_controller_output(self, m, now: float) -> None:
         # The mission's waypoint, remembered while the autopilot flies it (not our GUIDED targets).
         if (
-            self.own.mode != self.cfg.guided_mode
+            self.own.mode != self.profile.control_mode
             and not self.profile.commanding
             and math.isfinite(m.alt_error)
         ):
             self.own.remember_target(m.target_bearing, m.wp_dist, m.alt_error)
+
+    def _on_position_target_global_int(self, m, now: float) -> None:
+        # PX4 sends no NAV_CONTROLLER_OUTPUT for a fixed-wing: its mission's current
+        # position setpoint is the target, while it flies the mission (docs/px4.md).
+        nav_seen = now - self.stream_seen.get("NAV_CONTROLLER_OUTPUT", -math.inf) < 5.0
+        if nav_seen or self.profile.commanding or self.own.origin is None or m.type_mask & 0b111:
+            return
+        if m.coordinate_frame == mav.MAV_FRAME_GLOBAL_INT and self.home_amsl_m is not None:
+            alt = m.alt - self.home_amsl_m
+        elif m.coordinate_frame == mav.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT:
+            alt = m.alt
+        else:
+            return  # terrain frames: no height above home to fly to
+        if math.isfinite(alt) and abs(m.lat_int) <= 900_000_000 and abs(m.lon_int) <= 1_800_000_000:
+            n, e, _ = geodetic_to_ned(self.own.origin, m.lat_int / 1e7, m.lon_int / 1e7, 0.0)
+            self.own.target_ne, self.own.target_alt_m = (float(n), float(e)), float(alt)
 
     def _on_command_ack(self, m, now: float) -> None:
         if m.command == mav.MAV_CMD_SET_MESSAGE_INTERVAL:
@@ -444,7 +469,7 @@ class Service:
         fix = self.own.fix_wall_s
         if fix is not None and now - fix > self.cfg.telemetry_timeout_s and not self.telemetry_lost:
             self.telemetry_lost = True
-            self.report("telemetry", f"ownship telemetry silent for {now - fix:.1f} s: not commanding",
+            self.report("telemetry", f"telemetry silent {now - fix:.1f} s: not commanding",
                         mav.MAV_SEVERITY_CRITICAL)  # fmt: skip
         if self.streams.started_at is not None:
             self.streams.tick(now)

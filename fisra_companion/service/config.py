@@ -26,7 +26,9 @@ class ServiceConfig:
     ack_timeout_s: float = 1.5
     clear_s: float = 3.0  # RA-free time before clear of conflict
     smoothing_s: float = 1.0
-    min_alt_m: float = 30.0  # never command below this height above home
+    min_alt_m: float = 30.0  # a floor not to cross [m above home]; see min_alt_margin_m
+    min_alt_margin_m: float = 10.0  # altitudes are commanded at least this far above min_alt_m
+    mode_timeout_s: float = 2.0  # a requested mode not shown by HEARTBEAT this long: ask again
     v_min_mps: float = 15.0  # the aircraft's limits (commands are clamped inside)
     v_max_mps: float = 35.0
     climb_max_mps: float = 8.0
@@ -46,7 +48,7 @@ class ServiceConfig:
         False  # re-take control in the same conflict after the pilot took it
     )
     guided_mode: int = 15  # ArduPlane GUIDED
-    px4_offboard_mode: int = 6 << 16  # PX4 custom mode: main mode OFFBOARD
+    px4_offboard_mode: int = 6 << 16  # PX4 custom mode (HEARTBEAT encoding): main mode OFFBOARD
 
 
 _CHOICES = {

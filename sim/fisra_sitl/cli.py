@@ -46,6 +46,12 @@ def build_parser() -> Parser:
         "--gps-noise", type=float, default=0.0, metavar="M", help="1-sigma position noise"
     )
     p.add_argument(
+        "--autopilot",
+        choices=["arduplane", "px4"],
+        default="arduplane",
+        help="whose MAVLink every aircraft speaks (docs/px4.md; default arduplane)",
+    )
+    p.add_argument(
         "--gps-delay",
         type=float,
         default=0.0,
@@ -78,7 +84,8 @@ def _run(args) -> int:
     key = read_signing_key(args.signing_key, private=False) if args.signing_key else None
     sitl = Sitl(scenario, speedup=args.speedup, base_port=args.port, truth=args.truth and Path(args.truth),
                 out_url=args.out, duration_s=args.duration, seed=args.seed, faults=faults, signing_key=key,
-                log=lambda m: print(m, file=sys.stderr), gps_delay_s=args.gps_delay)  # fmt: skip
+                log=lambda m: print(m, file=sys.stderr), gps_delay_s=args.gps_delay,
+                autopilot=args.autopilot)  # fmt: skip
     return sitl.run()
 
 

@@ -5,6 +5,9 @@ Aircraft k (0-based) is system id k+1 (or its ``sysid``) and sends to
 127.0.0.1:BASE+k; whoever answers on that socket commands it. Aircraft with
 ``avoidance: false`` have no endpoint and fly AUTO. Sim time drives
 everything, ``time_boot_ms`` included; wall-clock pacing is ``speedup`` x.
+``autopilot: px4`` makes every vehicle speak PX4's MAVLink (vehicle.py), and
+``gps_delay_s`` boots each as the recordings show (before the fix: ArduPlane
+sends 0/0 and drift, PX4 no position at all).
 """
 
 from __future__ import annotations
@@ -30,13 +33,15 @@ from fisra_companion.core.dynamics import Command, Gains
 from fisra_companion.core.sensing import RadarConfig, ned_to_frd, radar_sees
 from fisra_companion.geo import DEFAULT_ORIGIN, Origin, geodetic_to_ned, ned_to_geodetic
 from fisra_companion.scenario import Scenario
-from fisra_sitl.vehicle import AUTO, CIRCLE, GUIDED, LOITER, RTL, STREAMS, Vehicle
+from fisra_sitl.vehicle import ONLY, STREAMS, Vehicle
 
 LOITER_RADIUS_M = 80.0
 # ArduPlane before and after the fix (shared/reference/arduplane/arduplane-boot.tlog).
 GPS_FIX_TYPE = 6
 EKF_FLAGS_BEFORE_FIX = 0x400  # EKF_UNINITIALIZED
 EKF_FLAGS_FIXED = 0x33F  # attitude, velocities, positions (EKF_POS_HORIZ_ABS 0x10 among them)
+PX4_ESTIMATOR_BEFORE_FIX = 0x0  # no ESTIMATOR_POS_HORIZ_ABS
+PX4_ESTIMATOR_FIXED = 0x7FF & ~0x400  # attitude, velocities, positions (0x10 among them)
 ZERO_FIX_S = 2.0  # lat/lon exactly 0/0 this long, then dead reckoning drifting near 0/0
 ICAO_BASE = 0xF10000  # ICAO addresses of simulated aircraft: ICAO_BASE + index
 
@@ -116,6 +121,7 @@ class Sitl:
         signing_key: bytes | None = None,
         log=print,
         gps_delay_s: float = 0.0,
+        autopilot: str = "arduplane",
     ):
         self.sc = scenario
         self.speedup = speedup
@@ -136,10 +142,11 @@ class Sitl:
             if not a.avoidance:
                 continue
             url = out_url if (k == 0 and out_url) else f"udpout:127.0.0.1:{base_port + k}"
-            streams = frozenset(
-                n for n in STREAMS if n != "OBSTACLE_DISTANCE_3D" or "radar" in a.sensors
-            )
-            v = Vehicle(k, a.sysid or k + 1, a.v_min_mps, a.v_max_mps, streams)
+            # ArduPlane streams no OBSTACLE_DISTANCE_3D: only an aircraft with radar does here.
+            other = set().union(*(o for name, o in ONLY.items() if name != autopilot))
+            streams = frozenset(n for n in STREAMS if n not in other
+                                and (n != "OBSTACLE_DISTANCE_3D" or "radar" in a.sensors))  # fmt: skip
+            v = Vehicle(k, a.sysid or k + 1, a.v_min_mps, a.v_max_mps, streams, autopilot)
             self.vehicles[k] = (v, Link(url, v.sysid, faults, self.rng, signing_key))
         self.t_s = 0.0
         self.rows: list[tuple] = []
@@ -175,9 +182,9 @@ class Sitl:
         for k, (veh, _) in self.vehicles.items():
             here_h, here_v = float(self.state.h[0, k]), float(self.state.v_a[0, k])
             g = veh.guided
-            if veh.mode == AUTO:
+            if veh.behaviour == "mission":
                 continue
-            if veh.mode == GUIDED:
+            if veh.behaviour == "guided":
                 if g.alt_m is None:
                     g.alt_m = here_h
                 if g.airspeed_mps is None:
@@ -197,9 +204,9 @@ class Sitl:
                         else self._loiter(k, veh.loiter_centre)
                     )
                 psi[0, k], h[0, k], v[0, k] = heading, g.alt_m, g.airspeed_mps
-            elif veh.mode in (LOITER, CIRCLE):
+            elif veh.behaviour == "loiter":
                 psi[0, k], h[0, k], v[0, k] = self._loiter(k, veh.loiter_centre), here_h, here_v
-            elif veh.mode == RTL:
+            elif veh.behaviour == "rtl":
                 n, e = self._here(k)
                 psi[0, k] = (
                     math.atan2(-e, -n)
@@ -218,6 +225,9 @@ class Sitl:
             self.state, self._commands(desired), b.limits, self.gains, b.dt_s
         )
         self.t_s += b.dt_s
+        for k, (veh, _) in self.vehicles.items():
+            if veh.autopilot == "px4":
+                veh.px4_watch_offboard(self.t_s, self._here(k))
 
     def record_truth(self) -> None:
         if self.t_s + 1e-9 < self.next_truth_s:
@@ -225,7 +235,7 @@ class Sitl:
         self.next_truth_s += 0.1
         s = self.state
         guided = [
-            k in self.vehicles and self.vehicles[k][0].mode == GUIDED
+            k in self.vehicles and self.vehicles[k][0].behaviour == "guided"
             for k in range(self.sc.n_aircraft)
         ]
         self.rows.append((self.t_s, s.p_n[0].copy(), s.p_e[0].copy(), s.p_d[0].copy(), s.v_a[0].copy(),
@@ -261,19 +271,26 @@ class Sitl:
             vel = s.velocity_ned()[0, k]
             hdg = math.degrees(wrap_2pi(float(s.psi[0, k])))
             base_mode = mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | mav.MAV_MODE_FLAG_SAFETY_ARMED
-            if veh.mode == GUIDED:
+            if veh.behaviour == "guided":
                 base_mode |= mav.MAV_MODE_FLAG_GUIDED_ENABLED
-            elif veh.mode == AUTO:
+            elif veh.behaviour == "mission":
                 base_mode |= mav.MAV_MODE_FLAG_AUTO_ENABLED
-            out = []
+            px4 = veh.autopilot == "px4"
+            out = [
+                mav.MAVLink_statustext_message(mav.MAV_SEVERITY_CRITICAL, n.encode())
+                for n in veh.notices
+            ]
+            veh.notices.clear()
             if veh.due("HEARTBEAT", t):
-                out.append(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_FIXED_WING, mav.MAV_AUTOPILOT_ARDUPILOTMEGA,
-                                                         base_mode, veh.mode, mav.MAV_STATE_ACTIVE, 3))  # fmt: skip
+                autopilot = mav.MAV_AUTOPILOT_PX4 if px4 else mav.MAV_AUTOPILOT_ARDUPILOTMEGA
+                status = mav.MAV_STATE_UNINIT if px4 and not fixed else mav.MAV_STATE_ACTIVE
+                out.append(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_FIXED_WING, autopilot,
+                                                         base_mode, veh.mode, status, 3))  # fmt: skip
             if veh.due("SYS_STATUS", t):
                 out.append(
                     mav.MAVLink_sys_status_message(0, 0, 0, 500, 12600, -1, 90, 0, 0, 0, 0, 0, 0)
                 )
-            if veh.due("GLOBAL_POSITION_INT", t):
+            if veh.due("GLOBAL_POSITION_INT", t) and (fixed or not px4):  # PX4: none before the fix
                 out.append(mav.MAVLink_global_position_int_message(
                     boot_ms, round(float(lat) * 1e7), round(float(lon) * 1e7), round(float(alt) * 1000),
                     round(-float(d) * 1000), round(vel[0] * 100), round(vel[1] * 100),
@@ -285,8 +302,12 @@ class Sitl:
             if veh.due("VFR_HUD", t):
                 out.append(mav.MAVLink_vfr_hud_message(float(s.v_a[0, k]), float(math.hypot(vel[0], vel[1])),
                                                        int(hdg) % 360, 50, float(alt), float(-vel[2])))  # fmt: skip
-            if veh.due("NAV_CONTROLLER_OUTPUT", t):
+            if "NAV_CONTROLLER_OUTPUT" in veh.streams and veh.due("NAV_CONTROLLER_OUTPUT", t):
                 out.append(self._nav_output(k, veh))
+            setpoint = "POSITION_TARGET_GLOBAL_INT"
+            flying_mission = veh.behaviour == "mission" and fixed
+            if setpoint in veh.streams and veh.due(setpoint, t) and flying_mission:
+                out.append(self._mission_setpoint(k, boot_ms))
             out += self._position_status(veh, t, fixed, lat, lon, alt, vel)
             for m in out:
                 link.send(m, now_wall)
@@ -312,9 +333,16 @@ class Sitl:
                 round(float(alt) * 1000), 121, 200, round(math.hypot(vel[0], vel[1]) * 100),
                 round(math.degrees(wrap_2pi(math.atan2(vel[1], vel[0]))) * 100) % 36000,
                 10 if fixed else 0))  # fmt: skip
-        if veh.due("EKF_STATUS_REPORT", t):
+        if "EKF_STATUS_REPORT" in veh.streams and veh.due("EKF_STATUS_REPORT", t):
             flags = EKF_FLAGS_FIXED if fixed else EKF_FLAGS_BEFORE_FIX
             out.append(mav.MAVLink_ekf_status_report_message(flags, 0.01, 0.01, 0.01, 0.01, 0.0))
+        if "ESTIMATOR_STATUS" in veh.streams and veh.due("ESTIMATOR_STATUS", t):
+            flags = PX4_ESTIMATOR_FIXED if fixed else PX4_ESTIMATOR_BEFORE_FIX
+            out.append(
+                mav.MAVLink_estimator_status_message(
+                    usec, flags, 0.1, 0.1, 0.1, 0.1, 0.0, 0.0, 1.0, 1.0
+                )
+            )
         if fixed and veh.due("HOME_POSITION", t):
             o = self.origin
             out.append(mav.MAVLink_home_position_message(
@@ -322,21 +350,29 @@ class Sitl:
                 0.0, 0.0, 0.0, [1.0, 0.0, 0.0, 0.0], 0.0, 0.0, 0.0, usec))  # fmt: skip
         return out
 
+    def _mission_setpoint(self, k: int, boot_ms: int):
+        """PX4's current mission setpoint: the aircraft's target, AMSL (frame GLOBAL_INT)."""
+        tgt = self.batch.targets_ned[0, k]
+        lat, lon, alt = ned_to_geodetic(self.origin, tgt[0], tgt[1], tgt[2])
+        nan = float("nan")
+        return mav.MAVLink_position_target_global_int_message(
+            boot_ms, mav.MAV_FRAME_GLOBAL_INT, 0, round(float(lat) * 1e7), round(float(lon) * 1e7),
+            float(alt), nan, nan, nan, nan, nan, nan, nan, nan)  # fmt: skip
+
     def _nav_output(self, k: int, veh: Vehicle):
         s, tgt = self.state, self.batch.targets_ned[0, k]
         n, e, h = (*self._here(k), float(s.h[0, k]))
-        if veh.mode == GUIDED and veh.guided.position_ne is None:
+        guided = veh.behaviour == "guided"
+        if guided and veh.guided.position_ne is None:
             bearing = math.degrees(
                 veh.guided.heading_rad if veh.guided.heading_rad is not None else float(s.psi[0, k])
             )
             dist, alt_err = 0.0, (veh.guided.alt_m or h) - h
         else:
-            to = veh.guided.position_ne if veh.mode == GUIDED else (tgt[0], tgt[1])
+            to = veh.guided.position_ne if guided else (tgt[0], tgt[1])
             bearing = math.degrees(math.atan2(to[1] - e, to[0] - n))
             dist = math.hypot(to[0] - n, to[1] - e)
-            alt_err = (
-                veh.guided.alt_m if veh.mode == GUIDED and veh.guided.alt_m is not None else -tgt[2]
-            ) - h
+            alt_err = (veh.guided.alt_m if guided and veh.guided.alt_m is not None else -tgt[2]) - h
         b = round(math.degrees(wrap_pi(math.radians(bearing))))
         return mav.MAVLink_nav_controller_output_message(
             math.degrees(float(s.phi[0, k])), math.degrees(float(s.gamma[0, k])), b, b,
@@ -396,19 +432,22 @@ class Sitl:
                     mav.MAV_FRAME_GLOBAL_INT,
                 ):
                     p[6] = m.z - self.origin.alt_m  # AMSL -> above home
-            result = veh.command(m.command, p, here, self._to_ne)
-            veh.count(f"cmd:{m.command}:{result}")
-            link.send(
-                mav.MAVLink_command_ack_message(
-                    m.command, result, 0, 0, m.get_srcSystem(), m.get_srcComponent()
-                ),
-                now_wall,
-            )
+            if veh.autopilot == "px4" and m.command == mav.MAV_CMD_DO_SET_MODE:
+                results = veh.px4_set_mode(p, here, self.t_s)
+            else:
+                results = [veh.command(m.command, p, here, self._to_ne)]
+            for result in results:
+                veh.count(f"cmd:{m.command}:{result}")
+                link.send(mav.MAVLink_command_ack_message(m.command, result, 0, 0, m.get_srcSystem(),
+                                                          m.get_srcComponent()), now_wall)  # fmt: skip
         elif kind == "SET_MODE":
             veh.set_mode(int(m.custom_mode), here)
         elif kind == "REQUEST_DATA_STREAM":
             veh.request_data_stream(m.req_stream_id, m.req_message_rate, m.start_stop)
-        elif kind == "SET_POSITION_TARGET_GLOBAL_INT" and veh.mode == GUIDED:
+        elif kind == "SET_POSITION_TARGET_GLOBAL_INT" and (
+            veh.behaviour == "guided" or veh.autopilot == "px4"  # PX4 takes them in any mode
+        ):
+            veh.setpoint_s = self.t_s
             mask = m.type_mask
             if not mask & 0b111:  # position given
                 veh.guided.position_ne = self._to_ne(m.lat_int / 1e7, m.lon_int / 1e7)

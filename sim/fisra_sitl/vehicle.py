@@ -1,5 +1,8 @@
 """One simulated autopilot's MAVLink side: modes, GUIDED targets, stream rates,
-commands and their ACKs, with ArduPlane's rules (SPEC §4).
+commands and their ACKs, with ArduPlane's rules (SPEC §4), or PX4's where the
+vehicle's ``autopilot`` is ``px4`` (shared/reference/px4/: packed custom
+modes, DO_SET_MODE as main and sub-mode, OFFBOARD only with a live setpoint
+stream, left when the stream stops).
 
 The vehicle's physics is not here: the SITL steps every aircraft together
 with the shared dynamics core and asks each vehicle for its command.
@@ -11,6 +14,8 @@ import math
 from dataclasses import dataclass, field
 
 from pymavlink.dialects.v20 import ardupilotmega as mav
+
+from fisra_companion.service.modes import PX4_LOITER, PX4_MISSION, PX4_OFFBOARD, Modes
 
 # ArduPlane custom modes (PLANE_MODE).
 MANUAL, CIRCLE, FBWA, AUTO, RTL, LOITER, GUIDED = 0, 1, 5, 10, 11, 12, 15
@@ -30,16 +35,34 @@ STREAMS = {
     "GPS_RAW_INT": mav.MAV_DATA_STREAM_EXTENDED_STATUS,
     "EKF_STATUS_REPORT": mav.MAV_DATA_STREAM_EXTRA3,
     "HOME_POSITION": None,  # once at the fix, then every 10 s
+    "ESTIMATOR_STATUS": None,  # PX4's, instead of EKF_STATUS_REPORT
+    "POSITION_TARGET_GLOBAL_INT": None,  # PX4's mission setpoint, instead of NAV_CONTROLLER_OUTPUT
 }
+# Each autopilot's own: what the other does not send.
+ONLY = {"arduplane": {"EKF_STATUS_REPORT", "NAV_CONTROLLER_OUTPUT"},
+        "px4": {"ESTIMATOR_STATUS", "POSITION_TARGET_GLOBAL_INT"}}  # fmt: skip
 MSG_IDS = {
     "HEARTBEAT": 0, "SYS_STATUS": 1, "GLOBAL_POSITION_INT": 33, "ATTITUDE": 30, "VFR_HUD": 74,
     "NAV_CONTROLLER_OUTPUT": 62, "ADSB_VEHICLE": 246, "OBSTACLE_DISTANCE_3D": 11037,
-    "GPS_RAW_INT": 24, "EKF_STATUS_REPORT": 193, "HOME_POSITION": 242,
+    "GPS_RAW_INT": 24, "EKF_STATUS_REPORT": 193, "HOME_POSITION": 242, "ESTIMATOR_STATUS": 230,
+    "POSITION_TARGET_GLOBAL_INT": 87,
 }  # fmt: skip
 DEFAULT_INTERVAL_S = {name: 1.0 for name in STREAMS} | {
     "OBSTACLE_DISTANCE_3D": 0.1,
     "HOME_POSITION": 10.0,
 }
+# What each mode makes the aircraft fly (the server's physics step).
+BEHAVIOUR = {
+    "arduplane": {
+        AUTO: "mission",
+        GUIDED: "guided",
+        LOITER: "loiter",
+        CIRCLE: "loiter",
+        RTL: "rtl",
+    },
+    "px4": {PX4_MISSION: "mission", PX4_OFFBOARD: "guided", PX4_LOITER: "loiter"},
+}
+OFFBOARD_LOSS_S = 1.0  # PX4's COM_OF_LOSS_T: setpoints older than this are no stream
 GUIDED_ONLY = (
     mav.MAV_CMD_GUIDED_CHANGE_SPEED,
     mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE,
@@ -66,12 +89,27 @@ class Vehicle:
     # What it streams: like ArduPlane, SET_MESSAGE_INTERVAL for anything else is DENIED
     # (ArduPlane does not stream OBSTACLE_DISTANCE_3D: an aircraft without radar here).
     streams: frozenset[str] = frozenset(STREAMS)
-    mode: int = AUTO
+    autopilot: str = "arduplane"  # arduplane | px4
+    mode: int = AUTO  # the HEARTBEAT's custom_mode, in the autopilot's encoding
     guided: Guided = field(default_factory=Guided)
     loiter_centre: tuple[float, float] = (0.0, 0.0)
     interval_s: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_INTERVAL_S))
     next_due_s: dict[str, float] = field(default_factory=lambda: {n: 0.0 for n in STREAMS})
     counts: dict[str, int] = field(default_factory=dict)
+    setpoint_s: float = -math.inf  # PX4: vehicle time of the last position setpoint
+    notices: list[str] = field(default_factory=list)  # STATUSTEXTs to send (PX4's words)
+
+    def __post_init__(self):
+        if self.autopilot == "px4" and self.mode == AUTO:
+            self.mode = PX4_MISSION
+
+    @property
+    def behaviour(self) -> str:
+        """mission | guided | loiter | rtl | hold (wings level: MANUAL, FBWA, ...)."""
+        return BEHAVIOUR[self.autopilot].get(self.mode, "hold")
+
+    def offboard_live(self, t_s: float) -> bool:
+        return t_s - self.setpoint_s <= OFFBOARD_LOSS_S
 
     def count(self, key: str) -> None:
         self.counts[key] = self.counts.get(key, 0) + 1
@@ -79,20 +117,42 @@ class Vehicle:
     # --- modes -----------------------------------------------------------------------
 
     def set_mode(self, mode: int, here_ne: tuple[float, float]) -> bool:
-        if mode not in MODE_NAMES:
+        if self.autopilot == "arduplane" and mode not in MODE_NAMES:
             return False
-        if mode != self.mode and mode in (GUIDED, LOITER, CIRCLE):
+        behaviour = BEHAVIOUR[self.autopilot].get(mode, "hold")
+        if mode != self.mode and behaviour in ("guided", "loiter"):
             self.loiter_centre = here_ne
-        if mode == GUIDED and self.mode != GUIDED:
+        if behaviour == "guided" and self.behaviour != "guided" and self.autopilot == "arduplane":
             self.guided = Guided()  # entering GUIDED: loiter until told otherwise
         self.mode = mode
         return True
+
+    def px4_set_mode(self, p: list[float], here_ne, t_s: float) -> list[int]:
+        """DO_SET_MODE as PX4 answers it: the COMMAND_ACK results it sends. PX4 ACKs
+        ACCEPTED at once, and then TEMPORARILY_REJECTED if the mode cannot be had."""
+        mode = Modes("px4").from_set_mode(p[0], p[1], p[2])
+        if mode is None:
+            self.notices.append("Unsupported main mode")
+            return [mav.MAV_RESULT_ACCEPTED, mav.MAV_RESULT_TEMPORARILY_REJECTED]
+        if mode == PX4_OFFBOARD and not self.offboard_live(t_s):
+            self.notices.append("Switching to Offboard is currently not available")
+            return [mav.MAV_RESULT_ACCEPTED, mav.MAV_RESULT_TEMPORARILY_REJECTED]
+        self.set_mode(mode, here_ne)
+        return [mav.MAV_RESULT_ACCEPTED]
+
+    def px4_watch_offboard(self, t_s: float, here_ne) -> None:
+        """PX4 leaves OFFBOARD when the setpoint stream stops (to AUTO.LOITER here)."""
+        if self.mode == PX4_OFFBOARD and not self.offboard_live(t_s):
+            self.notices.append("Offboard signal lost")
+            self.set_mode(PX4_LOITER, here_ne)
 
     # --- commands --------------------------------------------------------------------
 
     def command(self, cmd: int, p: list[float], here_ne, to_ne, frame: int | None = None) -> int:
         """Apply a COMMAND_LONG/INT; returns the MAV_RESULT ArduPlane would give.
         ``p`` are params 1-7 (for COMMAND_INT, 5-7 are x, y, z already scaled)."""
+        if cmd in GUIDED_ONLY and self.autopilot == "px4":
+            return mav.MAV_RESULT_UNSUPPORTED  # ArduPlane's commands
         if cmd in GUIDED_ONLY and self.mode != GUIDED:
             return mav.MAV_RESULT_FAILED
         if cmd == mav.MAV_CMD_GUIDED_CHANGE_HEADING:
@@ -129,7 +189,8 @@ class Vehicle:
         if cmd == mav.MAV_CMD_SET_MESSAGE_INTERVAL:
             name = next((n for n, i in MSG_IDS.items() if i == int(p[0])), None)
             if name is None or name not in self.streams:
-                return mav.MAV_RESULT_DENIED
+                # As each answers a message it does not stream (recordings: 11037).
+                return mav.MAV_RESULT_FAILED if self.autopilot == "px4" else mav.MAV_RESULT_DENIED
             us = p[1]
             self.interval_s[name] = (
                 DEFAULT_INTERVAL_S[name] if us == 0 else (math.inf if us < 0 else us / 1e6)
