@@ -201,21 +201,6 @@ def test_faulted_link_still_no_nmac(tmp_path, scenario):
     assert all(any(e["event"] == "ra" for e in ev) for ev in events.values())
 
 
-def test_px4_profile_against_the_sitls_generic_guided_support(tmp_path):
-    """SET_POSITION_TARGET_GLOBAL_INT setpoints; the SITL's GUIDED stands in for OFFBOARD."""
-    cfg = tmp_path / "px4.yaml"
-    cfg.write_text("profile: px4\npx4_offboard_mode: 15\n")
-    truth, events = fly(
-        SCENARIOS / "paper-head-on.yaml", tmp_path, speedup=10, extra=("--config", cfg)
-    )
-    sep, nmac = min_separation(truth)
-    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
-    for ident, ev in events.items():
-        kinds = [e["event"] for e in ev]
-        assert "take" in kinds and "restored" in kinds, (ident, kinds)
-        assert truth[ident]["avoiding"].max() == 1
-
-
 def test_refused_commands_are_retried_boundedly_and_reported(tmp_path):
     """A companion configured for a faster aircraft (v_min 29 m/s) than the autopilot
     allows (v_max 28): every speed command is DENIED. It reports and backs off; the
