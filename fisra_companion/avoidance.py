@@ -20,10 +20,11 @@ nearest`` keeps the paper's choice (the nearest threat) for comparison.
    the flown candidate's worst normalised miss is predicted under ESCAPE_BELOW
    and adding the ``vertical`` baseline's climb or descent to its turn and speed
    is predicted to do better, that is flown, and held until clear of conflict,
-   whatever sensor sees the threat. Its sense is chosen at onset and held; it reverses only toward
-   the pair's tie-break (``baselines.coordinated_sense``), so that two aircraft
-   that both avoid, without a data link, take opposite senses and do not
-   reverse together. ``escape: none`` is the paper's FIS alone.
+   whatever sensor sees the threat. Its sense is chosen at onset and held; it
+   reverses only toward the pair's tie-break (``baselines.coordinated_sense``),
+   so that two aircraft that both avoid, without a data link, take opposite
+   senses and do not reverse together. Its descents stop at ``min_alt_m``, in
+   the predictions as in flight. ``escape: none`` is the paper's FIS alone.
 
 Nothing here assumes that an intruder will manoeuvre: an ADS-B track says
 only where it is. Every prediction holds the intruder's velocity (as DAIDALUS,

@@ -57,7 +57,7 @@ def test_intruder_outside_radar_fov_is_seen_only_by_adsb():
     for radar, adsb, expect in [(True, False, False), (False, True, True), (True, True, True)]:
         sensors = SimulatedSensors(np.full((1, 2), radar), np.full((1, 2), adsb), active, active,
                                    RadarConfig(), AdsbConfig(), seed=0)  # fmt: skip
-        _, _, seen, _ = sensors.perceive(0.0, state(400.0))
+        _, _, seen = sensors.perceive(0.0, state(400.0))
         assert bool(seen[0, 0, 1]) is expect, (radar, adsb)
     # And straight ahead the radar alone sees it.
     sensors = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0)
@@ -79,7 +79,7 @@ def test_tracks_coast_for_the_timeout_then_are_dropped():
     radar = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0,
                              track_timeout_s=5.0)  # fmt: skip
     assert radar.perceive(0.0, state(400.0, 0.0))[2][0, 0, 1]  # dead ahead, coming south
-    pos, _, seen, _ = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
+    pos, _, seen = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
     assert seen[0, 0, 1]
     assert pos[0, 0, 1, :2] == pytest.approx([340.0, 0.0])  # where it would be by now
     assert not radar.perceive(5.5, state(290.0, 600.0))[2][0, 0, 1]  # 5.5 s unseen: dropped
