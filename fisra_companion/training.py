@@ -74,9 +74,11 @@ class GaSettings:
     validate_every: int = 5
     # Every genome is flown with the vertical escape (as the service flies it) and
     # without it (the paper's method, and the FIS if the escape is configured off);
-    # its cost is the mean. Trained with the escape only, release 5's first file left
-    # 0.665 of the 5,000-encounter conflicts in NMACs alone, and the paper's head-on.
+    # its cost is the mean weighted by ``escape_weights``. Trained with the escape only,
+    # release 5's first file left 0.665 of the 5,000-encounter conflicts in NMACs
+    # alone, and the paper's head-on; with equal weights, validation paths were 29-31 %.
     escapes: tuple[str, ...] = ("vertical", "none")
+    escape_weights: tuple[float, ...] = (1.0, 0.2)
     # The vertical/horizontal weight W_h (eq. 32-33) whose rules are also seeded at
     # each of its terms, so the first population holds all-vertical to all-horizontal
     # variants of the start FIS: a turn-only start rarely finds climbs by mutation.
@@ -218,14 +220,15 @@ def simulate_population(
 
 def population_fitness(model, genes, scenarios, baseline, fitness, cfgs) -> np.ndarray:
     """Mean encounter cost per individual, over the scenarios and over ``cfgs`` (one
-    AvoidanceConfig or several, each flown in full); a pure function (safe to distribute)."""
-    cfgs = (cfgs,) if isinstance(cfgs, AvoidanceConfig) else tuple(cfgs)
+    AvoidanceConfig, or (config, weight) pairs, each flown in full: the weighted mean);
+    a pure function (safe to distribute)."""
+    cfgs = ((cfgs, 1.0),) if isinstance(cfgs, AvoidanceConfig) else tuple(cfgs)
     genes = np.asarray(genes, dtype=float)
     costs = [
         [mean_cost(rs, baseline, fitness) for rs in simulate_population(model, genes, scenarios, c)]
-        for c in cfgs
+        for c, _ in cfgs
     ]
-    return np.mean(np.array(costs), axis=0)
+    return np.average(np.array(costs), axis=0, weights=[w for _, w in cfgs])
 
 
 def mean_cost(results: list[dict], baseline: list[dict], fitness: str) -> float:
@@ -234,9 +237,12 @@ def mean_cost(results: list[dict], baseline: list[dict], fitness: str) -> float:
     )
 
 
-def fitness_configs(settings: GaSettings) -> tuple[AvoidanceConfig, ...]:
-    """The configurations every genome is flown in (``GaSettings.escapes``)."""
-    return tuple(AvoidanceConfig(escape=e) for e in settings.escapes)
+def fitness_configs(settings: GaSettings) -> tuple[tuple[AvoidanceConfig, float], ...]:
+    """(configuration, weight) of each flight of a genome (``GaSettings.escapes``)."""
+    return tuple(
+        (AvoidanceConfig(escape=e), w)
+        for e, w in zip(settings.escapes, settings.escape_weights, strict=True)
+    )
 
 
 def baseline_results(scenarios: list[Scenario]) -> list[dict]:
@@ -435,14 +441,13 @@ def train(
             if validation and (gen % settings.validate_every == 0 or gen == settings.generations):
                 best = tools.selBest(pop, 1)[0]
                 flown = [simulate_population(start, np.array([best], dtype=float), validation, c)[0]
-                         for c in cfgs]  # fmt: skip
+                         for c, _ in cfgs]  # fmt: skip
                 # The figures are those of the first configuration (as the service flies).
                 v = {"generation": gen, **summary(flown[0], val_baseline)}
                 if len(cfgs) > 1:
                     v["alone"] = summary(flown[1], val_baseline)
-                v["fitness"] = float(
-                    np.mean([mean_cost(r, val_baseline, settings.fitness) for r in flown])
-                )
+                costs = [mean_cost(r, val_baseline, settings.fitness) for r in flown]
+                v["fitness"] = float(np.average(costs, weights=[w for _, w in cfgs]))
                 state["validation"].append(v)
                 if v["fitness"] < state.get("selected_fitness", np.inf):
                     state.update(selected_genes=list(best), selected_fitness=v["fitness"],
