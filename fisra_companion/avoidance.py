@@ -23,8 +23,7 @@ nearest`` keeps the paper's choice (the nearest threat) for comparison.
    whatever sensor sees the threat. Its sense is chosen at onset and held; it
    reverses only toward the pair's tie-break (``baselines.coordinated_sense``),
    so that two aircraft that both avoid, without a data link, take opposite
-   senses and do not reverse together. Its descents stop at ``min_alt_m``, in
-   the predictions as in flight. ``escape: none`` is the paper's FIS alone.
+   senses and do not reverse together. ``escape: none`` is the paper's FIS alone.
 
 Nothing here assumes that an intruder will manoeuvre: an ADS-B track says
 only where it is. Every prediction holds the intruder's velocity (as DAIDALUS,
@@ -322,34 +321,28 @@ class Avoidance:
         # intruder that avoids too, the turns the two FIS commands make compatible
         # stay, and the vertical senses are made opposite below.
         wanted = Command(fis.psi_c, sit.desired.h_c[r], fis.va_c)
-
-        def escape(sense) -> Command:
-            # Never below the floor: a descent that the floor stops is predicted as such,
-            # or the escape dives onto it beneath a descending intruder.
-            cmd = baselines.vertical_command(wanted, h, sense)
-            return Command(cmd.psi_c, np.maximum(cmd.h_c, self.cfg.min_alt_m), cmd.va_c)
-
+        step = np.full(r.shape, baselines.VERTICAL_STEP_M)
         up, down = (
-            self._worst_miss(sit, r, (cmd := escape(s)), np.abs(cmd.h_c - h)) for s in (1.0, -1.0)
+            self._worst_miss(sit, r, baselines.vertical_command(wanted, h, s), step)
+            for s in (1.0, -1.0)
         )
-        # The sense is chosen at onset, as the ``vertical`` baseline chooses it but on
-        # these predictions (the floor and the level-off in them, against everything
-        # perceived): the larger miss, and within TIE_MISS the pair's tie-break. Then it
-        # is held: chosen anew each cycle, two aircraft that each see the other climb
-        # both reverse, in step, and meet (seen in the SITL, where radar velocities are
-        # estimated). It reverses when the other sense is clearly better against
-        # everything perceived (a new threat, or an intruder that moved), but only to
-        # the sense the pair's tie-break gives it: two aircraft that find themselves in
-        # the same sense would otherwise both reverse, in step, again.
-        own_pos, int_pos = sit.own_pos[r], sit.int_pos[r, c]
-        tie = baselines.coordinated_sense(own_pos, int_pos, ESCAPE_TIE_M)
-        onset = np.where(
-            np.abs(up - down) < baselines.TIE_MISS, tie, np.where(up >= down, 1.0, -1.0)
-        )
+        # The sense is chosen at onset, against the threat, with the TCAS-like
+        # coordination of the ``vertical`` baseline, and then held: chosen anew each
+        # cycle, two aircraft that each see the other climb both reverse, in step, and
+        # meet (seen in the SITL, where radar velocities are estimated). It reverses
+        # when the other sense is clearly better against everything perceived (a new
+        # threat, or an intruder that moved), but only to the sense the pair's
+        # tie-break gives it: two aircraft that find themselves in the same sense
+        # would otherwise both reverse, in step, again.
+        own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
+        vol = self.detector.ra
+        onset = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], wanted,
+                                         self.gains.k_h, vol.dmod_m, vol.zthr_m, ESCAPE_TIE_M)  # fmt: skip
         worse = np.where(held > 0, down - up, up - down) > ESCAPE_REVERSE_BY
-        flip = (held != 0) & worse & (tie == -held)
+        coordinated = baselines.coordinated_sense(own_pos, int_pos, ESCAPE_TIE_M) == -held
+        flip = (held != 0) & worse & coordinated
         sense = np.where(held == 0, onset, np.where(flip, -held, held))
-        vert = escape(sense)
+        vert = baselines.vertical_command(wanted, h, sense)
         vert_miss = np.where(sense > 0, up, down)
         e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
         self.escape_sense[r] = np.where(e, sense, 0.0)

@@ -72,13 +72,6 @@ class GaSettings:
     elite: int = 2
     fitness: str = "normalised"
     validate_every: int = 5
-    # Every genome is flown with the vertical escape (as the service flies it) and
-    # without it (the paper's method, and the FIS if the escape is configured off);
-    # its cost is the mean weighted by ``escape_weights``. Trained with the escape only,
-    # release 5's first file left 0.665 of the 5,000-encounter conflicts in NMACs
-    # alone, and the paper's head-on; with equal weights, validation paths were 29-31 %.
-    escapes: tuple[str, ...] = ("vertical", "none")
-    escape_weights: tuple[float, ...] = (1.0, 0.2)
     # The vertical/horizontal weight W_h (eq. 32-33) whose rules are also seeded at
     # each of its terms, so the first population holds all-vertical to all-horizontal
     # variants of the start FIS: a turn-only start rarely finds climbs by mutation.
@@ -218,30 +211,14 @@ def simulate_population(
     return [res[i * n_sc : (i + 1) * n_sc] for i in range(n_ind)]
 
 
-def population_fitness(model, genes, scenarios, baseline, fitness, cfgs) -> np.ndarray:
-    """Mean encounter cost per individual, over the scenarios and over ``cfgs`` (one
-    AvoidanceConfig, or (config, weight) pairs, each flown in full: the weighted mean);
-    a pure function (safe to distribute)."""
-    cfgs = ((cfgs, 1.0),) if isinstance(cfgs, AvoidanceConfig) else tuple(cfgs)
-    genes = np.asarray(genes, dtype=float)
-    costs = [
-        [mean_cost(rs, baseline, fitness) for rs in simulate_population(model, genes, scenarios, c)]
-        for c, _ in cfgs
-    ]
-    return np.average(np.array(costs), axis=0, weights=[w for _, w in cfgs])
-
-
-def mean_cost(results: list[dict], baseline: list[dict], fitness: str) -> float:
-    return float(
-        np.mean([encounter_cost(r, b, fitness) for r, b in zip(results, baseline, strict=True)])
-    )
-
-
-def fitness_configs(settings: GaSettings) -> tuple[tuple[AvoidanceConfig, float], ...]:
-    """(configuration, weight) of each flight of a genome (``GaSettings.escapes``)."""
-    return tuple(
-        (AvoidanceConfig(escape=e), w)
-        for e, w in zip(settings.escapes, settings.escape_weights, strict=True)
+def population_fitness(model, genes, scenarios, baseline, fitness, cfg) -> np.ndarray:
+    """Mean encounter cost per individual; a pure function (safe to distribute)."""
+    results = simulate_population(model, np.asarray(genes, dtype=float), scenarios, cfg)
+    return np.array(
+        [
+            np.mean([encounter_cost(r, b, fitness) for r, b in zip(rs, baseline, strict=True)])
+            for rs in results
+        ]
     )
 
 
@@ -362,11 +339,11 @@ def train(
             creator.create("FisraIndividual", list, fitness=creator.FisraFitness)
         fis0 = FIS(start)
         genome = Genome.of(fis0, settings.sigma_frac)
-        cfgs = fitness_configs(settings)
+        cfg = AvoidanceConfig()
         baseline = baseline_results(train_scenarios)
         val_baseline = baseline_results(validation) if validation else []
         evaluate = (evaluator_factory or Evaluator)(
-            start, train_scenarios, baseline, settings.fitness, cfgs
+            start, train_scenarios, baseline, settings.fitness, cfg
         )
 
         toolbox = base.Toolbox()
@@ -440,14 +417,10 @@ def train(
             state["logbook"].append(entry)
             if validation and (gen % settings.validate_every == 0 or gen == settings.generations):
                 best = tools.selBest(pop, 1)[0]
-                flown = [simulate_population(start, np.array([best], dtype=float), validation, c)[0]
-                         for c, _ in cfgs]  # fmt: skip
-                # The figures are those of the first configuration (as the service flies).
-                v = {"generation": gen, **summary(flown[0], val_baseline)}
-                if len(cfgs) > 1:
-                    v["alone"] = summary(flown[1], val_baseline)
-                costs = [mean_cost(r, val_baseline, settings.fitness) for r in flown]
-                v["fitness"] = float(np.average(costs, weights=[w for _, w in cfgs]))
+                res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
+                v = {"generation": gen, **summary(res, val_baseline)}
+                v["fitness"] = float(np.mean([encounter_cost(r, b, settings.fitness)
+                                              for r, b in zip(res, val_baseline, strict=True)]))  # fmt: skip
                 state["validation"].append(v)
                 if v["fitness"] < state.get("selected_fitness", np.inf):
                     state.update(selected_genes=list(best), selected_fitness=v["fitness"],
@@ -542,13 +515,12 @@ def write_report(state: dict, out_dir: Path) -> list[Path]:
     curve = out_dir / "fitness.png"
     fig.savefig(curve)
     plt.close(fig)
-    lines = ["| generation | NMAC | NMAC without | risk ratio | induced NMAC | collisions | median extra path [%] | NMAC without the escape | fitness |",
-             "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    lines = ["| generation | NMAC | NMAC without | risk ratio | induced NMAC | collisions | median extra path [%] | fitness |",
+             "|---|---|---|---|---|---|---|---|"]  # fmt: skip
     for v in state["validation"]:
         mark = " (selected)" if v["generation"] == state.get("selected_generation") else ""
-        alone = v["alone"]["nmac"] if "alone" in v else "-"
         lines.append(f"| {v['generation']}{mark} | {v['nmac']} | {v['nmac_without']} | {v['risk_ratio']:.3f} | "
-                     f"{v['induced_nmac']} | {v['collisions']} | {v['median_extra_path_pct']:.2f} | {alone} | "
+                     f"{v['induced_nmac']} | {v['collisions']} | {v['median_extra_path_pct']:.2f} | "
                      f"{v.get('fitness', float('nan')):.4f} |")  # fmt: skip
     table = out_dir / "validation.md"
     table.write_text("\n".join(lines) + "\n")
