@@ -27,12 +27,15 @@ from fisra_companion.core.detection import detector
 Tracks = dict[str, dict[str, np.ndarray]]
 
 
-def closest_pair(tracks: Tracks) -> tuple[str, str, int, bool]:
-    """(id a, id b, sample index of their closest approach, any NMAC) over every
-    pair; the closest is by slant range."""
+def closest_pair(tracks: Tracks, avoids: set[str] | None = None) -> tuple[str, str, int, bool]:
+    """(id a, id b, sample index of their closest approach, any NMAC) over the pairs
+    with an aircraft in ``avoids`` (every pair when it is empty or None), as the
+    evaluation counts them: two blind aircraft are no logic's business. The closest
+    is by slant range."""
     best = (np.inf, "", "", 0)
     nmac = False
-    for a, b in combinations(tracks, 2):
+    pairs = [(a, b) for a, b in combinations(tracks, 2) if not avoids or {a, b} & avoids]
+    for a, b in pairs or combinations(tracks, 2):
         h, v = metrics.track_separation(tracks[a], tracks[b])
         k = int(np.argmin(np.hypot(h, v)))
         nmac |= bool(metrics.NMAC.contains(h, v).any())
@@ -78,7 +81,7 @@ def draw(
         raise ValueError(f"{path}: an encounter figure needs two aircraft, got {len(tracks)}")
     avoids = avoids if avoids is not None else {i for i, c in tracks.items() if c["avoiding"].any()}
     colours = {i: f"C{k % 10}" for k, i in enumerate(tracks)}
-    a, b, k, nmac = closest_pair(tracks)
+    a, b, k, nmac = closest_pair(tracks, avoids)
     h, v = metrics.track_separation(tracks[a], tracks[b])
     t_pair = tracks[a]["t_s"][: h.size]
     ra = detector(thresholds).ra

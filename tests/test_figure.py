@@ -38,6 +38,9 @@ def test_closest_pair_finds_the_nmac():
     a = {"t_s": t, "north_m": 100 * t - 500, "east_m": t * 0, "alt_m": t * 0 + 100}
     b = {"t_s": t, "north_m": -100 * t + 500, "east_m": t * 0 + 10, "alt_m": t * 0 + 110}
     assert figure.closest_pair({"far": far, "a": a, "b": b}) == ("a", "b", 5, True)
+    # Only pairs with an aircraft that avoids, as the evaluation counts them.
+    a_, b_, _, nmac = figure.closest_pair({"far": far, "a": a, "b": b}, avoids={"far"})
+    assert "far" in (a_, b_) and not nmac  # the a-b NMAC is between two blind aircraft
 
 
 def test_eval_plots_the_closest_and_report_embeds_them(tmp_path):
