@@ -127,6 +127,30 @@ def test_jump_check_rejects_one_bogus_fix_and_never_latches():
     assert any("position reset" in e["text"] for e in sent)
 
 
+def test_withdrawn_validity_hands_control_back():
+    """The EKF loses its absolute position mid-resolution: the service, blind now,
+    restores the remembered mode at once and stops deciding."""
+    svc = offline_service()
+    sent = []
+    svc.send = sent.append
+    svc.profile.send = sent.append
+    ekf = lambda flags: mav.MAVLink_ekf_status_report_message(flags, 0, 0, 0, 0, 0)  # noqa: E731
+    for m in (ekf(0x33F), fix(-35.0, 149.0, 1.0)):
+        m._header = mav.MAVLink_header(0, srcSystem=1, srcComponent=1)
+        svc.handle(m, 1.0)
+    assert svc.position_valid
+    svc.profile.state, svc.profile.remembered_mode = "active", 10
+    m = ekf(0x400)
+    m._header = mav.MAVLink_header(0, srcSystem=1, srcComponent=1)
+    svc.handle(m, 2.0)
+    assert not svc.position_valid and svc.profile.state == "idle"
+    modes = [x.param2 for x in sent if x.get_type() == "COMMAND_LONG" and x.command == 176]
+    assert modes == [10.0]  # DO_SET_MODE back to AUTO
+    decisions = svc.counters.decisions
+    svc.handle(fix(-35.0, 149.0, 2.1), 2.1)
+    assert svc.counters.decisions == decisions
+
+
 def test_streams_fall_back_only_for_what_was_refused():
     sent = []
     s = Streams(sent.append, lambda: (1, 1))

@@ -294,6 +294,8 @@ class Service:
             self.position_valid = False
             self.own.forget()
             self.traffic.tracks.clear()
+            # Blind now: a resolution in progress goes back to the autopilot's own mode.
+            self.profile.release()
             self.report(
                 "position", "no position: autopilot says invalid", mav.MAV_SEVERITY_CRITICAL
             )
