@@ -219,7 +219,7 @@ def encounter(
             equip[0] = Equip(True, equip[0].adsb_out, sensors)
             equip[1] = Equip(k.avoidance, k.adsb_out, equip[1].sensors, manned)
     while True:
-        doc = geometry(name, rng, cls, equip, conflict, symmetric)
+        doc = geometry(name, rng, cls, equip, conflict, symmetric, mix.weights)
         if min_start_separation(doc) >= MIN_START_M:
             return doc
 
@@ -284,9 +284,8 @@ def geometry(
         beyond = lambda: float(rng.uniform(1000, 2000))  # noqa: E731
     manned = [] if isinstance(equip, str) else [e.manned for e in equip]
     is_manned = lambda k: k < len(manned) and manned[k]  # noqa: E731
-    limits = {k: v for k, v in weights.manned_limits}
-    v_min = lambda k: limits["v_min_mps"] if is_manned(k) else Limits.v_min_mps  # noqa: E731
     extra = lambda k: dict(weights.manned_limits) if is_manned(k) else {}  # noqa: E731
+    v_min = lambda k: extra(k).get("v_min_mps", Limits.v_min_mps)  # noqa: E731
 
     def v(k: int) -> float:
         return float(rng.uniform(*weights.manned_mps)) if is_manned(k) else uav_v()
