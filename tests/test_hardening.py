@@ -119,7 +119,8 @@ def test_fuzz_100k_datagrams_then_still_alive_and_identical(tmp_path):
     ap.heartbeat()
     time.sleep(0.5)
     ap.heartbeat()
-    msgs = ap.messages(3.0)
+    # Asked one at a time, each after 1 s without an answer (this autopilot never answers).
+    msgs = ap.messages(7.0)
     kinds = {m.get_type() for m in msgs}
     assert "HEARTBEAT" in kinds
     hb = next(m for m in msgs if m.get_type() == "HEARTBEAT")
@@ -145,7 +146,7 @@ def test_absurd_values_are_rejected_per_field_and_never_tracked(tmp_path):
     ap.heartbeat()
     ap.messages(0.5)
     t = 1000
-    for _ in range(5):
+    for _ in range(12):  # an autopilot that reports no position status: 10 consistent fixes first
         ap.position(t)
         t += 100
     send = ap.conn.mav

@@ -20,18 +20,18 @@ provenance:
     fitness: normalised
     validate_every: 5
     seed_output: w_h
-  fitness: {name: normalised, start: 7.493988, best: 5.237031}
-  training_scenarios: {count: 60, sha256: dffde0a8fb3d76313685bfa1d74266a5f8ccea651d974fcbc56fbaf697be41b6}
+  fitness: {name: normalised, start: 4.086212, best: 1.335196}
+  training_scenarios: {count: 40, sha256: df7332b2e9b2199cad0bd699235bb90429bea9f396681b7bca2848b10fd4a20d}
   validation:
     generation: 40
     encounters: 100
-    nmac: 14
+    nmac: 5
     nmac_without: 100
-    risk_ratio: 0.14
+    risk_ratio: 0.05
     induced_nmac: 0
-    collisions: 16
-    median_extra_path_pct: 2.874652363104426
-    fitness: 4.103952816559566
+    collisions: 8
+    median_extra_path_pct: 3.78757364508722
+    fitness: 2.103233991228828
   command: fisra train --scenarios configs/scenarios/train --validation configs/scenarios/validation --seed 1 --generations
     40 --population 24 --workers 2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
@@ -56,26 +56,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-180, -173.6050331334503, -60, 7.854091940226277]
+      params: [-153.84162947132836, -153.84162947132836, -60, 3.962490167936899]
     - name: Ahead
       type: triangle
-      params: [-60, 0, 60]
+      params: [-60, 0, 64.71856800850908]
     - name: Right
       type: trapezoid
-      params: [-31.332540154884615, 17.31457796517645, 213.40058640085243, 216.6067802558671]
+      params: [13.566874322539869, 60, 192.49909398122193, 224.80714994342935]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -176.9667417547759, -90, -12.246698424475579]
+      params: [-210.88015679533234, -140.14998919911272, -90, -21.199928902247418]
     - name: Zero
       type: triangle
-      params: [-90, -11.168858501508556, 89.68450487287937]
+      params: [-113.16776906510728, 64.1928604648588, 90]
     - name: Positive
       type: trapezoid
-      params: [-29.635488152182013, 90, 180, 221.63264184557937]
+      params: [-34.218317225911036, 67.9475732032513, 161.57851227796706, 189.9686702262718]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -83,20 +83,20 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -0.9161333866291277, -0.5, 0.14698843962138275]
+      params: [-0.9368597057095683, -0.8034683759189317, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.4938460487513023, -0.03801689736620173, 0.43492881283297014]
+      params: [-0.3158127445106503, 0, 0.48093272157579625]
     - name: Right
       type: trapezoid
-      params: [0, 0.4541528891866042, 1, 1.1241565114644203]
+      params: [0, 0.28609341670878063, 1, 1.1556414707208256]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
@@ -104,13 +104,13 @@ systems:
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
     then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Left}
 - name: A2
   description: 'the paper''s Table 1: horizontal threat from relative heading and distance'
   inputs:
@@ -120,26 +120,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -161.81526346440234, -90, 13.159293399788424]
+      params: [-252.47612626646156, -180, -106.65571614084817, 9.102401684208628]
     - name: Zero
       type: triangle
-      params: [-90, -32.83315991753811, 87.18894134917687]
+      params: [-90, -20.457718732119982, 51.79947237820429]
     - name: Positive
       type: trapezoid
-      params: [0, 90, 196.87275575202202, 205.90674202649714]
+      params: [-24.901292400205964, 101.59786867146495, 180, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 300, 570.5891845906134]
+      params: [0, 12.647889120566397, 294.9201482874446, 604.9861500599429]
     - name: Medium
       type: triangle
-      params: [310.9018148419261, 600, 690.3503657535807]
+      params: [300, 652.0468530109355, 926.0956722778104]
     - name: High
       type: trapezoid
-      params: [640.9045650637039, 770.2288425499005, 1163.0737494729738, 1200]
+      params: [600, 912.7898499249392, 991.9430147856197, 1068.8496527729458]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -147,20 +147,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.052588537331652835, 0.25, 0.5]
+      params: [-0.07345707496871526, 0.01861005809826425, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.4420899311286152, 0.8586047691156738]
+      params: [0.26895291501359175, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9923043107564467, 1.103982886870285]
+      params: [0.39699661451849005, 0.75, 0.9874860061345165, 1.084671345094882]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {rel_heading_deg: Negative, d_h_m: Low}
     then: {a_threat: High}
   - if: {rel_heading_deg: Negative, d_h_m: Medium}
-    then: {a_threat: Medium}
+    then: {a_threat: Low}
   - if: {rel_heading_deg: Negative, d_h_m: High}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Low}
@@ -168,9 +168,9 @@ systems:
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Zero, d_h_m: High}
-    then: {a_threat: High}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
-    then: {a_threat: Low}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Positive, d_h_m: High}
@@ -183,26 +183,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -1, -0.5, 0]
+      params: [-1.1383723974548676, -1, -0.6724028823077881, 0]
     - name: Zero
       type: triangle
-      params: [-0.442305009635502, -0.02823812219126033, 0.40787556508923306]
+      params: [-0.5, 0.22961884192025273, 0.3642387962233151]
     - name: Right
       type: trapezoid
-      params: [0.0011264492423000887, 0.5, 1.129402061225052, 1.2565326655829623]
+      params: [-0.04162733420864909, 0.4124872730523049, 1, 1.0742545665349088]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-180, -127.80204074019711, -90, -23.224615094748756]
+      params: [-226.2151478778161, -180, -110.92303905133579, 40.03162322157969]
     - name: Zero
       type: triangle
-      params: [-99.76734470667058, 0, 51.037218164910435]
+      params: [-66.079742902123, 3.91802430737254, 85.97320759770105]
     - name: Positive
       type: trapezoid
-      params: [-7.220811298417639, 104.89477611407797, 160.5594424222495, 180]
+      params: [-63.513883604278476, 90, 169.2363739374898, 191.40869806882358]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -210,18 +210,18 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -1, -0.5, -0.30742467485127556]
+      params: [-1, -1, -0.5, 0]
     - name: Zero
       type: triangle
-      params: [-0.5177710779315432, -0.08493124792850426, 0.5]
+      params: [-0.5, 0, 0.6048783037659171]
     - name: Right
       type: trapezoid
-      params: [0.012162566246340004, 0.5, 0.9131590379190647, 0.971549477168692]
+      params: [0.0025918495541890803, 0.7071298982014143, 1, 1.0615833565712145]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_geom_sense: Left, desired_turn_deg: Negative}
-    then: {a_sense: Zero}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Left, desired_turn_deg: Zero}
     then: {a_sense: Left}
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
@@ -229,15 +229,15 @@ systems:
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
-    then: {a_sense: Right}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
-    then: {a_sense: Right}
-  - if: {a_geom_sense: Right, desired_turn_deg: Zero}
     then: {a_sense: Left}
+  - if: {a_geom_sense: Right, desired_turn_deg: Zero}
+    then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Positive}
-    then: {a_sense: Zero}
+    then: {a_sense: Right}
 - name: A3
   description: 'heading change: the sense, larger when close'
   inputs:
@@ -246,26 +246,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1304543301853436, -1, -0.5, 0.01110785957513416]
+      params: [-1.0664938510616906, -1, -0.5682844511317287, 0.05858115018553356]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.5]
+      params: [-0.7690283090097414, -0.11521065020247526, 0.39619114250775467]
     - name: Right
       type: trapezoid
-      params: [0, 0.4696924834548627, 0.9159395166137352, 1.0555147300014274]
+      params: [-0.09795756605162322, 0.5, 0.749518504277155, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 15.749079637810429, 346.9049408457498, 416.8936910854458]
+      params: [19.301384039641185, 30.978513160361395, 254.94155255007414, 740.3306333958968]
     - name: Medium
       type: triangle
-      params: [150.70967621982783, 600.2478651225933, 900]
+      params: [300, 706.9130965228914, 868.9669212788274]
     - name: High
       type: trapezoid
-      params: [653.1453741413417, 900, 1200, 1378.865320668806]
+      params: [600, 954.478800608919, 1200, 1200]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -274,22 +274,22 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-93.2740664758709, -90, -45, -7.621386948812379]
+      params: [-90, -90, -64.2222097871431, 0]
     - name: Zero
       type: triangle
-      params: [-45, 0, 30.428716031919894]
+      params: [-50.35014617689477, 5.560309411864652, 45]
     - name: Right
       type: trapezoid
-      params: [0, 38.98284558961771, 90, 90]
+      params: [0, 45, 82.65419203194526, 90]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_sense: Left, d_h_m: Low}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Left}
   - if: {a_sense: Left, d_h_m: Medium}
     then: {dpsi_ca_deg: Left}
   - if: {a_sense: Left, d_h_m: High}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Low}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: Medium}
@@ -301,7 +301,7 @@ systems:
   - if: {a_sense: Right, d_h_m: Medium}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
 - name: A4
   description: slow the closure when the threat is high and closing
   inputs:
@@ -310,26 +310,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07137517008340864, 0, 0.3193211401614393, 0.45513589683412414]
+      params: [0, 0.02508490511165826, 0.3072450910738696, 0.5334402350161027]
     - name: Medium
       type: triangle
-      params: [0.13748239913684307, 0.5390759005138205, 0.712532523435534]
+      params: [0.25, 0.37074382728115557, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7866039973779537, 1.011986090549131, 1.0379400795935494]
+      params: [0.4394103848627865, 0.75, 1, 1]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-60, -55.605819119309444, -21.791998003730455, 7.614254562873121]
+      params: [-66.0661797534457, -62.55371384964761, -25.65097742287045, -12.849319387992884]
     - name: Zero
       type: triangle
-      params: [-20, 0, 22.166134260711093]
+      params: [-24.88389679675633, 3.50063892797499, 20]
     - name: Positive
       type: trapezoid
-      params: [2.4512624547900255, 20, 60, 60]
+      params: [-3.230935086521755, 10.066749119173732, 50.12988427635703, 61.21419220259725]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -338,30 +338,30 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-10.712135520135275, -8.259208514176875, -2.865800643588915, 1.6404726573546085]
+      params: [-11.292392156921286, -9.242573095089154, -3.741665571055922, -0.42699567762250257]
     - name: Zero
       type: triangle
-      params: [-3.54813408747128, 0.7232693315362829, 5.722376569491798]
+      params: [-5, 0.15145906445144314, 5.865765966160913]
     - name: Increase
       type: trapezoid
-      params: [0, 5, 6.832820575003, 10]
+      params: [0.5028609534069389, 5, 10, 10.413210817786595]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_threat: Low, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: Low, v_x_mps: Zero}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Positive}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: High, v_x_mps: Negative}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: High, v_x_mps: Zero}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: High, v_x_mps: Positive}
@@ -375,26 +375,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-290.1039134777157, -272.2927071745253, -96.46965297930299, 0]
+      params: [-353.62860731804415, -300, -60, 36.1902734183526]
     - name: Level
       type: triangle
-      params: [-60, 17.75852810603571, 87.45931582126539]
+      params: [-178.8949566943138, 0, 92.20388885661083]
     - name: Below
       type: trapezoid
-      params: [3.3310286122757304, 60, 231.5632398290143, 248.73749247925957]
+      params: [16.14095295837283, 66.28396849292227, 300, 340.7796118966224]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-240.5231215986313, -177.77789530975122, -50, 0]
+      params: [-225.65250138494076, -212.0446806862817, -50, 0]
     - name: Zero
       type: triangle
-      params: [-50, 50, 96.6765913384803]
+      params: [-50, -46.888395227037066, 8.886256533629606]
     - name: Positive
       type: trapezoid
-      params: [-31.08497669136256, 50, 197.5188691509296, 210.620225195429]
+      params: [0, 50, 200, 216.46347924273329]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -402,13 +402,13 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1, -0.8447796416659523, -0.36249723642093507, 0.09210388596721841]
+      params: [-1.133031955285971, -1, -0.5, -0.0896376553995629]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.5]
+      params: [-0.6674101905902834, 0, 0.5]
     - name: Climb
       type: trapezoid
-      params: [-0.021552204199404526, 0.5528577318751658, 1.1202466152093373, 1.204929840782599]
+      params: [-0.10101995973673449, 0.5876317342968846, 1.0004138330854078, 1.0875412234859425]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -419,17 +419,17 @@ systems:
   - if: {d_v_m: Above, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Negative}
-    then: {b_sense: Zero}
+    then: {b_sense: Descend}
   - if: {d_v_m: Level, dh_target_m: Zero}
-    then: {b_sense: Climb}
+    then: {b_sense: Zero}
   - if: {d_v_m: Level, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Negative}
-    then: {b_sense: Climb}
+    then: {b_sense: Zero}
   - if: {d_v_m: Below, dh_target_m: Zero}
-    then: {b_sense: Descend}
-  - if: {d_v_m: Below, dh_target_m: Positive}
     then: {b_sense: Climb}
+  - if: {d_v_m: Below, dh_target_m: Positive}
+    then: {b_sense: Zero}
 - name: B2
   description: vertical threat from separation and vertical closure
   inputs:
@@ -439,26 +439,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 6.5796406111010075, 75, 201.86336980413643]
+      params: [1.8734626982956155, 14.097726043255793, 45.399376395584355, 150]
     - name: Medium
       type: triangle
-      params: [75, 150, 225]
+      params: [79.96970855290147, 170.41639900865238, 225]
     - name: High
       type: trapezoid
-      params: [175.11171019315387, 243.34277093235872, 296.91833010358096, 317.1002537661966]
+      params: [163.2057731942211, 207.94873328481575, 300, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.766705569837548, -11.000686171022647, -2.5686483419425827, 0]
+      params: [-10.703981189964203, -10, -2.309461521189792, 0]
     - name: Zero
       type: triangle
-      params: [-1.8521309156258265, 0, 3]
+      params: [-3, -0.46544198403664666, 2.8406307845799965]
     - name: Positive
       type: trapezoid
-      params: [0.288889849386386, 3.488198857182586, 9.64036209761834, 12.784705059071765]
+      params: [1.1018685565441424, 1.83055074849998, 8.845431080816267, 12.051796442238532]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -466,34 +466,34 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.01085354479606416, 0.07311182627554766, 0.27790696524943603, 0.4145226642651294]
+      params: [0, 0.06528661949527613, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.40971921123443905, 0.40971921123443905, 0.827648194614174]
+      params: [0.25, 0.5, 0.759716855784035]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 0.9336983964982164, 0.9719195443807682]
+      params: [0.48113927315832955, 0.7361874631648861, 1, 1.0936819032282195]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
-    then: {b_threat: High}
+    then: {b_threat: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {b_threat: Low}
+    then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
-    then: {b_threat: Low}
+    then: {b_threat: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {b_threat: High}
+    then: {b_threat: Medium}
 - name: B3
   description: 'altitude change: the sense, scaled by the threat'
   inputs:
@@ -502,25 +502,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.052098241004973, -1.026292659069861, -0.2298347088117242, 0.04256167020032708]
+      params: [-1.0705609349567144, -1, -0.37843955582984545, -0.2275362143632629]
     - name: Zero
       type: triangle
-      params: [-0.5520534176795092, 0, 0.628405282074912]
+      params: [-0.5, -0.03754561811715096, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [-0.06133009529950691, 0.7203405103145504, 0.9273161044533978, 1.0009944315666879]
+      params: [0, 0.5185346484553146, 0.6714905891804888, 0.8782623836172216]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.05584116874376212, 0.0773989516312528, 0.2690942551336003, 0.5]
+      params: [-0.13599959087070929, -0.06685477479985372, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.6874322146839736]
+      params: [0.20322775604315937, 0.5, 0.6455102858107558]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7409723451813601, 0.9927854292944145, 0.9957079386794718]
+      params: [0.4194728814870312, 0.8006990964593905, 0.8709573037083128, 1.1225946671063691]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -529,13 +529,13 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-150, -129.716723328392, -77.53007848686734, 23.847067259582442]
+      params: [-158.4719396011714, -126.74006138706382, -50.33107500804316, -7.863461978185518]
     - name: Zero
       type: triangle
-      params: [-123.14802870791294, -27.710688901676825, 84.1793245988845]
+      params: [-75, -1.7904906023896014, 71.13356140826394]
     - name: Up
       type: trapezoid
-      params: [0, 73.58983885815714, 150, 150]
+      params: [16.975236067723873, 88.34344152755396, 154.89028855113688, 165.5096679314074]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -544,15 +544,15 @@ systems:
   - if: {b_sense: Descend, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: High}
-    then: {dh_ca_m: Down}
-  - if: {b_sense: Zero, b_threat: Low}
     then: {dh_ca_m: Up}
+  - if: {b_sense: Zero, b_threat: Low}
+    then: {dh_ca_m: Zero}
   - if: {b_sense: Zero, b_threat: Medium}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Zero, b_threat: High}
-    then: {dh_ca_m: Zero}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: Low}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: High}
@@ -565,26 +565,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.0648032573591154, 0.1666514372427648, 0.6529360995977657]
+      params: [-0.14272298254694887, 0.0319905560088408, 0.3270460285736878, 0.44678771654771215]
     - name: Medium
       type: triangle
-      params: [0.2902714903899954, 0.5989792502583681, 0.6365316794607494]
+      params: [0.1870889165397799, 0.5569394708939492, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5116761725203561, 0.7895076462515398, 0.8717127489876177, 1.0363092541051928]
+      params: [0.48781816859519106, 0.75, 1, 1.0688174656996605]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.236409097650824, -10, -3, 0.15337320939496601]
+      params: [-10.89992996646826, -10.224907129659497, -5.481523677560858, 0]
     - name: Zero
       type: triangle
-      params: [-3, 0.6868236583301794, 3]
+      params: [-5.0822802391552795, 0.7386792861673181, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [-1.9026026172631703, 2.7048840207094083, 8.316265836065458, 9.399509940771823]
+      params: [0, 0, 10.888933493176637, 12.9632700643633]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -593,13 +593,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-5, -4.193654136652812, -2.8912076236376563, -0.19906179594600287]
+      params: [-4.114429502260099, -3.895511093125858, -2.5, 0]
     - name: Zero
       type: triangle
-      params: [-2.5, -0.36114731461622895, 2.203437865439205]
+      params: [-2.2085278319785555, -0.38554565994244366, 2.682285058704841]
     - name: Increase
       type: trapezoid
-      params: [0, 2.5, 5, 6.5049588682737065]
+      params: [0.7634411946608805, 2.1961425767525395, 5.389459406311369, 5.389459406311369]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -608,17 +608,17 @@ systems:
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Zero}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
 - name: C1
@@ -630,26 +630,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 300, 573.2409214154501]
+      params: [-52.43769289392718, 6.169729853157812, 398.8662403601273, 600]
     - name: Medium
       type: triangle
-      params: [210.3864882093792, 477.62461200139427, 872.9968213729952]
+      params: [328.221032996592, 673.3038794171864, 878.0166881008389]
     - name: High
       type: trapezoid
-      params: [541.7425816833996, 900, 1182.6622419366572, 1218.4934679538173]
+      params: [499.90919770829186, 828.3414944036205, 1175.2176403600256, 1283.6406893292665]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-67.32135984864662, -60, -20, 0]
+      params: [-70.4617107037638, -60, -19.074031821531904, 31.598242531234742]
     - name: Zero
       type: triangle
-      params: [-15.775482799441466, 0, 19.628902085440583]
+      params: [-5.067878756336915, 1.7289445566842652, 32.242479799524254]
     - name: Positive
       type: trapezoid
-      params: [-3.22240067522966, 20, 59.466636092324755, 66.13809469721949]
+      params: [0, 20, 59.66077916182632, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -657,13 +657,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.20548159639491204, 0.013832683451513096, 0.1596840527191576, 0.41875182610640016]
+      params: [-0.0017896915889317163, 0.022654862755078754, 0.20990141087146702, 0.6140382082311538]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.7563477208375098]
+      params: [0.25, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.4833640349522053, 0.753276757619217, 1, 1.2061302029780143]
+      params: [0.5731613834237536, 0.6966746965911681, 0.8411708859826413, 1.0679922719358983]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -672,13 +672,13 @@ systems:
   - if: {d_h_m: Low, v_x_mps: Zero}
     then: {c_h_urgency: High}
   - if: {d_h_m: Low, v_x_mps: Positive}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: High}
   - if: {d_h_m: Medium, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: Medium, v_x_mps: Zero}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: Low}
   - if: {d_h_m: Medium, v_x_mps: Positive}
-    then: {c_h_urgency: High}
+    then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Zero}
@@ -694,26 +694,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 11.859451171111674, 75, 155.82175632884758]
+      params: [0, 0, 68.85324857643593, 143.9238258523597]
     - name: Medium
       type: triangle
-      params: [75.25989777693893, 150, 225.02402385675367]
+      params: [100.0198929236834, 150, 206.2919025705132]
     - name: High
       type: trapezoid
-      params: [122.07917907931154, 202.49884872000783, 253.91143677893683, 300]
+      params: [204.54863153631283, 225, 250.21366878274046, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.683516963195991, -10.018909944253982, -3, 2.221601856395615]
+      params: [-10.414845483863013, -9.91612186032086, -5.323905843542303, -0.9576107254592814]
     - name: Zero
       type: triangle
-      params: [-3.580203972849096, 0, 3]
+      params: [-3.7489707185459755, 0.340374837642608, 2.084431068578857]
     - name: Positive
       type: trapezoid
-      params: [0, 3.1599212684351548, 9.712723553400672, 10]
+      params: [0, 3, 10, 11.173863856418457]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -721,13 +721,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 0.14195846718169147, 0.49471433553703215]
+      params: [-0.025819817114838866, 0.0012116601412660332, 0.3845652204710752, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.42853047919828147, 0.7266044138421602]
+      params: [0.18969560308320688, 0.6235346230647764, 0.6816939648346176]
     - name: High
       type: trapezoid
-      params: [0.567643237137857, 0.7106149968711402, 0.9870104375070393, 1]
+      params: [0.47496561049168146, 0.7429023138455733, 1, 1.0480414638464668]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -738,17 +738,17 @@ systems:
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {c_v_dominance: Medium}
-  - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {c_v_dominance: Low}
+  - if: {abs_d_v_m: Medium, v_z_mps: Zero}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: Low}
 - name: C3
   description: W_h, the horizontal weight; W_v = 1 - W_h
   inputs:
@@ -757,25 +757,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 0.32075926124267806, 0.5918466444591198]
+      params: [-0.10165359637356383, -0.015278148493079825, 0.290873367060624, 0.5569352214780351]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5529516414985874, 0.8310150184239162]
+      params: [0.20580100209860225, 0.5154073019885567, 0.8894504842505249]
     - name: High
       type: trapezoid
-      params: [0.6388257048486239, 0.6989239198925481, 1, 1.0249261844887554]
+      params: [0.5, 0.75, 1, 1.3419321288943822]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.012292749761235388, 0.01946527212957033, 0.1870845769645853, 0.4811787037195931]
+      params: [-0.019364375893109582, 0.05726606373325432, 0.20511246050645002, 0.4789069742193747]
     - name: Medium
       type: triangle
-      params: [0.306710974298819, 0.5, 0.7812968269348695]
+      params: [0.30859338261806774, 0.45319551002554975, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 1, 1.0638681266750776]
+      params: [0.4859722496738809, 0.6076618833534703, 0.8550693503415572, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -783,31 +783,31 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.04951175049216299, 0.25, 0.6924674993553883]
+      params: [-0.10683697200237696, 0, 0.25, 0.49923866261462707]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.7104421873222126]
+      params: [0.25, 0.4590242637480197, 0.885408299216329]
     - name: High
       type: trapezoid
-      params: [0.5115024171710036, 0.6924353188193852, 0.9694273792224934, 1]
+      params: [0.5, 0.75, 1, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
-    then: {w_h: Low}
+    then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: High}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
-    then: {w_h: Low}
-  - if: {c_h_urgency: Medium, c_v_dominance: High}
     then: {w_h: High}
+  - if: {c_h_urgency: Medium, c_v_dominance: High}
+    then: {w_h: Low}
   - if: {c_h_urgency: High, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: Medium}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: High, c_v_dominance: High}
     then: {w_h: High}

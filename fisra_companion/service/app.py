@@ -499,6 +499,7 @@ class Service:
                     next_tick = now + 1.0
                     self.tick(now)
                 ready.clear()
+                self.streams.tick(now)  # an unanswered request moves on now, not at the next tick
                 if self.traffic_backlog:  # more to do now: only yield to the event loop
                     await asyncio.sleep(0)
                     continue
