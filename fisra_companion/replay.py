@@ -133,23 +133,20 @@ def replay(
 
 
 def _event(doc: dict) -> dict:
-    """A service event as the replay reports it: vehicle time first."""
-    e = {"t_boot_s": doc["t_vehicle"], "event": doc["event"], "text": doc["text"]}
-    for k in ("threat", "command"):
-        if k in doc:
-            e[k] = doc[k]
-    return e
+    """A service event as the replay reports it (SPEC): vehicle time, the event, its
+    threat (ICAO hex or radar track id) and command, null where it has none."""
+    return {"t_boot_s": doc["t_vehicle"], "event": doc["event"], "text": doc["text"],
+            "threat": doc.get("threat"), "command": doc.get("command")}  # fmt: skip
 
 
 def _sample(svc: Service, out: Replay) -> None:
     own = svc.own
-    keys, d = svc.last_decision
+    keys, pos, d = svc.last_decision
     cmd = d.command
     out.t_boot_s.append(own.vehicle_time_s)
     out.own.append((own.north_m, own.east_m, own.alt_m, own.airspeed_mps or own.ground_speed(),
                     math.degrees(own.yaw_rad) % 360, float(d.avoiding[0]),
                     math.degrees(float(cmd.psi_c[0])) % 360, float(cmd.h_c[0]), float(cmd.va_c[0])))  # fmt: skip
-    _, pos, _ = svc.traffic.arrays(own.vehicle_time_s)
     for k, key in enumerate(keys):
         p = pos[0, k]
         out.traffic.setdefault(track_name(key), []).append(

@@ -95,6 +95,12 @@ def track_name(key: tuple[str, int]) -> str:
     return f"{int(ident):06X}" if kind.startswith("adsb") else f"radar:{ident}"
 
 
+def threat_id(key: tuple[str, int]) -> str | int:
+    """A track as the events name it (SPEC, ``fisra replay``): the ICAO address in
+    hex, or the radar track id."""
+    return track_name(key) if key[0].startswith("adsb") else int(key[1])
+
+
 class Service:
     def __init__(self, url: str, fis: FIS, cfg: ServiceConfig = ServiceConfig(), advisory: bool = False,
                  log_path: Path | None = None, tlog_path: Path | None = None, signing_key: bytes | None = None,
@@ -108,7 +114,7 @@ class Service:
                                                        dialect="ardupilotmega", autoreconnect=True)  # fmt: skip
         self.boot_s = 0.0  # vehicle time [s]: the latest time_boot_ms from the autopilot
         self.listeners: list = []  # callables given every event dict (``fisra replay``)
-        self.last_decision = None  # (track keys, Decision) of the latest cycle
+        self.last_decision = None  # (track keys, their positions, Decision) of the latest cycle
         self.tlog = Tlog(tlog_path) if tlog_path else None
         if signing_key is not None:
             self.conn.setup_signing(signing_key, sign_outgoing=True, allow_unsigned_callback=None)
@@ -377,7 +383,7 @@ class Service:
         d = self.avoidance.decide(
             state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen,
         )  # fmt: skip
-        self.last_decision = (keys, d)
+        self.last_decision = (keys, pos, d)
         avoiding = bool(d.avoiding[0])
         command = {"heading_deg": round(math.degrees(float(d.command.psi_c[0])) % 360, 1) % 360,
                    "alt_m": round(float(d.command.h_c[0]), 1),
@@ -386,9 +392,9 @@ class Service:
             n = int((d.level[0] == RA).sum())
             if avoiding:
                 k = int(d.threat[0])
-                threat = track_name(keys[k]) if k >= 0 else None
-                self.report("ra", f"RA: {threat or n} ({n} threat(s))", mav.MAV_SEVERITY_ALERT,
-                            threat=threat, command=command)  # fmt: skip
+                name = track_name(keys[k]) if k >= 0 else str(n)
+                self.report("ra", f"RA: {name} ({n} threat(s))", mav.MAV_SEVERITY_ALERT,
+                            threat=threat_id(keys[k]) if k >= 0 else None, command=command)  # fmt: skip
             else:
                 self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE, command=command)
             self.avoiding = avoiding
@@ -420,7 +426,7 @@ class Service:
                 log.warning("%s %s: %s", "RA" if level == RA else "TA", *key)
                 if level == TA:
                     self.report("ta", f"TA: {track_name(key)}", mav.MAV_SEVERITY_WARNING,
-                                threat=track_name(key))  # fmt: skip
+                                threat=threat_id(key))  # fmt: skip
             if now - self.last_collision_report.get(key, -math.inf) < 1.0:
                 continue
             self.last_collision_report[key] = now

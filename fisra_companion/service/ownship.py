@@ -31,7 +31,7 @@ class PositionStatus:
 
     estimator_ok: bool | None = None  # absolute horizontal position, initialised
     gps_fix_type: int | None = None
-    home: bool = False  # HOME_POSITION seen (reported, not required)
+    home: bool = False  # HOME_POSITION seen: with a 3D fix, the position is good
 
     def word(self) -> bool | None:
         """The autopilot's word on its fixes: True when its estimator has an absolute
