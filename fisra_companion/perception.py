@@ -3,15 +3,16 @@ of the others, from the truth, through the radar and ADS-B models.
 
 Radar (aircraft with ``radar`` in ``sensors``): every decision cycle, the true
 relative position of targets inside range and field of view, plus optional
-noise; velocity is the truth (the service estimates it from successive
-positions instead). ADS-B (``adsb`` receivers, ``adsb_out`` targets): one
+noise, tracked as the service tracks it: the velocity is estimated from the
+successive positions by the same alpha-beta filter (``sensing.alpha_beta``). ADS-B (``adsb`` receivers, ``adsb_out`` targets): one
 report per ``period_s``, ``latency_s`` late, with position noise and
 dropout, extrapolated with its reported velocity. Radar wins where both see.
 
 As in the service's traffic table, a track is extrapolated from its last
-update until ``track_timeout_s`` has passed without one: a radar target that
-leaves the field of view (because the ownship turned away from it) is still
-avoided for that long, and an ADS-B target that stops reporting is dropped.
+update until ``track_timeout_s`` has passed without one, and an ADS-B target
+that stops reporting is then dropped. A radar target predicted outside the
+field of view (because the ownship turned away from it) is coasted for up to
+``RadarConfig.coast_out_of_view_s`` (``sensing.radar_track_kept``).
 """
 
 from __future__ import annotations
@@ -21,7 +22,13 @@ from collections import deque
 import numpy as np
 
 from fisra_companion.core.dynamics import State
-from fisra_companion.core.sensing import AdsbConfig, RadarConfig, radar_sees
+from fisra_companion.core.sensing import (
+    AdsbConfig,
+    RadarConfig,
+    alpha_beta,
+    radar_sees,
+    radar_track_kept,
+)
 
 
 class SimulatedSensors:
@@ -44,6 +51,7 @@ class SimulatedSensors:
         self.radar_pos = np.zeros((*pairs, 3))
         self.radar_vel = np.zeros((*pairs, 3))
         self.radar_t = np.full(pairs, -np.inf)
+        self.radar_updates = np.zeros(pairs, int)
 
     def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, ...]:
         """Perceived intruder positions and velocities (E, A, A, 3) and ``seen``
@@ -73,19 +81,35 @@ class SimulatedSensors:
         radar_seen = self.has_radar[:, :, None] & radar_sees(
             rel, own(s.psi), own(s.gamma), own(s.phi), self.radar
         )
-        radar_pos = np.broadcast_to(pos[:, None], rel.shape)
+        z = np.broadcast_to(pos[:, None], rel.shape)  # what i's radar measures of j
         if self.radar.noise_m > 0:
-            radar_pos = radar_pos + self.rng.normal(0.0, self.radar.noise_m, rel.shape)
-        self.radar_pos = np.where(radar_seen[..., None], radar_pos, self.radar_pos)
-        self.radar_vel = np.where(radar_seen[..., None], vel[:, None], self.radar_vel)
+            z = z + self.rng.normal(0.0, self.radar.noise_m, rel.shape)
+        # The service's tracker: a track starts at rest, its second point gives the
+        # difference, then the alpha-beta filter; one stale for the timeout restarts.
+        radar_age = t_s - self.radar_t  # inf where never seen
+        restart = radar_seen & ~(radar_age <= self.timeout_s + 1e-9)
+        update = (radar_seen & ~restart)[..., None]
+        r = self.radar
+        new_pos, new_vel = alpha_beta(self.radar_pos, self.radar_vel, z, np.where(update, radar_age[..., None], 1.0),
+                                      (self.radar_updates == 1)[..., None], r.alpha, r.beta)  # fmt: skip
+        self.radar_pos = np.where(restart[..., None], z, np.where(update, new_pos, self.radar_pos))
+        self.radar_vel = np.where(
+            restart[..., None], 0.0, np.where(update, new_vel, self.radar_vel)
+        )
+        self.radar_updates = np.where(restart, 1, self.radar_updates + update[..., 0])
         self.radar_t = np.where(radar_seen, t_s, self.radar_t)
         radar_age = t_s - self.radar_t
-        coasting = radar_age <= self.timeout_s + 1e-9  # seen now, or recently enough
-        coasted = self.radar_pos + self.radar_vel * np.where(coasting, radar_age, 0.0)[..., None]
-        seen = (coasting | adsb_seen) & self.not_self
-        # Fresh radar, else ADS-B (at most a report period old), else the coasted radar track.
-        int_pos = np.where(radar_seen[..., None], radar_pos,
-                           np.where(adsb_seen[..., None], adsb_pos[:, None], coasted))  # fmt: skip
-        int_vel = np.where(radar_seen[..., None], vel[:, None],
+        since = np.where(np.isfinite(radar_age), radar_age, 0.0)[..., None]
+        coasted = self.radar_pos + self.radar_vel * since
+        kept = radar_track_kept(radar_age, coasted - pos[:, :, None], own(s.psi), own(s.gamma),
+                                own(s.phi), r, self.timeout_s, self.radar_updates > 1)  # fmt: skip
+        seen = (kept | adsb_seen) & self.not_self
+        # A radar track updated now, else ADS-B (at most a report period old), else the
+        # coasted radar track.
+        fresh = radar_seen[..., None]
+        int_pos = np.where(
+            fresh, coasted, np.where(adsb_seen[..., None], adsb_pos[:, None], coasted)
+        )
+        int_vel = np.where(fresh, self.radar_vel,
                            np.where(adsb_seen[..., None], self.last_vel[:, None], self.radar_vel))  # fmt: skip
         return int_pos, int_vel, seen

@@ -78,7 +78,8 @@ def test_tracks_coast_for_the_timeout_then_are_dropped():
 
     radar = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0,
                              track_timeout_s=5.0)  # fmt: skip
-    assert radar.perceive(0.0, state(400.0, 0.0))[2][0, 0, 1]  # dead ahead, coming south
+    for t in (0.0, 0.1):  # dead ahead, coming south: two points give its velocity
+        assert radar.perceive(t, state(400.0 - 20.0 * t, 0.0))[2][0, 0, 1]
     pos, _, seen = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
     assert seen[0, 0, 1]
     assert pos[0, 0, 1, :2] == pytest.approx([340.0, 0.0])  # where it would be by now

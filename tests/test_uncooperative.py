@@ -12,6 +12,13 @@ from conftest import SCENARIOS, run_cli
 
 from fisra_companion.avoidance import resolved
 from fisra_companion.core.detection import detector
+from fisra_companion.core.dynamics import State
+from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+from fisra_companion.geo import Origin
+from fisra_companion.perception import SimulatedSensors
+from fisra_companion.service.config import ServiceConfig
+from fisra_companion.service.ownship import Ownship
+from fisra_companion.service.traffic import Track, TrafficTable
 
 RA = detector("paper").ra  # DMOD 593 m, ZTHR 174 m
 
@@ -68,3 +75,65 @@ def test_library_adsb_intruders_never_avoid_and_are_nmacs_without_avoidance(name
     assert r["nmac"]
     text = (SCENARIOS / f"{name}.yaml").read_text()
     assert "avoidance: false" in text and "adsb_out: true" in text
+
+
+def _radar_only_sensors():
+    active = np.ones((1, 2), bool)
+    return SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0,
+                            track_timeout_s=5.0)  # fmt: skip
+
+
+def _pair_state(int_n, int_e, own_psi):
+    """The ownship at the origin (300 m), heading ``own_psi``; the intruder southbound."""
+    return State.from_arrays(p_n=[[0.0, int_n]], p_e=[[0.0, int_e]], p_d=-300.0, v_a=20.0,
+                             psi=[[own_psi, np.pi]], gamma=0.0, phi=0.0, phi_dot=0.0)  # fmt: skip
+
+
+def test_radar_track_out_of_view_is_coasted_until_the_radar_could_see_it():
+    """A radar-only UAV that turns away from its threat keeps avoiding it: the
+    retrained FIS of release 5 turned from a crossing intruder, lost it from the
+    +-60 deg view, forgot it after 5 s, turned back and met it (SITL NMAC 70 m)."""
+    radar = _radar_only_sensors()
+    for t in (0.0, 0.1):  # ahead, coming south: two points give its velocity
+        assert radar.perceive(t, _pair_state(400.0 - 20.0 * t, 0.0, 0.0))[2][0, 0, 1]
+    # The ownship now heads west: the intruder (and its prediction) is off the right wing,
+    # then behind. The radar cannot see it there, so the prediction is kept.
+    for t in (10.0, 30.0, 59.0):
+        pos, vel, seen = radar.perceive(t, _pair_state(400.0 - 20.0 * t, 0.0, -np.pi / 2))
+        assert seen[0, 0, 1], t
+        assert pos[0, 0, 1, :2] == pytest.approx([400.0 - 20.0 * t, 0.0])
+        assert vel[0, 0, 1, :2] == pytest.approx([-20.0, 0.0], abs=1e-9)
+    limit = RadarConfig().coast_out_of_view_s
+    assert not radar.perceive(limit + 1.0, _pair_state(-820.0, 0.0, -np.pi / 2))[2][0, 0, 1]
+    # Seen once only, its prediction would stand still: dropped after the timeout.
+    radar = _radar_only_sensors()
+    radar.perceive(0.0, _pair_state(400.0, 0.0, 0.0))
+    assert radar.perceive(4.9, _pair_state(302.0, 0.0, -np.pi / 2))[2][0, 0, 1]
+    assert not radar.perceive(5.1, _pair_state(298.0, 0.0, -np.pi / 2))[2][0, 0, 1]
+    # Turned back toward the prediction, and nothing there: the track is gone at once.
+    radar = _radar_only_sensors()
+    for t in (0.0, 0.1):
+        radar.perceive(t, _pair_state(400.0 - 20.0 * t, 0.0, 0.0))
+    assert radar.perceive(8.0, _pair_state(240.0, 0.0, -np.pi / 2))[2][0, 0, 1]
+    assert not radar.perceive(8.1, _pair_state(238.0, 3000.0, 0.0))[2][0, 0, 1]
+
+
+def test_service_traffic_table_keeps_radar_tracks_out_of_view_alike():
+    """The service's table applies the same rule (``sensing.radar_track_kept``)."""
+    cfg = ServiceConfig()
+    own = Ownship(origin=Origin(-35.36, 149.16), alt_m=300.0, yaw_rad=0.0)
+    table = TrafficTable(cfg)
+    for key, pos in ((("radar", 1), (400.0, 0.0)), (("radar", 2), (400.0, 30.0))):
+        table.tracks[key] = Track(key, np.array([*pos, -300.0]), np.array([-20.0, 0.0, 0.0]), 0.0,
+                                  updates=2)  # fmt: skip
+    table.tracks[("radar", 3)] = Track(
+        ("radar", 3), np.array([400.0, 0.0, -300.0]), np.zeros(3), 0.0
+    )
+    table.tracks[("adsb", 7)] = Track(("adsb", 7), np.array([0.0, 400.0, -300.0]), np.zeros(3), 0.0)
+    own.yaw_rad = -np.pi / 2  # turned west: the radar predictions are off the right wing
+    table.expire(10.0, own)
+    # The stale ADS-B track is dropped, and so is the single sighting (no velocity).
+    assert set(table.tracks) == {("radar", 1), ("radar", 2)}
+    own.yaw_rad = 0.0  # facing the predictions again, and no update came
+    table.expire(10.1, own)
+    assert not table.tracks

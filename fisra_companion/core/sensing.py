@@ -24,6 +24,13 @@ class RadarConfig:
     azimuth_max_rad: float = 60 * DEG
     elevation_max_rad: float = 30 * DEG
     noise_m: float = 0.0  # 1-sigma position noise per axis [m]
+    # The alpha-beta tracker that estimates a track's velocity from its positions
+    # (``alpha_beta``): the paper's "based on the change of its position".
+    alpha: float = 0.5
+    beta: float = 0.2
+    # A track predicted outside the field of view (the ownship turned away from it) is
+    # coasted this long since its last update (``radar_track_kept``) [s].
+    coast_out_of_view_s: float = 60.0
 
 
 @dataclass(frozen=True)
@@ -69,4 +76,35 @@ def radar_sees(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig) -> np.nda
         (rng <= cfg.range_m)
         & (np.abs(az) <= cfg.azimuth_max_rad)
         & (np.abs(el) <= cfg.elevation_max_rad)
+    )
+
+
+def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig, timeout_s: float,
+                     moving=True):  # fmt: skip
+    """True where a radar track last updated ``age_s`` ago is still believed.
+
+    A track is coasted (extrapolated at its velocity) for ``timeout_s``, like
+    any other. Beyond that a track with a velocity estimate (``moving``: two
+    points or more) is kept while its prediction ``rel_ned`` (ownship ->
+    target, NED, (..., 3)) lies outside the radar's view, for up to
+    ``cfg.coast_out_of_view_s``: the radar cannot be expected to see it there.
+    Without this, an ownship that turns away from a threat loses it from its
+    field of view, forgets it and turns back into it. A track predicted inside
+    the view and still not updated is gone, and so is a single sighting, whose
+    prediction would stand still where it was seen."""
+    age = np.asarray(age_s)
+    out_of_view = ~radar_sees(rel_ned, psi, theta, phi, cfg) & moving
+    return (age <= timeout_s + 1e-9) | (out_of_view & (age <= cfg.coast_out_of_view_s + 1e-9))
+
+
+def alpha_beta(pos, vel, z, dt_s, second, alpha: float, beta: float):
+    """One update of an alpha-beta tracker: the track's position [m] and velocity
+    [m/s] (NED, (..., 3)) at the previous measurement, and the measurement ``z``
+    taken ``dt_s`` later. Where ``second`` (broadcasting) is true the track had
+    one point only, so its velocity is the plain difference. Returns (pos, vel)."""
+    pred = pos + vel * dt_s
+    r = z - pred
+    return (
+        np.where(second, z, pred + alpha * r),
+        np.where(second, (z - pos) / dt_s, vel + (beta / dt_s) * r),
     )

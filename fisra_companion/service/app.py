@@ -368,7 +368,7 @@ class Service:
     def decide(self, now: float) -> None:
         own, t = self.own, self.own.vehicle_time_s
         self.counters.decisions += 1
-        self.traffic.expire(t)
+        self.traffic.expire(t, own)
         keys, pos, vel = self.traffic.arrays(t)
         state = own.state()
         h = own.alt_m

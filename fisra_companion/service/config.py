@@ -8,7 +8,9 @@ from pathlib import Path
 
 from fisra_companion.avoidance import ESCAPES
 from fisra_companion.core.detection import DETECTORS
+from fisra_companion.core.sensing import RadarConfig
 from fisra_companion.schema import Node, load_yaml
+from fisra_companion.units import DEG
 
 
 @dataclass(frozen=True)
@@ -35,8 +37,13 @@ class ServiceConfig:
     track_timeout_s: float = 5.0  # a track not updated for this long is dropped
     max_tracks: int = 1000
     adsb_max_age_s: float = 10.0  # ADS-B reports older than this (tslc) are ignored
-    radar_alpha: float = 0.5  # alpha-beta filter of radar tracks
-    radar_beta: float = 0.2
+    radar_alpha: float = RadarConfig.alpha  # alpha-beta filter of radar tracks
+    radar_beta: float = RadarConfig.beta
+    # The radar's view, to know which tracks it cannot be expected to see (SPEC §5).
+    radar_range_m: float = RadarConfig.range_m
+    radar_azimuth_deg: float = 60.0  # half-width about the nose
+    radar_elevation_deg: float = 30.0
+    radar_coast_s: float = RadarConfig.coast_out_of_view_s  # a track out of view is kept this long
     telemetry_timeout_s: float = 2.0  # ownship silent this long (wall): stop commanding
     stats_period_s: float = 60.0  # a "stats" event in the --log file this often (wall)
     stream_silent_s: float = 5.0  # warn when a requested stream stays silent this long
@@ -49,6 +56,13 @@ class ServiceConfig:
     )
     guided_mode: int = 15  # ArduPlane GUIDED
     px4_offboard_mode: int = 6 << 16  # PX4 custom mode (HEARTBEAT encoding): main mode OFFBOARD
+
+    @property
+    def radar(self) -> RadarConfig:
+        return RadarConfig(range_m=self.radar_range_m, azimuth_max_rad=self.radar_azimuth_deg * DEG,
+                           elevation_max_rad=self.radar_elevation_deg * DEG,
+                           alpha=self.radar_alpha, beta=self.radar_beta,
+                           coast_out_of_view_s=self.radar_coast_s)  # fmt: skip
 
 
 _CHOICES = {

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
-from fisra_companion.core.sensing import frd_to_ned
+from fisra_companion.core.sensing import alpha_beta, frd_to_ned, radar_track_kept
 from fisra_companion.geo import geodetic_to_ned
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
@@ -66,14 +66,10 @@ class TrafficTable:
         if reported_vel is not None:
             tr.pos, tr.vel, tr.velocity_reported = z, reported_vel, True
         else:
-            pred = tr.pos + tr.vel * dt
-            r = z - pred
-            if tr.updates == 1:  # two points: a plain difference
-                tr.vel = (z - tr.pos) / dt
-                tr.pos = z
-            else:
-                tr.pos = pred + self.cfg.radar_alpha * r
-                tr.vel = tr.vel + (self.cfg.radar_beta / dt) * r
+            radar = self.cfg.radar
+            tr.pos, tr.vel = alpha_beta(
+                tr.pos, tr.vel, z, dt, tr.updates == 1, radar.alpha, radar.beta
+            )
             speed = float(np.linalg.norm(tr.vel))
             if speed > _MAX_SPEED_MPS:  # a teleport: restart the track here
                 tr.vel = np.zeros(3)
@@ -175,8 +171,24 @@ class TrafficTable:
             del self.tracks[key]
             self.dropped += 1
 
-    def expire(self, t_s: float) -> None:
-        for key in [k for k, tr in self.tracks.items() if t_s - tr.t_s > self.cfg.track_timeout_s]:
+    def expire(self, t_s: float, own: Ownship) -> None:
+        """Drop the tracks not updated for ``track_timeout_s``, except radar tracks
+        predicted outside the radar's view (``sensing.radar_track_kept``)."""
+        timeout = self.cfg.track_timeout_s
+        stale = [k for k, tr in self.tracks.items() if t_s - tr.t_s > timeout]
+        if not stale:
+            return
+        radar = [k for k in stale if k[0] == "radar"]
+        if radar and own.origin is not None:
+            tracks = [self.tracks[k] for k in radar]
+            age = np.array([t_s - tr.t_s for tr in tracks])
+            rel = np.array([tr.at(t_s) for tr in tracks]) - own.position_ned()
+            moving = np.array([tr.updates > 1 for tr in tracks])
+            keep = radar_track_kept(age, rel, own.yaw_rad, own.pitch_rad, own.roll_rad,
+                                    self.cfg.radar, timeout, moving)  # fmt: skip
+            kept = {k for k, kk in zip(radar, keep, strict=True) if kk}
+            stale = [k for k in stale if k not in kept]
+        for key in stale:
             del self.tracks[key]
 
     def arrays(self, t_s: float) -> tuple[list, np.ndarray, np.ndarray]:
