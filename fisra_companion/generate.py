@@ -14,7 +14,8 @@ Distributions (docs/generator.md):
 - horizontal miss at CPA ~ U(0, 120) m; vertical miss ~ U(-25, 25) m;
 - crossing angle ~ U(20, 160) deg; head-on within +-10 deg of 180;
 - overtaking: the faster at 1.3-1.8 x the slower's speed, within +-10 deg;
-- vertical: one aircraft climbs or descends through the other's level at 1-3 m/s;
+- vertical: one aircraft climbs or descends through the other's level at 1-3 m/s
+  (manned-like: 2-5 m/s); in mixed traffic never below TRAFFIC_FLOOR_M;
 - equipage, ``traffic: mixed`` (the default): drawn per aircraft on independent
   axes (``Traffic``): whether it runs this logic, whether it broadcasts ADS-B,
   its sensors; the first aircraft (the UAV) always avoids. Most intruders do
@@ -48,6 +49,11 @@ from fisra_companion.scenario import FORMAT
 from fisra_companion.units import FT
 
 CLASSES = ("head-on", "crossing", "overtaking", "vertical", "converging")
+# No aircraft of the mixed traffic starts, or levels off, below this height [m]: a
+# climb is slowed to start from it at the latest, and a descent levels off at it after
+# the CPA. Until release 6 a manned intruder at 5 m/s could start 200 m underground,
+# or descend through the UAV at its 30 m floor on its way to -55 m.
+TRAFFIC_FLOOR_M = 60.0
 EQUIPAGE = ("cooperative", "noncooperative", "radar-only", "adsb-only")  # the legacy labels
 TRAFFIC = ("mixed", "legacy")
 SENSOR_SETS = (("radar", "adsb"), ("radar",), ("adsb",))
@@ -317,6 +323,8 @@ def geometry(
         if cls == "vertical":
             rate = weights.manned_climb_mps if is_manned(1) else (1, 3)
             climb = float(rng.choice([-1, 1]) * rng.uniform(*rate))
+            if not isinstance(equip, str):  # mixed traffic keeps above the ground
+                climb = min(climb, (alt + miss_v - TRAFFIC_FLOOR_M) / t_cpa)
         psi2, b1, b2 = psi0 + rel, beyond(), beyond()
         # uav2's CPA point is offset across the relative velocity at CPA, so that the
         # drawn miss is the closest approach (not just the separation at t_cpa).
@@ -326,6 +334,8 @@ def geometry(
         across = np.array([-v_rel[1], v_rel[0]]) / max(float(np.hypot(*v_rel)), 1e-9)
         a1 = _aircraft("uav1", (0.0, 0.0), alt, psi0, v1, t_cpa, b1, **extra(0))
         target_alt = None if climb is None else alt + climb * 40
+        if target_alt is not None and not isinstance(equip, str):
+            target_alt = max(target_alt, TRAFFIC_FLOOR_M)  # descents level off after the CPA
         a2 = _aircraft("uav2", across * miss_h, alt + miss_v, psi2, v2, t_cpa, b2,
                        target_alt=target_alt, climb=climb, **extra(1))  # fmt: skip
         aircraft = [a1, a2]

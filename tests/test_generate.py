@@ -237,8 +237,10 @@ def test_manned_intruders_fly_fast_with_their_own_limits(mixed):
     limits = dict(w.manned_limits)
     assert all(a["v_min_mps"] == limits["v_min_mps"] and a["v_max_mps"] == limits["v_max_mps"]
                for _, a in fast)  # fmt: skip
-    climbs = [a["climb_max_mps"] for d, a in fast if label(d, 0) == "vertical"]
-    assert len(climbs) > 30 and ks_uniform(climbs, *w.manned_climb_mps) > ALPHA
+    # Descents keep their drawn rate (climbs are slowed near the ground: below).
+    descents = [a["climb_max_mps"] for d, a in fast
+                if label(d, 0) == "vertical" and a["start"]["alt_m"] > a["target"]["alt_m"]]  # fmt: skip
+    assert len(descents) > 30 and ks_uniform(descents, *w.manned_climb_mps) > ALPHA
     # An overtaking manned intruder comes from behind the UAV, on its track.
     for d, a in fast:
         if label(d, 0) == "overtaking":
@@ -246,6 +248,22 @@ def test_manned_intruders_fly_fast_with_their_own_limits(mixed):
             psi = np.radians(uav["heading_deg"])
             dn, de = a["start"]["north_m"] - uav["north_m"], a["start"]["east_m"] - uav["east_m"]
             assert dn * np.cos(psi) + de * np.sin(psi) < -generate.MIN_START_M
+
+
+def test_mixed_traffic_stays_above_the_ground(mixed):
+    """No aircraft starts or levels off below TRAFFIC_FLOOR_M, and the vertical
+    encounters still climb or descend through the UAV's level (release 5 drew a
+    manned intruder that descended through the UAV's 30 m floor toward -55 m)."""
+    floor = generate.TRAFFIC_FLOOR_M
+    heights = [min(a["start"]["alt_m"], a["target"]["alt_m"]) for d in mixed for a in d["aircraft"]]
+    assert min(heights) >= floor - 0.01
+    vertical = [d for d in mixed if label(d, 0) == "vertical" and label(d, 2) == "conflict"]
+    for d in vertical:
+        uav, other = d["aircraft"][:2]
+        h0, h1 = other["start"]["alt_m"], other["target"]["alt_m"]
+        assert min(h0, h1) < uav["start"]["alt_m"] < max(h0, h1)
+    climbs = [d["aircraft"][1]["climb_max_mps"] for d in vertical]
+    assert len(climbs) > 300 and max(climbs) > 4.5  # manned rates remain where there is room
 
 
 def test_mixed_labels_parse_and_name_every_aircraft(mixed):

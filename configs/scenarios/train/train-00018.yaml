@@ -20,14 +20,14 @@ aircraft:
   start:
     north_m: 1131.13
     east_m: 558.84
-    alt_m: 4.93
+    alt_m: 60.0
     airspeed_mps: 27.767
     heading_deg: 206.292
   target:
     north_m: -1314.96
     east_m: -649.66
-    alt_m: 297.21
-  climb_max_mps: 2.894
+    alt_m: 261.09
+  climb_max_mps: 1.991
   sensors:
   - radar
   - adsb

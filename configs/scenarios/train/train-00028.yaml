@@ -20,13 +20,13 @@ aircraft:
   start:
     north_m: 675.11
     east_m: -640.09
-    alt_m: 29.94
+    alt_m: 60.0
     airspeed_mps: 18.045
     heading_deg: 136.775
   target:
     north_m: -875.44
     east_m: 817.23
-    alt_m: 301.17
-  climb_max_mps: 2.52
+    alt_m: 281.04
+  climb_max_mps: 2.017
   sensors:
   - adsb

@@ -27,7 +27,7 @@ aircraft:
   target:
     north_m: 1255.29
     east_m: -1426.44
-    alt_m: 39.92
+    alt_m: 60.0
   climb_max_mps: 2.8
   sensors:
   - radar

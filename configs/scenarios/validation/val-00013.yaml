@@ -21,14 +21,14 @@ aircraft:
   start:
     north_m: -954.15
     east_m: -414.42
-    alt_m: 17.97
+    alt_m: 60.0
     airspeed_mps: 26.741
     heading_deg: 23.801
   target:
     north_m: 1365.94
     east_m: 608.9
-    alt_m: 259.76
-  climb_max_mps: 2.832
+    alt_m: 226.74
+  climb_max_mps: 2.007
   sensors:
   - radar
   - adsb

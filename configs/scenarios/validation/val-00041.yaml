@@ -20,14 +20,14 @@ aircraft:
   start:
     north_m: -309.24
     east_m: 1143.07
-    alt_m: 58.63
+    alt_m: 60.0
     airspeed_mps: 29.801
     heading_deg: 286.257
   target:
     north_m: 364.05
     east_m: -1165.81
-    alt_m: 244.76
-  climb_max_mps: 1.722
+    alt_m: 243.78
+  climb_max_mps: 1.698
   sensors:
   - radar
   avoidance: false

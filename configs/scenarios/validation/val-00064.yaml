@@ -21,14 +21,14 @@ aircraft:
   start:
     north_m: 750.26
     east_m: 646.53
-    alt_m: 50.06
+    alt_m: 60.0
     airspeed_mps: 21.679
     heading_deg: 224.408
   target:
     north_m: -900.83
     east_m: -970.82
-    alt_m: 291.73
-  climb_max_mps: 2.641
+    alt_m: 285.06
+  climb_max_mps: 2.475
   sensors:
   - radar
   - adsb

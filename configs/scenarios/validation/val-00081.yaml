@@ -20,13 +20,13 @@ aircraft:
   start:
     north_m: -135.87
     east_m: 873.81
-    alt_m: 58.72
+    alt_m: 60.0
     airspeed_mps: 24.782
     heading_deg: 279.878
   target:
     north_m: 256.84
     east_m: -1381.49
-    alt_m: 281.71
-  climb_max_mps: 2.577
+    alt_m: 280.6
+  climb_max_mps: 2.55
   sensors:
   - adsb

@@ -26,7 +26,7 @@ aircraft:
   target:
     north_m: 1065.58
     east_m: 403.3
-    alt_m: 16.21
+    alt_m: 60.0
   v_min_mps: 35.0
   v_max_mps: 65.0
   climb_max_mps: 3.052

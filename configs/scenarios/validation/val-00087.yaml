@@ -21,16 +21,16 @@ aircraft:
   start:
     north_m: -1810.11
     east_m: -197.43
-    alt_m: -92.85
+    alt_m: 60.0
     airspeed_mps: 44.641
     heading_deg: 7.493
   target:
     north_m: 1613.96
     east_m: 252.91
-    alt_m: 314.9
+    alt_m: 191.94
   v_min_mps: 35.0
   v_max_mps: 65.0
-  climb_max_mps: 4.505
+  climb_max_mps: 1.431
   sensors:
   - radar
   avoidance: false
