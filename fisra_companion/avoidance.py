@@ -160,15 +160,15 @@ class Avoidance:
         desired_vel = command_velocity(
             desired, own.h, self.gains.k_h, np.broadcast_to(limits.climb_max_mps, own.h.shape)
         )
-        dz = np.abs(desired.h_c - own.h)[:, None]  # the desired climb levels off there
-        done = resolved(
-            own_pos[:, None], desired_vel[:, None], int_pos, int_vel, self.detector.ra, dz
-        )
         # An RA holds until its threat is resolved, even when the pair leaves the RA
         # volume first (a vertical escape that takes it beyond ZTHR), as long as the
         # pair is still at TA level: returning to the desired course would bring it back.
         alert = (level == RA) | (self.avoiding[:, None] & (level >= TA))
-        ra = alert & equipped[:, None] & ~done
+        ra = alert & equipped[:, None]
+        r, c = np.nonzero(ra)  # only the alerting pairs need the prediction
+        dz = np.abs(desired.h_c - own.h)[r]  # the desired climb levels off there
+        ra[r, c] = ~resolved(own_pos[r], desired_vel[r], int_pos[r, c], int_vel[r, c],
+                             self.detector.ra, dz)  # fmt: skip
         threatened = ra.any(-1)
         self.alerted |= threatened
 

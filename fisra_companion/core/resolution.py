@@ -59,24 +59,43 @@ def ca_command(
     return Command(psi_c=psi_c, h_c=h_c, va_c=np.sqrt((v_own * v_own).sum(-1)))
 
 
+# A straight-line prediction looks this far ahead at least (and to the horizontal CPA
+# if that is later), sampled at PREDICTION_SAMPLES + 1 times plus the CPA itself [s].
+PREDICTION_HORIZON_S = 30.0
+PREDICTION_SAMPLES = 20
+
+
 def predicted_miss(
     own_pos, cand_vel, int_pos, int_vel, dmod_m: float, zthr_m: float, dz_max_m=None
 ) -> np.ndarray:
     """Normalised straight-line miss of a candidate ownship velocity against an
-    intruder: max(HMD / DMOD, VMD / ZTHR) at the horizontal CPA (>= 1 is clear).
+    intruder: the least over time of max(h / DMOD, v / ZTHR) (>= 1 is clear), from
+    now to the horizontal CPA or PREDICTION_HORIZON_S, whichever is later.
+
+    The horizontal CPA alone is not enough: a pair flying parallel, or one
+    overtaking the other slowly, has its horizontal CPA now, and an ownship that
+    climbs back toward its level after passing under it meets it later (release
+    6's evaluation: an NMAC at 30 m vertical, 80 m behind a UAV it had cleared).
     With ``dz_max_m``, the ownship's climb or descent stops after that height change
-    (a height command's level-off). Broadcasts (..., 3) arrays."""
+    (a height command's level-off). Broadcasts (..., 3) NED arrays [m, m/s]."""
     d = int_pos - own_pos
     v = int_vel - cand_vel
     speed2 = (v[..., :2] ** 2).sum(-1)
-    t = np.where(speed2 > 1e-9, -(d[..., :2] * v[..., :2]).sum(-1) / np.maximum(speed2, 1e-9), 0.0)
-    t = np.maximum(t, 0.0)[..., None]
-    at = d + v * t
+    t_cpa = np.where(
+        speed2 > 1e-9, -(d[..., :2] * v[..., :2]).sum(-1) / np.maximum(speed2, 1e-9), 0.0
+    )
+    t_cpa = np.maximum(t_cpa, 0.0)
+    grid = np.linspace(0.0, 1.0, PREDICTION_SAMPLES + 1)
+    t = np.concatenate(
+        [t_cpa[..., None], np.maximum(t_cpa, PREDICTION_HORIZON_S)[..., None] * grid], -1
+    )
+    h = np.hypot(d[..., None, 0] + v[..., None, 0] * t, d[..., None, 1] + v[..., None, 1] * t)
+    z = d[..., None, 2] + v[..., None, 2] * t
     if dz_max_m is not None:
-        climb = cand_vel[..., 2:] * t  # the ownship's own height change, down positive
-        capped = np.clip(climb, -np.asarray(dz_max_m)[..., None], np.asarray(dz_max_m)[..., None])
-        at = np.concatenate([at[..., :2], at[..., 2:] + climb - capped], -1)
-    return np.maximum(np.hypot(at[..., 0], at[..., 1]) / dmod_m, np.abs(at[..., 2]) / zthr_m)
+        climb = cand_vel[..., None, 2] * t  # the ownship's own height change, down positive
+        dz = np.asarray(dz_max_m)[..., None]
+        z = z + climb - np.clip(climb, -dz, dz)
+    return np.maximum(h / dmod_m, np.abs(z) / zthr_m).min(-1)
 
 
 def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps) -> np.ndarray:
