@@ -13,6 +13,7 @@ from conftest import SCENARIOS, run_cli
 from fisra_companion.avoidance import resolved
 from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import State
+from fisra_companion.core.resolution import predicted_miss
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.geo import Origin
 from fisra_companion.perception import SimulatedSensors
@@ -37,6 +38,23 @@ def test_resolved_when_diverging_or_predicted_to_miss_by_the_ra_volume():
     assert pair((1500, 700), (-25, 0))  # converging, but 700 m abeam at CPA (> DMOD)
     assert pair((1500, 0), (-25, 0), d_down=-300)  # 300 m above, level: > ZTHR
     assert not pair((1500, 0), (-25, 0), d_down=-300, v_int_down=8)  # ... descending onto us
+
+
+def test_a_climb_back_under_a_slow_overtaker_is_not_resolved():
+    """test-04947 of the 5,000 set: the UAV (15 m/s) passed under an ADS-B intruder
+    that had slowed to 20 m/s, 180 m above and 27 m ahead. Its horizontal CPA is
+    now, where the pair is beyond ZTHR; climbing back to its level at 4 m/s brings
+    it within 60 m of the intruder's height 30 s later, with the intruder 177 m
+    ahead. Judged at the horizontal CPA alone it was resolved, the RA ended, and the
+    UAV met the intruder at 30 m vertical."""
+    own_pos, int_pos = np.zeros(3), np.array([27.0, 0.0, -180.0])
+    climb_back = np.array([15.0, 0.0, -4.0])  # toward its desired height, 161 m up
+    int_vel = np.array([20.0, 0.0, 0.0])
+    assert not resolved(own_pos, climb_back, int_pos, int_vel, RA, 161.0)
+    assert resolved(own_pos, np.array([15.0, 0.0, 0.0]), int_pos, int_vel, RA, 0.0)  # level
+    # The least of max(h / DMOD, v / ZTHR) over the 30 s horizon is at its end.
+    miss = predicted_miss(own_pos, climb_back, int_pos, int_vel, RA.dmod_m, RA.zthr_m, 161.0)
+    assert miss == pytest.approx(max((27 + 5 * 30) / RA.dmod_m, (180 - 4 * 30) / RA.zthr_m))
 
 
 def avoiding_after_cpa_s(csv_path, own="uav1", other="intruder") -> tuple[float, float]:
