@@ -75,7 +75,7 @@ def predicted_miss(
     The horizontal CPA alone is not enough: a pair flying parallel, or one
     overtaking the other slowly, has its horizontal CPA now, and an ownship that
     climbs back toward its level after passing under it meets it later (release
-    6's evaluation: an NMAC at 30 m vertical, 80 m behind a UAV it had cleared).
+    6's evaluation: an NMAC at 30 m vertical, with the intruder 80 m ahead).
     With ``dz_max_m``, the ownship's climb or descent stops after that height change
     (a height command's level-off). Broadcasts (..., 3) NED arrays [m, m/s]."""
     d = int_pos - own_pos
