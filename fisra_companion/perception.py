@@ -5,8 +5,9 @@ Radar (aircraft with ``radar`` in ``sensors``): every decision cycle, the true
 relative position of targets inside range and field of view, plus optional
 noise, tracked as the service tracks it: the velocity is estimated from the
 successive positions by the same alpha-beta filter (``sensing.alpha_beta``).
-ADS-B (``adsb`` receivers, ``adsb_out`` targets): one report per ``period_s``, ``latency_s`` late, with position noise and
-dropout, extrapolated with its reported velocity. Radar wins where both see.
+ADS-B (``adsb`` receivers, ``adsb_out`` targets): one report per ``period_s``,
+``latency_s`` late, with position noise and dropout, extrapolated with its
+reported velocity. Radar wins where both see.
 
 As in the service's traffic table, a track is extrapolated from its last
 update until ``track_timeout_s`` has passed without one, and an ADS-B target
