@@ -107,10 +107,7 @@ class SimulatedSensors:
         seen = (kept | adsb_seen) & self.not_self
         # A radar track updated now, else ADS-B (at most a report period old), else the
         # coasted radar track.
-        fresh = radar_seen[..., None]
-        int_pos = np.where(
-            fresh, coasted, np.where(adsb_seen[..., None], adsb_pos[:, None], coasted)
-        )
-        int_vel = np.where(fresh, self.radar_vel,
-                           np.where(adsb_seen[..., None], self.last_vel[:, None], self.radar_vel))  # fmt: skip
+        by_adsb = (adsb_seen & ~radar_seen)[..., None]
+        int_pos = np.where(by_adsb, adsb_pos[:, None], coasted)
+        int_vel = np.where(by_adsb, self.last_vel[:, None], self.radar_vel)
         return int_pos, int_vel, seen

@@ -4,6 +4,7 @@ docs/config.md for the reference. Unknown keys are errors."""
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from functools import cached_property
 from pathlib import Path
 
 from fisra_companion.avoidance import ESCAPES
@@ -41,7 +42,7 @@ class ServiceConfig:
     radar_beta: float = RadarConfig.beta
     # The radar's view, to know which tracks it cannot be expected to see (SPEC §5).
     radar_range_m: float = RadarConfig.range_m
-    radar_azimuth_deg: float = 60.0  # half-width about the nose
+    radar_azimuth_deg: float = 60.0  # half-width about the nose (RadarConfig, in degrees)
     radar_elevation_deg: float = 30.0
     radar_coast_s: float = RadarConfig.coast_out_of_view_s  # a track out of view is kept this long
     telemetry_timeout_s: float = 2.0  # ownship silent this long (wall): stop commanding
@@ -57,7 +58,7 @@ class ServiceConfig:
     guided_mode: int = 15  # ArduPlane GUIDED
     px4_offboard_mode: int = 6 << 16  # PX4 custom mode (HEARTBEAT encoding): main mode OFFBOARD
 
-    @property
+    @cached_property  # read for every radar message: built once
     def radar(self) -> RadarConfig:
         return RadarConfig(range_m=self.radar_range_m, azimuth_max_rad=self.radar_azimuth_deg * DEG,
                            elevation_max_rad=self.radar_elevation_deg * DEG,
