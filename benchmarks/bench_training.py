@@ -67,7 +67,9 @@ def naive_costs(model) -> tuple[float, float]:
 
 
 def ours(model, genes, scenarios, baseline, cfg, client=None, chunks=1) -> float:
-    ev = training.Evaluator(model, scenarios, baseline, "normalised", cfg, client, chunks)
+    ev = training.Evaluator(
+        model, scenarios, baseline, "normalised", cfg, client=client, chunks=chunks
+    )
     ev(genes[:2])  # warm up (imports, scatter)
     t0 = time.perf_counter()
     ev(genes)

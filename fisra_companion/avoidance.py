@@ -238,7 +238,8 @@ class Avoidance:
         wanted = Command(d.psi_c[rows], d.h_c[rows], d.va_c[rows])
         vol = self.detector.ra
         return baseline(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows, cols],
-                     sit.int_vel[rows, cols], sit.climb_max[rows], wanted, self.gains.k_h, vol.dmod_m, vol.zthr_m)  # fmt: skip
+                     sit.int_vel[rows, cols], sit.climb_max[rows], wanted, self.gains.k_h, vol.dmod_m, vol.zthr_m,
+                        floor_m=self.cfg.min_alt_m)  # fmt: skip
 
     def _geometric(self, sit: _Situation):
         own, ra = sit.own, sit.ra
@@ -247,7 +248,7 @@ class Avoidance:
         vol = self.detector.ra
         cmd = baselines.geometric(sit.own_pos[rows], sit.desired.psi_c[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows],
                                   sit.int_vel[rows], sit.seen[rows], sit.climb_max[rows], self.gains.k_h,
-                                  vol.dmod_m, vol.zthr_m)  # fmt: skip
+                                  vol.dmod_m, vol.zthr_m, self.cfg.min_alt_m)  # fmt: skip
         d = sit.desired
         out = Command(d.psi_c.copy(), d.h_c.copy(), d.va_c.copy())
         out.psi_c[rows], out.h_c[rows], out.va_c[rows] = cmd.psi_c, cmd.h_c, cmd.va_c
@@ -294,15 +295,20 @@ class Avoidance:
             raw = self._escape(sit, raw, chosen)
         return raw, np.where(threatened, chosen, -1)
 
-    def _worst_miss(self, sit: _Situation, r, cmd: Command, dz_max_m=None) -> np.ndarray:
+    def _worst_miss(self, sit: _Situation, r, cmd: Command) -> np.ndarray:
         """(C,) worst normalised straight-line miss of candidate commands of ownships
-        ``r`` (C,) against everything each of them perceives: (C, K), never (K, K)."""
+        ``r`` (C,) against everything each of them perceives: (C, K), never (K, K).
+        Each flies the command as ``decide`` will send it: its climb or descent levels
+        off at the commanded height, never below ``min_alt_m``, so that neither a small
+        W_v step nor a descent into the floor is credited with an endless climb."""
         lim = sit.limits
         per = lambda x: np.broadcast_to(np.asarray(x), sit.own.p_n.shape)[r]  # noqa: E731
-        cmd = Command(cmd.psi_c, cmd.h_c, np.clip(cmd.va_c, per(lim.v_min_mps), per(lim.v_max_mps)))
-        vel = command_velocity(cmd, sit.own.h[r], self.gains.k_h, per(lim.climb_max_mps))
+        h = sit.own.h[r]
+        cmd = Command(cmd.psi_c, np.maximum(cmd.h_c, self.cfg.min_alt_m),
+                      np.clip(cmd.va_c, per(lim.v_min_mps), per(lim.v_max_mps)))  # fmt: skip
+        vel = command_velocity(cmd, h, self.gains.k_h, per(lim.climb_max_mps))
         vol = self.detector.ra
-        dz = None if dz_max_m is None else np.asarray(dz_max_m)[:, None]
+        dz = np.abs(cmd.h_c - h)[:, None]
         miss = predicted_miss(sit.own_pos[r, None], vel[:, None], sit.int_pos[r], sit.int_vel[r],
                               vol.dmod_m, vol.zthr_m, dz)  # fmt: skip
         return np.where(sit.seen[r], miss, np.inf).min(-1)
@@ -314,16 +320,14 @@ class Avoidance:
         held = self.escape_sense[r]
         h = sit.own.h[r]
         fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
-        # Climbs level off at the commanded height, so a small W_v step is not
-        # credited with an endless climb.
-        fis_miss = self._worst_miss(sit, r, fis, np.abs(fis.h_c - h))
+        fis_miss = self._worst_miss(sit, r, fis)
         # The escape adds a climb or descent to the FIS's turn and speed: against an
         # intruder that avoids too, the turns the two FIS commands make compatible
         # stay, and the vertical senses are made opposite below.
         wanted = Command(fis.psi_c, sit.desired.h_c[r], fis.va_c)
-        step = np.full(r.shape, baselines.VERTICAL_STEP_M)
+        floor = self.cfg.min_alt_m
         up, down = (
-            self._worst_miss(sit, r, baselines.vertical_command(wanted, h, s), step)
+            self._worst_miss(sit, r, baselines.vertical_command(wanted, h, s, floor))
             for s in (1.0, -1.0)
         )
         # The sense is chosen at onset, against the threat, with the TCAS-like
@@ -337,12 +341,12 @@ class Avoidance:
         own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
         vol = self.detector.ra
         onset = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], wanted,
-                                         self.gains.k_h, vol.dmod_m, vol.zthr_m, ESCAPE_TIE_M)  # fmt: skip
+                                         self.gains.k_h, vol.dmod_m, vol.zthr_m, ESCAPE_TIE_M, floor)  # fmt: skip
         worse = np.where(held > 0, down - up, up - down) > ESCAPE_REVERSE_BY
         coordinated = baselines.coordinated_sense(own_pos, int_pos, ESCAPE_TIE_M) == -held
         flip = (held != 0) & worse & coordinated
         sense = np.where(held == 0, onset, np.where(flip, -held, held))
-        vert = baselines.vertical_command(wanted, h, sense)
+        vert = baselines.vertical_command(wanted, h, sense, floor)
         vert_miss = np.where(sense > 0, up, down)
         e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
         self.escape_sense[r] = np.where(e, sense, 0.0)

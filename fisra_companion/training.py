@@ -15,7 +15,9 @@ population at once (each individual is a parameter lane of one FIS):
 - ``normalised`` (default, SPEC §6 erratum 6): 5 x the sum over aircraft of the
   extra path fraction versus no avoidance (capped at 5), + 10 per NMAC, + 10 per
   collision, + 2 x max(0, 1 - min slant / 304.8 m). Any NMAC or collision
-  therefore costs more than any detour;
+  therefore costs more than any detour. Each individual also flies the *exact*
+  training encounters alone (``escape: none``), and ``alone_weight`` x the mean of
+  that flight's safety terms (NMACs, collisions, shortfall; not its path) is added;
 - ``paper``: eq. 30-31 as printed, sum of path lengths [m] + 30 / d_CPA [m].
 
 Separations, NMACs and collisions are those of the pairs with an aircraft that
@@ -76,6 +78,12 @@ class GaSettings:
     # each of its terms, so the first population holds all-vertical to all-horizontal
     # variants of the start FIS: a turn-only start rarely finds climbs by mutation.
     seed_output: str = "w_h"
+    # Weight of the FIS-alone flight of the exact encounters (``normalised`` only).
+    # Trained with its escape alone, the GA made a FIS that leaned on the escape: release
+    # 6's run, flown alone, met the paper's head-on in an NMAC. That flight's detours are
+    # not charged: they are not what the service flies, and charging them (release 5,
+    # every encounter flown alone) drove the validation median path to 30 %.
+    alone_weight: float = 1.0
 
 
 # --- genome -----------------------------------------------------------------------------
@@ -175,20 +183,29 @@ def model_with_genes(model: FisModel, reals: np.ndarray, ints: np.ndarray) -> Fi
 
 
 def encounter_cost(result: dict, baseline: dict, fitness: str) -> float:
-    slant = result["min_slant_equipped_m"]
-    slant = math.inf if slant is None else slant
     if fitness == "paper":  # eq. 30-31 as printed: path lengths [m] + rho_x / d_CPA
+        slant = result["min_slant_equipped_m"]
+        slant = math.inf if slant is None else slant
         return sum(result["path_length_m"].values()) + 30.0 / max(slant, 1e-3)
     detour = 0.0
     for a, c in result["path_cost_m"].items():
         b = baseline["path_cost_m"][a]
         detour += (c - b) / b if b > 0 else 0.0
+    return min(DETOUR_WEIGHT * max(detour, 0.0), DETOUR_CAP) + safety_cost(result)
+
+
+def safety_cost(result: dict) -> float:
+    """The ``normalised`` cost's safety terms: NMACs, collisions and the shortfall of
+    the least slant range from twice the NMAC radius."""
+    slant = result["min_slant_equipped_m"]
+    slant = math.inf if slant is None else slant
     shortfall = max(0.0, 1.0 - slant / (2 * metrics.NMAC_HORIZONTAL_M))
-    return (
-        min(DETOUR_WEIGHT * max(detour, 0.0), DETOUR_CAP)
-        + NMAC_PENALTY * (result["nmac_equipped"] + result["collision_equipped"])
-        + 2.0 * shortfall
-    )
+    return NMAC_PENALTY * (result["nmac_equipped"] + result["collision_equipped"]) + 2.0 * shortfall
+
+
+def is_exact(scenario: Scenario) -> bool:
+    """A generated exact conflict (``fisra generate --symmetric``), by its description."""
+    return "symmetric conflict" in scenario.description
 
 
 def simulate_population(
@@ -211,15 +228,31 @@ def simulate_population(
     return [res[i * n_sc : (i + 1) * n_sc] for i in range(n_ind)]
 
 
-def population_fitness(model, genes, scenarios, baseline, fitness, cfg) -> np.ndarray:
-    """Mean encounter cost per individual; a pure function (safe to distribute)."""
-    results = simulate_population(model, np.asarray(genes, dtype=float), scenarios, cfg)
-    return np.array(
+def population_fitness(
+    model, genes, scenarios, baseline, fitness, cfg, alone_weight: float = 0.0
+) -> np.ndarray:
+    """Mean encounter cost per individual, plus ``alone_weight`` x the mean safety
+    cost of the exact encounters flown without the escape (``normalised`` only);
+    a pure function (safe to distribute)."""
+    genes = np.asarray(genes, dtype=float)
+    results = simulate_population(model, genes, scenarios, cfg)
+    cost = np.array(
         [
             np.mean([encounter_cost(r, b, fitness) for r, b in zip(rs, baseline, strict=True)])
             for rs in results
         ]
     )
+    return cost + alone_cost(model, genes, scenarios, fitness, cfg, alone_weight)
+
+
+def alone_cost(model, genes, scenarios, fitness, cfg, alone_weight: float) -> np.ndarray:
+    """Per individual: ``alone_weight`` x the mean safety cost of the exact encounters
+    among ``scenarios`` flown without the escape (0 where that does not apply)."""
+    exact = [s for s in scenarios if is_exact(s)]
+    if not (alone_weight and fitness == "normalised" and exact):
+        return np.zeros(len(genes))
+    alone = simulate_population(model, genes, exact, replace(cfg, escape="none"))
+    return alone_weight * np.array([np.mean([safety_cost(r) for r in rs]) for rs in alone])
 
 
 def baseline_results(scenarios: list[Scenario]) -> list[dict]:
@@ -260,8 +293,10 @@ def summary(results: list[dict], baseline: list[dict]) -> dict:
 class Evaluator:
     """Fitness of a list of genomes, in process or on Dask."""
 
-    def __init__(self, model, scenarios, baseline, fitness, cfg, client=None, chunks: int = 1):
-        self.args = (model, scenarios, baseline, fitness, cfg)
+    def __init__(
+        self, model, scenarios, baseline, fitness, cfg, alone_weight=0.0, client=None, chunks=1
+    ):
+        self.args = (model, scenarios, baseline, fitness, cfg, alone_weight)
         self.client = client
         self.chunks = chunks
         if client is not None:
@@ -269,12 +304,12 @@ class Evaluator:
 
     def __call__(self, genes: np.ndarray) -> np.ndarray:
         if self.client is None:
-            model, scenarios, baseline, fitness, cfg = self.args
-            return population_fitness(model, genes, scenarios, baseline, fitness, cfg)
+            model, scenarios, baseline, fitness, cfg, alone = self.args
+            return population_fitness(model, genes, scenarios, baseline, fitness, cfg, alone)
         parts = np.array_split(np.arange(len(genes)), min(self.chunks, len(genes)))
-        m, s, b, f, c = self.remote
+        m, s, b, f, c, a = self.remote
         futures = [
-            self.client.submit(population_fitness, m, genes[p], s, b, f, c, pure=False)
+            self.client.submit(population_fitness, m, genes[p], s, b, f, c, a, pure=False)
             for p in parts
             if p.size
         ]
@@ -343,7 +378,7 @@ def train(
         baseline = baseline_results(train_scenarios)
         val_baseline = baseline_results(validation) if validation else []
         evaluate = (evaluator_factory or Evaluator)(
-            start, train_scenarios, baseline, settings.fitness, cfg
+            start, train_scenarios, baseline, settings.fitness, cfg, settings.alone_weight
         )
 
         toolbox = base.Toolbox()
@@ -420,7 +455,9 @@ def train(
                 res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
                 v = {"generation": gen, **summary(res, val_baseline)}
                 v["fitness"] = float(np.mean([encounter_cost(r, b, settings.fitness)
-                                              for r, b in zip(res, val_baseline, strict=True)]))  # fmt: skip
+                                              for r, b in zip(res, val_baseline, strict=True)])
+                                     + alone_cost(start, np.array([best], dtype=float), validation,
+                                                  settings.fitness, cfg, settings.alone_weight)[0])  # fmt: skip
                 state["validation"].append(v)
                 if v["fitness"] < state.get("selected_fitness", np.inf):
                     state.update(selected_genes=list(best), selected_fitness=v["fitness"],

@@ -46,6 +46,8 @@ def _train(args: argparse.Namespace) -> int:
     )
     out = Path(args.out)
     checkpoint = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
+    for folder in {out.parent, checkpoint.parent}:
+        folder.mkdir(parents=True, exist_ok=True)
     with dask_client(args.workers, args.dask) as client:
         factory = None
         if client is not None:

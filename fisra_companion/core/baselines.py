@@ -27,33 +27,46 @@ VERTICAL_STEP_M = 150.0  # height change a vertical RA asks for
 
 
 def vertical(
-    own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr
-) -> Command:
-    """Per pair (P,): climb or descend by VERTICAL_STEP_M, on the desired heading and speed."""
-    sense = vertical_sense(own_pos, own_h, int_pos, int_vel, climb_max, desired, k_h, dmod, zthr)
-    return vertical_command(desired, own_h, sense)
+    own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr,
+    floor_m=-np.inf,
+) -> Command:  # fmt: skip
+    """Per pair (P,): climb or descend by VERTICAL_STEP_M (not below ``floor_m`` [m]),
+    on the desired heading and speed."""
+    sense = vertical_sense(own_pos, own_h, int_pos, int_vel, climb_max, desired, k_h, dmod, zthr,
+                           floor_m=floor_m)  # fmt: skip
+    return vertical_command(desired, own_h, sense, floor_m)
 
 
-def vertical_command(desired: Command, own_h, sense) -> Command:
-    """The vertical RA of ``sense`` (+1 climb, -1 descend) on the desired heading and speed."""
-    return Command(desired.psi_c, own_h + sense * VERTICAL_STEP_M, desired.va_c)
+def vertical_command(desired: Command, own_h, sense, floor_m=-np.inf) -> Command:
+    """The vertical RA of ``sense`` (+1 climb, -1 descend) on the desired heading and
+    speed; a descent stops at ``floor_m`` [m] (the ownship's ``min_alt_m``)."""
+    return Command(
+        desired.psi_c, np.maximum(own_h + sense * VERTICAL_STEP_M, floor_m), desired.va_c
+    )
 
 
 TIE_MISS = 0.1  # normalised predicted misses closer than this: no clear winner, coordinate
 
 
 def vertical_sense(
-    own_pos, own_h, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr, tie_m=(0.0, 0.0)
-) -> np.ndarray:
-    """Per pair (P,): +1 to climb, -1 to descend, whichever predicts the larger miss.
+    own_pos, own_h, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr,
+    tie_m=(0.0, 0.0), floor_m=-np.inf,
+) -> np.ndarray:  # fmt: skip
+    """Per pair (P,): +1 to climb, -1 to descend, whichever predicts the larger miss,
+    each levelling off at its commanded height: a descent stops at ``floor_m``. An
+    endless descent would be credited with separation below the floor, which the
+    ownship never reaches (release 6's one ADS-B NMAC: a UAV descending with a
+    descending intruder above it, held at its floor while the intruder came down).
 
     Where neither sense predicts a clearly larger miss (a symmetric encounter), the
     senses are coordinated as TCAS does, without a data link here
     (``coordinated_sense``, with ``tie_m``)."""
     misses = []
     for sense in (1.0, -1.0):
-        vel = command_velocity(vertical_command(desired, own_h, sense), own_h, k_h, climb_max)
-        misses.append(predicted_miss(own_pos, vel, int_pos, int_vel, dmod, zthr))
+        cmd = vertical_command(desired, own_h, sense, floor_m)
+        vel = command_velocity(cmd, own_h, k_h, climb_max)
+        dz = np.abs(cmd.h_c - own_h)
+        misses.append(predicted_miss(own_pos, vel, int_pos, int_vel, dmod, zthr, dz))
     tie = np.abs(misses[0] - misses[1]) < TIE_MISS
     coordinated = coordinated_sense(own_pos, int_pos, tie_m)
     return np.where(tie, coordinated, np.where(misses[0] >= misses[1], 1.0, -1.0))
@@ -79,9 +92,11 @@ def coordinated_sense(own_pos, int_pos, tie_m=(0.0, 0.0)) -> np.ndarray:
 
 
 def perpendicular(
-    own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr
-) -> Command:
-    """Per pair (P,): the line of sight's bearing +-90 deg, at the current height and speed."""
+    own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr,
+    floor_m=-np.inf,
+) -> Command:  # fmt: skip
+    """Per pair (P,): the line of sight's bearing +-90 deg, at the current height and
+    speed (level, so ``floor_m`` does not bind)."""
     los = np.arctan2(int_pos[..., 1] - own_pos[..., 1], int_pos[..., 0] - own_pos[..., 0])
     best = None
     for side in (1.0, -1.0):
@@ -107,22 +122,23 @@ HEIGHTS_M = np.array([-100.0, -50.0, 0.0, 50.0, 100.0])
 
 
 def geometric(
-    own_pos, desired_psi, own_h, own_v, int_pos, int_vel, seen, climb_max, k_h, dmod, zthr
-) -> Command:
+    own_pos, desired_psi, own_h, own_v, int_pos, int_vel, seen, climb_max, k_h, dmod, zthr,
+    floor_m=-np.inf,
+) -> Command:  # fmt: skip
     """Per ownship (M,): the heading (about the desired track) and height change, from
     a grid, that maximises the worst normalised miss against all its (M, K) perceived
-    intruders; ties go to the smallest change."""
+    intruders; ties go to the smallest change. Descents stop at ``floor_m`` [m]."""
     dpsi = np.radians(HEADINGS_DEG)
     dpsi, dh = np.meshgrid(dpsi, HEIGHTS_M, indexing="ij")
     dpsi, dh = dpsi.ravel(), dh.ravel()  # (C,)
     psi = wrap_pi(desired_psi[:, None] + dpsi)  # (M, C)
-    h = own_h[:, None] + dh
+    h = np.maximum(own_h[:, None] + dh, floor_m)
     v = np.broadcast_to(own_v[:, None], psi.shape)
     vel = command_velocity(
         Command(psi, h, v), own_h[:, None], k_h, np.asarray(climb_max)[..., None]
     )  # (M, C, 3)
     miss = predicted_miss(own_pos[:, None, None], vel[:, :, None], int_pos[:, None],
-                          int_vel[:, None], dmod, zthr, np.abs(dh)[None, :, None])  # fmt: skip
+                          int_vel[:, None], dmod, zthr, np.abs(h - own_h[:, None])[..., None])  # fmt: skip
     worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (M, C)
     score = np.minimum(worst, 1.5) - 1e-3 * (
         np.abs(dpsi) / np.pi + np.abs(dh) / 100.0
