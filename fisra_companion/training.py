@@ -15,9 +15,10 @@ population at once (each individual is a parameter lane of one FIS):
 - ``normalised`` (default, SPEC §6 erratum 6): 5 x the sum over aircraft of the
   extra path fraction versus no avoidance (capped at 5), + 10 per NMAC, + 10 per
   collision, + 2 x max(0, 1 - min slant / 304.8 m). Any NMAC or collision
-  therefore costs more than any detour. Each individual also flies the *exact*
-  training encounters alone (``escape: none``), and ``alone_weight`` x the mean of
-  that flight's safety terms (NMACs, collisions, shortfall; not its path) is added;
+  therefore costs more than any detour. Each individual also flies the ``alone``
+  encounters (by default the paper's own training scenario, its head-on) without
+  the escape, and ``alone_weight`` x the mean of that flight's safety terms (NMACs,
+  collisions, shortfall; not its path) is added;
 - ``paper``: eq. 30-31 as printed, sum of path lengths [m] + 30 / d_CPA [m].
 
 Separations, NMACs and collisions are those of the pairs with an aircraft that
@@ -78,11 +79,12 @@ class GaSettings:
     # each of its terms, so the first population holds all-vertical to all-horizontal
     # variants of the start FIS: a turn-only start rarely finds climbs by mutation.
     seed_output: str = "w_h"
-    # Weight of the FIS-alone flight of the exact encounters (``normalised`` only).
+    # Weight of the FIS-alone flight of the ``alone`` encounters (``normalised`` only).
     # Trained with its escape alone, the GA made a FIS that leaned on the escape: release
     # 6's run, flown alone, met the paper's head-on in an NMAC. That flight's detours are
-    # not charged: they are not what the service flies, and charging them (release 5,
-    # every encounter flown alone) drove the validation median path to 30 %.
+    # not charged: they are not what the service flies. Flying every encounter alone
+    # (release 5), or the 19 exact ones (release 7), drove the validation median path
+    # to 30-36 %: a FIS that resolves those alone turns hard everywhere.
     alone_weight: float = 1.0
 
 
@@ -203,11 +205,6 @@ def safety_cost(result: dict) -> float:
     return NMAC_PENALTY * (result["nmac_equipped"] + result["collision_equipped"]) + 2.0 * shortfall
 
 
-def is_exact(scenario: Scenario) -> bool:
-    """A generated exact conflict (``fisra generate --symmetric``), by its description."""
-    return "symmetric conflict" in scenario.description
-
-
 def simulate_population(
     model: FisModel, genes: np.ndarray, scenarios: list[Scenario], cfg: AvoidanceConfig
 ) -> list[list[dict]]:
@@ -229,11 +226,10 @@ def simulate_population(
 
 
 def population_fitness(
-    model, genes, scenarios, baseline, fitness, cfg, alone_weight: float = 0.0
+    model, genes, scenarios, baseline, fitness, cfg, alone=(), alone_weight: float = 0.0
 ) -> np.ndarray:
-    """Mean encounter cost per individual, plus ``alone_weight`` x the mean safety
-    cost of the exact encounters flown without the escape (``normalised`` only);
-    a pure function (safe to distribute)."""
+    """Mean encounter cost per individual, plus ``alone_cost``; a pure function (safe
+    to distribute)."""
     genes = np.asarray(genes, dtype=float)
     results = simulate_population(model, genes, scenarios, cfg)
     cost = np.array(
@@ -242,17 +238,16 @@ def population_fitness(
             for rs in results
         ]
     )
-    return cost + alone_cost(model, genes, scenarios, fitness, cfg, alone_weight)
+    return cost + alone_cost(model, genes, alone, fitness, cfg, alone_weight)
 
 
-def alone_cost(model, genes, scenarios, fitness, cfg, alone_weight: float) -> np.ndarray:
-    """Per individual: ``alone_weight`` x the mean safety cost of the exact encounters
-    among ``scenarios`` flown without the escape (0 where that does not apply)."""
-    exact = [s for s in scenarios if is_exact(s)]
-    if not (alone_weight and fitness == "normalised" and exact):
+def alone_cost(model, genes, alone, fitness, cfg, alone_weight: float) -> np.ndarray:
+    """Per individual: ``alone_weight`` x the mean safety cost of the ``alone``
+    encounters flown without the escape (``normalised`` only; else 0)."""
+    if not (alone_weight and fitness == "normalised" and alone):
         return np.zeros(len(genes))
-    alone = simulate_population(model, genes, exact, replace(cfg, escape="none"))
-    return alone_weight * np.array([np.mean([safety_cost(r) for r in rs]) for rs in alone])
+    res = simulate_population(model, genes, list(alone), replace(cfg, escape="none"))
+    return alone_weight * np.array([np.mean([safety_cost(r) for r in rs]) for rs in res])
 
 
 def baseline_results(scenarios: list[Scenario]) -> list[dict]:
@@ -294,9 +289,10 @@ class Evaluator:
     """Fitness of a list of genomes, in process or on Dask."""
 
     def __init__(
-        self, model, scenarios, baseline, fitness, cfg, alone_weight=0.0, client=None, chunks=1
-    ):
-        self.args = (model, scenarios, baseline, fitness, cfg, alone_weight)
+        self, model, scenarios, baseline, fitness, cfg, alone=(), alone_weight=0.0,
+        client=None, chunks=1,
+    ):  # fmt: skip
+        self.args = (model, scenarios, baseline, fitness, cfg, alone, alone_weight)
         self.client = client
         self.chunks = chunks
         if client is not None:
@@ -304,12 +300,11 @@ class Evaluator:
 
     def __call__(self, genes: np.ndarray) -> np.ndarray:
         if self.client is None:
-            model, scenarios, baseline, fitness, cfg, alone = self.args
-            return population_fitness(model, genes, scenarios, baseline, fitness, cfg, alone)
+            return population_fitness(self.args[0], genes, *self.args[1:])
         parts = np.array_split(np.arange(len(genes)), min(self.chunks, len(genes)))
-        m, s, b, f, c, a = self.remote
+        m, s, b, f, c, a, w = self.remote
         futures = [
-            self.client.submit(population_fitness, m, genes[p], s, b, f, c, a, pure=False)
+            self.client.submit(population_fitness, m, genes[p], s, b, f, c, a, w, pure=False)
             for p in parts
             if p.size
         ]
@@ -363,8 +358,11 @@ def train(
     resume: Path | None = None,
     evaluator_factory=None,
     log=print,
+    alone: list[Scenario] = (),
 ) -> dict:
-    """Run the GA; returns the state dict (best genes, logbook, validation history)."""
+    """Run the GA; returns the state dict (best genes, logbook, validation history).
+    ``alone`` are flown without the escape as well, in the fitness and in the
+    validation fitness that selects the result (``GaSettings.alone_weight``)."""
     rng = random.Random(seed)
     with _deap_random(rng):
         from deap import base, creator, tools
@@ -378,7 +376,7 @@ def train(
         baseline = baseline_results(train_scenarios)
         val_baseline = baseline_results(validation) if validation else []
         evaluate = (evaluator_factory or Evaluator)(
-            start, train_scenarios, baseline, settings.fitness, cfg, settings.alone_weight
+            start, train_scenarios, baseline, settings.fitness, cfg, alone, settings.alone_weight
         )
 
         toolbox = base.Toolbox()
@@ -456,7 +454,7 @@ def train(
                 v = {"generation": gen, **summary(res, val_baseline)}
                 v["fitness"] = float(np.mean([encounter_cost(r, b, settings.fitness)
                                               for r, b in zip(res, val_baseline, strict=True)])
-                                     + alone_cost(start, np.array([best], dtype=float), validation,
+                                     + alone_cost(start, np.array([best], dtype=float), alone,
                                                   settings.fitness, cfg, settings.alone_weight)[0])  # fmt: skip
                 state["validation"].append(v)
                 if v["fitness"] < state.get("selected_fitness", np.inf):

@@ -75,3 +75,24 @@ def test_sense_tie_break_survives_height_error_only_with_its_margin():
     exact = coordinated_sense(a, seen_by_a) + coordinated_sense(b, seen_by_b)
     assert (margin == 0).all()
     assert (exact != 0).mean() > 0.2
+
+
+def test_a_descent_is_not_credited_with_separation_below_the_floor():
+    """An intruder 100 m above, 600 m ahead, descending at 4.8 m/s, overtaken at 20
+    m/s: an endless descent keeps pace with it, so without a floor the sense is
+    descend. 100 m above a 30 m floor the descent stops there and the intruder comes
+    down onto it; climbing through its level while still 600 m apart is better."""
+    import numpy as np
+
+    from fisra_companion.core.baselines import vertical_command, vertical_sense
+    from fisra_companion.core.detection import detector
+    from fisra_companion.core.dynamics import Command
+
+    ra = detector("paper").ra
+    own, h = np.zeros(3), 130.0
+    desired = Command(np.array(0.0), np.array(h), np.array(20.0))
+    int_pos, int_vel = np.array([600.0, 0.0, -100.0]), np.array([0.0, 0.0, 4.8])
+    args = (own, h, int_pos, int_vel, 5.0, desired, 0.3, ra.dmod_m, ra.zthr_m)
+    assert vertical_sense(*args) == -1.0
+    assert vertical_sense(*args, floor_m=30.0) == 1.0
+    assert vertical_command(desired, h, -1.0, 30.0).h_c == 30.0

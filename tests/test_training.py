@@ -60,3 +60,32 @@ def test_dask_local_cluster_equals_in_process(tmp_path):
     dask = train(tmp_path, "dask", "--workers", 2, generations=2)
     strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731
     assert strip(local) == strip(dask)
+
+
+def test_fis_alone_flight_is_charged_for_safety_only():
+    """The fitness adds the ``alone`` encounters (the paper's head-on by default)
+    flown without the escape: their NMACs, collisions and shortfall, never their
+    path; with a weight of 0, none, or the ``paper`` fitness, it is the plain fitness."""
+    import numpy as np
+
+    from fisra_companion import training
+    from fisra_companion.avoidance import AvoidanceConfig
+    from fisra_companion.fis import FIS, load_model
+    from fisra_companion.scenario import load_scenario
+
+    model = load_model(CONFIGS / "fis" / "manual.yaml")
+    r0, i0 = FIS(model).parameter_vectors()
+    genes = np.array([[*r0, *i0]], dtype=float)
+    scenarios = [load_scenario(p) for p in TRAIN]
+    alone = [load_scenario(CONFIGS / "scenarios" / "paper-head-on.yaml")]
+    baseline = training.baseline_results(scenarios)
+    cfg = AvoidanceConfig()
+    fitness = lambda w, a=alone: training.population_fitness(  # noqa: E731
+        model, genes, scenarios, baseline, "normalised", cfg, a, w
+    )[0]
+    flown = training.simulate_population(model, genes, alone, AvoidanceConfig(escape="none"))[0]
+    expected = training.safety_cost(flown[0])
+    assert expected >= training.NMAC_PENALTY  # the manual FIS alone collides in it
+    assert np.isclose(fitness(2.0) - fitness(0.0), 2.0 * expected)
+    assert fitness(2.0, ()) == fitness(0.0)
+    assert training.alone_cost(model, genes, alone, "paper", cfg, 1.0) == 0.0

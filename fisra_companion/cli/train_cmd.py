@@ -41,8 +41,17 @@ def _train(args: argparse.Namespace) -> int:
         )
     train_sc = [load_scenario(p) for p in train_paths]
     val_sc = [load_scenario(p) for p in val_paths]
+    alone_paths = (
+        scenario_files(args.alone, "--alone")
+        if args.alone is not None
+        else [config_path("scenarios/paper-head-on.yaml")]
+    )
+    alone_sc = [load_scenario(p) for p in alone_paths]
     settings = training.GaSettings(
-        population=args.population, generations=args.generations, fitness=args.fitness
+        population=args.population,
+        generations=args.generations,
+        fitness=args.fitness,
+        alone_weight=args.alone_weight,
     )
     out = Path(args.out)
     checkpoint = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
@@ -58,7 +67,7 @@ def _train(args: argparse.Namespace) -> int:
 
         state = training.train(start, train_sc, val_sc, settings, args.seed, checkpoint,
                                resume=args.resume and Path(args.resume), evaluator_factory=factory,
-                               log=lambda m: print(m, file=sys.stderr))  # fmt: skip
+                               log=lambda m: print(m, file=sys.stderr), alone=alone_sc)  # fmt: skip
     provenance = {
         "kind": "trained",
         "started_from": start_path.name,
@@ -75,6 +84,7 @@ def _train(args: argparse.Namespace) -> int:
             "count": len(train_paths),
             "sha256": training.scenarios_hash(train_paths),
         },
+        "alone_scenarios": sorted(p.name for p in alone_paths),
         "validation": next(  # the selected individual's validation figures
             (v for v in state["validation"] if v["generation"] == state["selected_generation"]),
             None,
@@ -144,6 +154,12 @@ def add_parsers(sub) -> None:
     t.add_argument("--generations", type=int, default=training_defaults("generations"))
     t.add_argument("--population", type=int, default=training_defaults("population"))
     t.add_argument("--fitness", choices=["normalised", "paper"], default="normalised")
+    t.add_argument("--alone", nargs="*", metavar="SCENARIO",
+                   help="encounters also flown without the escape, safety charged "
+                        "(default: configs/scenarios/paper-head-on.yaml, the paper's own "
+                        "training scenario; none with no files)")  # fmt: skip
+    t.add_argument("--alone-weight", type=float, default=training_defaults("alone_weight"),
+                   metavar="W", help="weight of that flight in the fitness (normalised only)")  # fmt: skip
     t.add_argument("--start", metavar="FIS", help="initial FIS (default configs/fis/manual.yaml)")
     t.add_argument("--resume", metavar="CHECKPOINT", help="continue a run from its checkpoint")
     t.add_argument("--checkpoint", metavar="FILE", help="checkpoint path (default: OUT with .ckpt)")
