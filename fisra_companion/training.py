@@ -526,7 +526,8 @@ def trained_model(start: FisModel, state: dict, provenance: dict) -> FisModel:
     genome: Genome = state["genome"]
     reals, ints = genome.split(state["best_genes"])
     model = model_with_genes(start, reals, ints)
-    return replace(model, name=f"{start.name}-trained", provenance=provenance)
+    name = start.name if start.name.endswith("-trained") else f"{start.name}-trained"
+    return replace(model, name=name, provenance=provenance)
 
 
 def write_report(state: dict, out_dir: Path) -> list[Path]:
