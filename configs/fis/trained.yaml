@@ -3,10 +3,10 @@ name: paper-manual-trained
 description: 'The paper''s hand-set 3D FIS-RA tree (§2.6): FIS-A horizontal, FIS-B vertical, FIS-C weights.'
 provenance:
   kind: trained
-  started_from: manual.yaml
+  started_from: release4.yaml
   seed: 1
   generations: 40
-  selected_generation: 40
+  selected_generation: 30
   ga:
     library: deap 1.4
     population: 24
@@ -20,20 +20,22 @@ provenance:
     fitness: normalised
     validate_every: 5
     seed_output: w_h
-  fitness: {name: normalised, start: 4.086212, best: 1.335196}
-  training_scenarios: {count: 40, sha256: df7332b2e9b2199cad0bd699235bb90429bea9f396681b7bca2848b10fd4a20d}
+    alone_weight: 1.0
+  fitness: {name: normalised, start: 5.516168, best: 4.923914}
+  training_scenarios: {count: 60, sha256: 2562da12551ecbfe20d9704c3aa0640cd435eee97d77552042c0bb8b68e3b3d9}
+  alone_scenarios: [paper-head-on.yaml]
   validation:
-    generation: 40
+    generation: 30
     encounters: 100
-    nmac: 5
+    nmac: 14
     nmac_without: 100
-    risk_ratio: 0.05
+    risk_ratio: 0.14
     induced_nmac: 0
-    collisions: 8
-    median_extra_path_pct: 3.78757364508722
-    fitness: 2.103233991228828
-  command: fisra train --scenarios configs/scenarios/train --validation configs/scenarios/validation --seed 1 --generations
-    40 --population 24 --workers 2 --out configs/fis/trained.yaml
+    collisions: 16
+    median_extra_path_pct: 4.747692854105747
+    fitness: 3.930480591486513
+  command: fisra train --scenarios configs/scenarios/train --validation configs/scenarios/validation --start configs/fis/release4.yaml
+    --seed 1 --generations 40 --population 24 --workers 2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
 inputs:
 - {name: bearing_deg, unit: deg, description: 'psi_oi: bearing of the intruder from the ownship nose, (-180, 180], right positive'}
@@ -56,13 +58,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-153.84162947132836, -153.84162947132836, -60, 3.962490167936899]
+      params: [-173.06095509954213, -153.84162947132836, -60, -12.769039578453302]
     - name: Ahead
       type: triangle
       params: [-60, 0, 64.71856800850908]
     - name: Right
       type: trapezoid
-      params: [13.566874322539869, 60, 192.49909398122193, 224.80714994342935]
+      params: [13.566874322539869, 73.92940780833224, 192.49909398122193, 214.91695296446895]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
@@ -72,10 +74,10 @@ systems:
       params: [-210.88015679533234, -140.14998919911272, -90, -21.199928902247418]
     - name: Zero
       type: triangle
-      params: [-113.16776906510728, 64.1928604648588, 90]
+      params: [-113.16776906510728, 64.1928604648588, 123.91632566211796]
     - name: Positive
       type: trapezoid
-      params: [-34.218317225911036, 67.9475732032513, 161.57851227796706, 189.9686702262718]
+      params: [-34.218317225911036, 67.81637892675144, 130.04829367221217, 161.57851227796706]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -83,20 +85,20 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-0.9368597057095683, -0.8034683759189317, -0.5, 0]
+      params: [-1.1086759842846925, -0.8034683759189317, -0.6286356968535338, 0]
     - name: Zero
       type: triangle
-      params: [-0.3158127445106503, 0, 0.48093272157579625]
+      params: [-0.4007432877180469, -0.016394655827683575, 0.7346485870538499]
     - name: Right
       type: trapezoid
-      params: [0, 0.28609341670878063, 1, 1.1556414707208256]
+      params: [0, 0.315828498589887, 1.1556414707208256, 1.2019282759628278]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
@@ -106,7 +108,7 @@ systems:
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
     then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
@@ -120,26 +122,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-252.47612626646156, -180, -106.65571614084817, 9.102401684208628]
+      params: [-252.47612626646156, -180, -142.6977475161422, 3.7882636126350384]
     - name: Zero
       type: triangle
       params: [-90, -20.457718732119982, 51.79947237820429]
     - name: Positive
       type: trapezoid
-      params: [-24.901292400205964, 101.59786867146495, 180, 222.1670215729347]
+      params: [-62.20629906938895, 101.59786867146495, 159.97689016432506, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 12.647889120566397, 294.9201482874446, 604.9861500599429]
+      params: [0, 129.4197743535029, 294.9201482874446, 604.9861500599429]
     - name: Medium
       type: triangle
-      params: [300, 652.0468530109355, 926.0956722778104]
+      params: [300, 621.0125744753686, 971.2254835279948]
     - name: High
       type: trapezoid
-      params: [600, 912.7898499249392, 991.9430147856197, 1068.8496527729458]
+      params: [528.4783032588268, 832.5131477578846, 912.7898499249392, 1068.8496527729458]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -147,13 +149,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07345707496871526, 0.01861005809826425, 0.25, 0.5]
+      params: [-0.19217399488630976, 0.0009541506494882349, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.26895291501359175, 0.5, 0.75]
+      params: [0.3031410222454777, 0.5, 0.75]
     - name: High
       type: trapezoid
-      params: [0.39699661451849005, 0.75, 0.9874860061345165, 1.084671345094882]
+      params: [0.39699661451849005, 0.75, 0.9874860061345165, 1.170853609964625]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -166,7 +168,7 @@ systems:
   - if: {rel_heading_deg: Zero, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
-    then: {a_threat: Low}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: High}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
@@ -183,26 +185,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1383723974548676, -1, -0.6724028823077881, 0]
+      params: [-1.1383723974548676, -0.7457234454441146, -0.6724028823077881, 0.0006188451869640213]
     - name: Zero
       type: triangle
       params: [-0.5, 0.22961884192025273, 0.3642387962233151]
     - name: Right
       type: trapezoid
-      params: [-0.04162733420864909, 0.4124872730523049, 1, 1.0742545665349088]
+      params: [-0.04162733420864909, 0.803033454884317, 0.9120298348499296, 1.0742545665349088]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-226.2151478778161, -180, -110.92303905133579, 40.03162322157969]
+      params: [-221.42431237471195, -166.32803487622024, -110.92303905133579, 16.807008126830937]
     - name: Zero
       type: triangle
       params: [-66.079742902123, 3.91802430737254, 85.97320759770105]
     - name: Positive
       type: trapezoid
-      params: [-63.513883604278476, 90, 169.2363739374898, 191.40869806882358]
+      params: [-63.513883604278476, 90, 141.0578797329544, 191.40869806882358]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -210,13 +212,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -1, -0.5, 0]
+      params: [-1.1208462732284086, -0.9517705126768429, -0.5, -0.29564770754707376]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.6048783037659171]
+      params: [-0.5, 0, 0.5934469306198626]
     - name: Right
       type: trapezoid
-      params: [0.0025918495541890803, 0.7071298982014143, 1, 1.0615833565712145]
+      params: [0.0025918495541890803, 0.7071298982014143, 1, 1.1041374278372458]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -229,7 +231,7 @@ systems:
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
-    then: {a_sense: Zero}
+    then: {a_sense: Right}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
@@ -246,26 +248,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0664938510616906, -1, -0.5682844511317287, 0.05858115018553356]
+      params: [-1.0747407833515539, -1, -0.5682844511317287, 0.05858115018553356]
     - name: Zero
       type: triangle
-      params: [-0.7690283090097414, -0.11521065020247526, 0.39619114250775467]
+      params: [-0.7690283090097414, -0.3341794035113407, 0.21272884632006947]
     - name: Right
       type: trapezoid
-      params: [-0.09795756605162322, 0.5, 0.749518504277155, 1]
+      params: [-0.09795756605162322, 0.5, 0.749518504277155, 0.889985791661123]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [19.301384039641185, 30.978513160361395, 254.94155255007414, 740.3306333958968]
+      params: [19.301384039641185, 30.978513160361395, 163.54347565600125, 665.810703403806]
     - name: Medium
       type: triangle
-      params: [300, 706.9130965228914, 868.9669212788274]
+      params: [360.95611647881384, 658.9764432163931, 859.2669538007742]
     - name: High
       type: trapezoid
-      params: [600, 954.478800608919, 1200, 1200]
+      params: [600, 954.478800608919, 1200, 1211.0413288983218]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -274,13 +276,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-90, -90, -64.2222097871431, 0]
+      params: [-90, -90, -64.2222097871431, -7.7200507286179025]
     - name: Zero
       type: triangle
-      params: [-50.35014617689477, 5.560309411864652, 45]
+      params: [-50.35014617689477, 5.704003460555712, 45]
     - name: Right
       type: trapezoid
-      params: [0, 45, 82.65419203194526, 90]
+      params: [18.764544517179196, 55.22841292329503, 82.65419203194526, 89.87104516640507]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -293,7 +295,7 @@ systems:
   - if: {a_sense: Zero, d_h_m: Low}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: Medium}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Left}
   - if: {a_sense: Zero, d_h_m: High}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Right, d_h_m: Low}
@@ -301,7 +303,7 @@ systems:
   - if: {a_sense: Right, d_h_m: Medium}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
 - name: A4
   description: slow the closure when the threat is high and closing
   inputs:
@@ -310,26 +312,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.02508490511165826, 0.3072450910738696, 0.5334402350161027]
+      params: [0, 0.02508490511165826, 0.3072450910738696, 0.5683875782038497]
     - name: Medium
       type: triangle
-      params: [0.25, 0.37074382728115557, 0.7954532821682359]
+      params: [0.2716303450536308, 0.37074382728115557, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.4394103848627865, 0.75, 1, 1]
+      params: [0.3674269342309546, 0.75, 0.9882602913045859, 1]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-66.0661797534457, -62.55371384964761, -25.65097742287045, -12.849319387992884]
+      params: [-66.0661797534457, -62.55371384964761, -20.822458705120376, -15.803033671747999]
     - name: Zero
       type: triangle
-      params: [-24.88389679675633, 3.50063892797499, 20]
+      params: [-24.88389679675633, 10.669379084525545, 18.226164167016307]
     - name: Positive
       type: trapezoid
-      params: [-3.230935086521755, 10.066749119173732, 50.12988427635703, 61.21419220259725]
+      params: [-3.230935086521755, 0.4544441442201901, 47.94076172186076, 57.722980491167625]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -338,13 +340,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-11.292392156921286, -9.242573095089154, -3.741665571055922, -0.42699567762250257]
+      params: [-11.292392156921286, -9.242573095089154, -3.0860143605822454, -3.073189993693409]
     - name: Zero
       type: triangle
-      params: [-5, 0.15145906445144314, 5.865765966160913]
+      params: [-5, 0.15145906445144314, 6.739611510301464]
     - name: Increase
       type: trapezoid
-      params: [0.5028609534069389, 5, 10, 10.413210817786595]
+      params: [0.9789906591882838, 6.465487779773188, 10.241374102481021, 10.413210817786595]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -353,17 +355,17 @@ systems:
   - if: {a_threat: Low, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Negative}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Zero}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: Medium, v_x_mps: Positive}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: High, v_x_mps: Negative}
     then: {dvx_ca_mps: Increase}
   - if: {a_threat: High, v_x_mps: Zero}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: High, v_x_mps: Positive}
     then: {dvx_ca_mps: Decrease}
 - name: B1
@@ -375,26 +377,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-353.62860731804415, -300, -60, 36.1902734183526]
+      params: [-353.62860731804415, -353.62860731804415, -60, 36.1902734183526]
     - name: Level
       type: triangle
-      params: [-178.8949566943138, 0, 92.20388885661083]
+      params: [-213.24077898766802, 0, 62.36711746293384]
     - name: Below
       type: trapezoid
-      params: [16.14095295837283, 66.28396849292227, 300, 340.7796118966224]
+      params: [16.14095295837283, 66.28396849292227, 340.7796118966224, 355.68929651737614]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-225.65250138494076, -212.0446806862817, -50, 0]
+      params: [-210.42729143294713, -210.42729143294713, -78.19993041847074, 0]
     - name: Zero
       type: triangle
-      params: [-50, -46.888395227037066, 8.886256533629606]
+      params: [-95.1183245951521, -86.93725494491653, 8.886256533629606]
     - name: Positive
       type: trapezoid
-      params: [0, 50, 200, 216.46347924273329]
+      params: [0, 50.60986005072119, 184.71229757446636, 226.59084819897248]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -402,13 +404,13 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.133031955285971, -1, -0.5, -0.0896376553995629]
+      params: [-1.133031955285971, -0.8786043210932811, -0.5, -0.0896376553995629]
     - name: Zero
       type: triangle
-      params: [-0.6674101905902834, 0, 0.5]
+      params: [-0.6220697325376391, 0.027372074630467286, 0.5]
     - name: Climb
       type: trapezoid
-      params: [-0.10101995973673449, 0.5876317342968846, 1.0004138330854078, 1.0875412234859425]
+      params: [-0.12257216393613901, 0.5876317342968846, 1.0004138330854078, 1.012755875416682]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -425,7 +427,7 @@ systems:
   - if: {d_v_m: Level, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Negative}
-    then: {b_sense: Zero}
+    then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Zero}
     then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Positive}
@@ -439,26 +441,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [1.8734626982956155, 14.097726043255793, 45.399376395584355, 150]
+      params: [-4.119456913385383, -4.119456913385383, 38.56291899808804, 150]
     - name: Medium
       type: triangle
-      params: [79.96970855290147, 170.41639900865238, 225]
+      params: [79.96970855290147, 130.50395174293735, 225]
     - name: High
       type: trapezoid
-      params: [163.2057731942211, 207.94873328481575, 300, 300]
+      params: [163.2057731942211, 207.94873328481575, 300.50112810471956, 302.34382359968623]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.703981189964203, -10, -2.309461521189792, 0]
+      params: [-10.703981189964203, -10, -4.801629637628169, 0.5977137140483961]
     - name: Zero
       type: triangle
-      params: [-3, -0.46544198403664666, 2.8406307845799965]
+      params: [-1.648426733489912, 2.7539960583482914, 2.8406307845799965]
     - name: Positive
       type: trapezoid
-      params: [1.1018685565441424, 1.83055074849998, 8.845431080816267, 12.051796442238532]
+      params: [1.1018685565441424, 1.83055074849998, 9.235328348809857, 12.051796442238532]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -466,20 +468,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.06528661949527613, 0.25, 0.5]
+      params: [-0.024144288015673112, 0.06528661949527613, 0.25, 0.5156182203954236]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.759716855784035]
+      params: [0.27912439066509276, 0.4526996565995663, 0.759716855784035]
     - name: High
       type: trapezoid
-      params: [0.48113927315832955, 0.7361874631648861, 1, 1.0936819032282195]
+      params: [0.4218405128560912, 0.7361874631648861, 1.0762133577610449, 1.0825015110704725]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
-    then: {b_threat: Medium}
-  - if: {abs_d_v_m: Low, v_z_mps: Zero}
     then: {b_threat: Low}
+  - if: {abs_d_v_m: Low, v_z_mps: Zero}
+    then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
@@ -487,7 +489,7 @@ systems:
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
-    then: {b_threat: High}
+    then: {b_threat: Low}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
@@ -502,25 +504,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.0705609349567144, -1, -0.37843955582984545, -0.2275362143632629]
+      params: [-1.0705609349567144, -1, -0.4497748702562985, -0.2275362143632629]
     - name: Zero
       type: triangle
-      params: [-0.5, -0.03754561811715096, 0.4545400584105134]
+      params: [-0.5, -0.03754561811715096, 0.4243715853949509]
     - name: Climb
       type: trapezoid
-      params: [0, 0.5185346484553146, 0.6714905891804888, 0.8782623836172216]
+      params: [0.06080522788130538, 0.5185346484553146, 0.7441076139115268, 0.7926123506134262]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.13599959087070929, -0.06685477479985372, 0.25, 0.5]
+      params: [-0.13599959087070929, -0.06685477479985372, 0.3365532350843892, 0.575482799010648]
     - name: Medium
       type: triangle
-      params: [0.20322775604315937, 0.5, 0.6455102858107558]
+      params: [0.20322775604315937, 0.5, 0.6032115671828474]
     - name: High
       type: trapezoid
-      params: [0.4194728814870312, 0.8006990964593905, 0.8709573037083128, 1.1225946671063691]
+      params: [0.3942311083904022, 0.8183963443509649, 0.8709573037083128, 1.1225946671063691]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -529,13 +531,13 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-158.4719396011714, -126.74006138706382, -50.33107500804316, -7.863461978185518]
+      params: [-167.07845822590576, -117.2362755538748, -50.33107500804316, -7.863461978185518]
     - name: Zero
       type: triangle
-      params: [-75, -1.7904906023896014, 71.13356140826394]
+      params: [-75, -1.7904906023896014, 86.46034145708937]
     - name: Up
       type: trapezoid
-      params: [16.975236067723873, 88.34344152755396, 154.89028855113688, 165.5096679314074]
+      params: [23.325965463626915, 90.46322141790648, 139.37090392729988, 194.46054517751057]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -565,26 +567,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.14272298254694887, 0.0319905560088408, 0.3270460285736878, 0.44678771654771215]
+      params: [-0.2760915508740603, 0.0319905560088408, 0.3270460285736878, 0.4786970217079276]
     - name: Medium
       type: triangle
-      params: [0.1870889165397799, 0.5569394708939492, 0.75]
+      params: [0.14069792718076368, 0.5569394708939492, 0.75]
     - name: High
       type: trapezoid
-      params: [0.48781816859519106, 0.75, 1, 1.0688174656996605]
+      params: [0.3834257492916086, 0.75, 1, 1.0688174656996605]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.89992996646826, -10.224907129659497, -5.481523677560858, 0]
+      params: [-10.89992996646826, -9.222544743361532, -5.481523677560858, 2.510155913012827]
     - name: Zero
       type: triangle
-      params: [-5.0822802391552795, 0.7386792861673181, 3.8208493710540736]
+      params: [-4.9712333258927695, 2.5866572089402706, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [0, 0, 10.888933493176637, 12.9632700643633]
+      params: [0.6196460062724602, 1.939822079270682, 10.888933493176637, 13.610338028894676]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -596,10 +598,10 @@ systems:
       params: [-4.114429502260099, -3.895511093125858, -2.5, 0]
     - name: Zero
       type: triangle
-      params: [-2.2085278319785555, -0.38554565994244366, 2.682285058704841]
+      params: [-2.2085278319785555, -0.4912498073569088, 2.682285058704841]
     - name: Increase
       type: trapezoid
-      params: [0.7634411946608805, 2.1961425767525395, 5.389459406311369, 5.389459406311369]
+      params: [0.7224003653865928, 3.0869737685000738, 4.592876565566277, 5.636888931994268]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -608,7 +610,7 @@ systems:
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: Medium, v_z_mps: Negative}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
@@ -630,26 +632,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-52.43769289392718, 6.169729853157812, 398.8662403601273, 600]
+      params: [22.30768936292425, 57.707408727332385, 407.6776849994969, 600]
     - name: Medium
       type: triangle
-      params: [328.221032996592, 673.3038794171864, 878.0166881008389]
+      params: [328.221032996592, 580.7916274355712, 878.0166881008389]
     - name: High
       type: trapezoid
-      params: [499.90919770829186, 828.3414944036205, 1175.2176403600256, 1283.6406893292665]
+      params: [499.90919770829186, 841.8679450790019, 1128.386600897087, 1375.225407868437]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-70.4617107037638, -60, -19.074031821531904, 31.598242531234742]
+      params: [-71.4243338259365, -70.4617107037638, -19.074031821531904, 55.87263617038613]
     - name: Zero
       type: triangle
       params: [-5.067878756336915, 1.7289445566842652, 32.242479799524254]
     - name: Positive
       type: trapezoid
-      params: [0, 20, 59.66077916182632, 60]
+      params: [0, 14.402058674329462, 59.66077916182632, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -657,13 +659,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.0017896915889317163, 0.022654862755078754, 0.20990141087146702, 0.6140382082311538]
+      params: [0.022654862755078754, 0.12329052767386572, 0.20004935002501156, 0.6140382082311538]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.75]
+      params: [0.3215728808360369, 0.5, 0.7785105779336621]
     - name: High
       type: trapezoid
-      params: [0.5731613834237536, 0.6966746965911681, 0.8411708859826413, 1.0679922719358983]
+      params: [0.602327062861239, 0.6966746965911681, 0.8731530382548999, 1.1446859520497665]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -674,7 +676,7 @@ systems:
   - if: {d_h_m: Low, v_x_mps: Positive}
     then: {c_h_urgency: High}
   - if: {d_h_m: Medium, v_x_mps: Negative}
-    then: {c_h_urgency: Low}
+    then: {c_h_urgency: High}
   - if: {d_h_m: Medium, v_x_mps: Zero}
     then: {c_h_urgency: Low}
   - if: {d_h_m: Medium, v_x_mps: Positive}
@@ -694,26 +696,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 68.85324857643593, 143.9238258523597]
+      params: [-19.02194145604313, 0, 91.26157214715104, 143.9238258523597]
     - name: Medium
       type: triangle
-      params: [100.0198929236834, 150, 206.2919025705132]
+      params: [51.577604844781916, 154.4476940673129, 206.2919025705132]
     - name: High
       type: trapezoid
-      params: [204.54863153631283, 225, 250.21366878274046, 300]
+      params: [212.3771545833718, 217.40009340013935, 245.1640077122336, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.414845483863013, -9.91612186032086, -5.323905843542303, -0.9576107254592814]
+      params: [-10.414845483863013, -8.769698209439145, -6.693105009826717, -0.9576107254592814]
     - name: Zero
       type: triangle
-      params: [-3.7489707185459755, 0.340374837642608, 2.084431068578857]
+      params: [-3.7489707185459755, 0.40137807346804155, 1.6333048706458055]
     - name: Positive
       type: trapezoid
-      params: [0, 3, 10, 11.173863856418457]
+      params: [0, 1.2938852139047579, 10, 10.470949599187927]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -721,13 +723,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.025819817114838866, 0.0012116601412660332, 0.3845652204710752, 0.5]
+      params: [-0.025819817114838866, 0.14969307790662761, 0.3845652204710752, 0.5961636423495531]
     - name: Medium
       type: triangle
-      params: [0.18969560308320688, 0.6235346230647764, 0.6816939648346176]
+      params: [0.20276687146051922, 0.5954745525679248, 0.6816939648346176]
     - name: High
       type: trapezoid
-      params: [0.47496561049168146, 0.7429023138455733, 1, 1.0480414638464668]
+      params: [0.5627435103963037, 0.7429023138455733, 0.923205603040267, 1.0960829276929336]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -736,17 +738,17 @@ systems:
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
     then: {c_v_dominance: Low}
 - name: C3
@@ -757,25 +759,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10165359637356383, -0.015278148493079825, 0.290873367060624, 0.5569352214780351]
+      params: [-0.10165359637356383, -0.050971540428448495, 0.3614027511895771, 0.5569352214780351]
     - name: Medium
       type: triangle
-      params: [0.20580100209860225, 0.5154073019885567, 0.8894504842505249]
+      params: [0.14748379054532104, 0.4858803231313978, 0.9218369440274572]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 1, 1.3419321288943822]
+      params: [0.5, 0.75, 1.0716181615459168, 1.3419321288943822]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.019364375893109582, 0.05726606373325432, 0.20511246050645002, 0.4789069742193747]
+      params: [-0.02774479738212647, 0.05726606373325432, 0.20511246050645002, 0.4789069742193747]
     - name: Medium
       type: triangle
-      params: [0.30859338261806774, 0.45319551002554975, 0.7521304148667013]
+      params: [0.26075944568983617, 0.45040041349652354, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.4859722496738809, 0.6076618833534703, 0.8550693503415572, 0.8629799618235918]
+      params: [0.4859722496738809, 0.5864690158653577, 0.8550693503415572, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -783,30 +785,30 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10683697200237696, 0, 0.25, 0.49923866261462707]
+      params: [-0.10683697200237696, -0.09240915669718117, 0.25, 0.49923866261462707]
     - name: Medium
       type: triangle
-      params: [0.25, 0.4590242637480197, 0.885408299216329]
+      params: [0.25, 0.47505783690449505, 0.9158144682718147]
     - name: High
       type: trapezoid
-      params: [0.5, 0.75, 1, 1]
+      params: [0.4172705926890368, 0.75, 0.9377609142486188, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: High}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
-    then: {w_h: Low}
+    then: {w_h: Medium}
   - if: {c_h_urgency: High, c_v_dominance: Low}
-    then: {w_h: High}
+    then: {w_h: Medium}
   - if: {c_h_urgency: High, c_v_dominance: Medium}
     then: {w_h: Medium}
   - if: {c_h_urgency: High, c_v_dominance: High}
