@@ -238,8 +238,8 @@ class Avoidance:
         wanted = Command(d.psi_c[rows], d.h_c[rows], d.va_c[rows])
         vol = self.detector.ra
         return baseline(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows, cols],
-                     sit.int_vel[rows, cols], sit.climb_max[rows], wanted, self.gains.k_h, vol.dmod_m, vol.zthr_m,
-                        floor_m=self.cfg.min_alt_m)  # fmt: skip
+                        sit.int_vel[rows, cols], sit.climb_max[rows], wanted, self.gains.k_h, vol.dmod_m,
+                        vol.zthr_m, floor_m=self.cfg.min_alt_m)  # fmt: skip
 
     def _geometric(self, sit: _Situation):
         own, ra = sit.own, sit.ra

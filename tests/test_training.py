@@ -31,6 +31,7 @@ def test_short_run_improves_on_manual_and_records_provenance(tmp_path):
         len(prov["training_scenarios"]["sha256"]) == 64 and prov["training_scenarios"]["count"] == 4
     )
     assert prov["validation"]["encounters"] == 3
+    assert prov["alone_scenarios"] == ["paper-head-on.yaml"]  # the default --alone
     assert (tmp_path / "a-report" / "fitness.png").exists()
     # The file is a valid FIS that the evaluator can fly.
     assert run_cli("fisra", "eval", VAL[0], "--fis", out).returncode == 0
@@ -89,3 +90,13 @@ def test_fis_alone_flight_is_charged_for_safety_only():
     assert np.isclose(fitness(2.0) - fitness(0.0), 2.0 * expected)
     assert fitness(2.0, ()) == fitness(0.0)
     assert training.alone_cost(model, genes, alone, "paper", cfg, 1.0) == 0.0
+
+
+def test_a_missing_alone_file_is_a_one_line_error(tmp_path):
+    res = run_cli(
+        "fisra", "train", "--scenarios", *TRAIN, "--out", tmp_path / "x.yaml",
+        "--alone", tmp_path / "nowhere.yaml",
+    )  # fmt: skip
+    assert res.returncode == 2
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--alone" in lines[0] and "nowhere.yaml" in lines[0]
