@@ -45,7 +45,13 @@ from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.detection import RA, TA, Volume, detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.geometry import Relative, relative
-from fisra_companion.core.resolution import ca_command, command_velocity, fis_inputs, predicted_miss
+from fisra_companion.core.resolution import (
+    ca_command,
+    command_miss,
+    command_velocity,
+    fis_inputs,
+    predicted_miss,
+)
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.fis import FIS
 from fisra_companion.units import NMAC_HORIZONTAL_M
@@ -303,14 +309,12 @@ class Avoidance:
         W_v step nor a descent into the floor is credited with an endless climb."""
         lim = sit.limits
         per = lambda x: np.broadcast_to(np.asarray(x), sit.own.p_n.shape)[r]  # noqa: E731
-        h = sit.own.h[r]
-        cmd = Command(cmd.psi_c, np.maximum(cmd.h_c, self.cfg.min_alt_m),
-                      np.clip(cmd.va_c, per(lim.v_min_mps), per(lim.v_max_mps)))  # fmt: skip
-        vel = command_velocity(cmd, h, self.gains.k_h, per(lim.climb_max_mps))
+        col = lambda x: np.asarray(x)[:, None]  # noqa: E731  (C,) against (C, K)
+        cmd = Command(col(cmd.psi_c), col(np.maximum(cmd.h_c, self.cfg.min_alt_m)),
+                      col(np.clip(cmd.va_c, per(lim.v_min_mps), per(lim.v_max_mps))))  # fmt: skip
         vol = self.detector.ra
-        dz = np.abs(cmd.h_c - h)[:, None]
-        miss = predicted_miss(sit.own_pos[r, None], vel[:, None], sit.int_pos[r], sit.int_vel[r],
-                              vol.dmod_m, vol.zthr_m, dz)  # fmt: skip
+        miss = command_miss(sit.own_pos[r, None], col(sit.own.h[r]), cmd, sit.int_pos[r], sit.int_vel[r],
+                            self.gains.k_h, col(per(lim.climb_max_mps)), vol.dmod_m, vol.zthr_m)  # fmt: skip
         return np.where(sit.seen[r], miss, np.inf).min(-1)
 
     def _escape(self, sit: _Situation, raw: Command, chosen: np.ndarray) -> Command:

@@ -319,12 +319,15 @@ def geometry(
         else:  # vertical
             rel = rng.uniform(-math.pi, math.pi)
             v1, v2 = v(0), v(1)
-        climb = None
+        climb = target_alt = None
         if cls == "vertical":
             rate = weights.manned_climb_mps if is_manned(1) else (1, 3)
             climb = float(rng.choice([-1, 1]) * rng.uniform(*rate))
-            if not isinstance(equip, str):  # mixed traffic keeps above the ground
-                climb = min(climb, (alt + miss_v - TRAFFIC_FLOOR_M) / t_cpa)
+            # Mixed traffic keeps above the ground: a climb starts at the floor at the
+            # lowest, and a descent levels off there after the CPA.
+            floor = -math.inf if isinstance(equip, str) else TRAFFIC_FLOOR_M
+            climb = min(climb, (alt + miss_v - floor) / t_cpa)
+            target_alt = max(alt + climb * 40, floor)
         psi2, b1, b2 = psi0 + rel, beyond(), beyond()
         # uav2's CPA point is offset across the relative velocity at CPA, so that the
         # drawn miss is the closest approach (not just the separation at t_cpa).
@@ -333,9 +336,6 @@ def geometry(
         )
         across = np.array([-v_rel[1], v_rel[0]]) / max(float(np.hypot(*v_rel)), 1e-9)
         a1 = _aircraft("uav1", (0.0, 0.0), alt, psi0, v1, t_cpa, b1, **extra(0))
-        target_alt = None if climb is None else alt + climb * 40
-        if target_alt is not None and not isinstance(equip, str):
-            target_alt = max(target_alt, TRAFFIC_FLOOR_M)  # descents level off after the CPA
         a2 = _aircraft("uav2", across * miss_h, alt + miss_v, psi2, v2, t_cpa, b2,
                        target_alt=target_alt, climb=climb, **extra(1))  # fmt: skip
         aircraft = [a1, a2]

@@ -232,13 +232,15 @@ def population_fitness(
     to distribute)."""
     genes = np.asarray(genes, dtype=float)
     results = simulate_population(model, genes, scenarios, cfg)
-    cost = np.array(
-        [
-            np.mean([encounter_cost(r, b, fitness) for r, b in zip(rs, baseline, strict=True)])
-            for rs in results
-        ]
-    )
+    cost = np.array([mean_cost(rs, baseline, fitness) for rs in results])
     return cost + alone_cost(model, genes, alone, fitness, cfg, alone_weight)
+
+
+def mean_cost(results: list[dict], baseline: list[dict], fitness: str) -> float:
+    """Mean ``encounter_cost`` of one individual's results."""
+    return float(
+        np.mean([encounter_cost(r, b, fitness) for r, b in zip(results, baseline, strict=True)])
+    )
 
 
 def alone_cost(model, genes, alone, fitness, cfg, alone_weight: float) -> np.ndarray:
@@ -452,10 +454,9 @@ def train(
                 best = tools.selBest(pop, 1)[0]
                 res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
                 v = {"generation": gen, **summary(res, val_baseline)}
-                v["fitness"] = float(np.mean([encounter_cost(r, b, settings.fitness)
-                                              for r, b in zip(res, val_baseline, strict=True)])
-                                     + alone_cost(start, np.array([best], dtype=float), alone,
-                                                  settings.fitness, cfg, settings.alone_weight)[0])  # fmt: skip
+                v["fitness"] = mean_cost(res, val_baseline, settings.fitness) + float(
+                    alone_cost(start, np.array([best], dtype=float), alone, settings.fitness, cfg,
+                               settings.alone_weight)[0])  # fmt: skip
                 state["validation"].append(v)
                 if v["fitness"] < state.get("selected_fitness", np.inf):
                     state.update(selected_genes=list(best), selected_fitness=v["fitness"],

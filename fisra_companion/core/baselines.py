@@ -20,7 +20,7 @@ import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.dynamics import Command
-from fisra_companion.core.resolution import command_velocity, predicted_miss
+from fisra_companion.core.resolution import command_miss
 
 LOGICS = ("fis", "vertical", "perpendicular", "geometric")
 VERTICAL_STEP_M = 150.0  # height change a vertical RA asks for
@@ -61,12 +61,11 @@ def vertical_sense(
     Where neither sense predicts a clearly larger miss (a symmetric encounter), the
     senses are coordinated as TCAS does, without a data link here
     (``coordinated_sense``, with ``tie_m``)."""
-    misses = []
-    for sense in (1.0, -1.0):
-        cmd = vertical_command(desired, own_h, sense, floor_m)
-        vel = command_velocity(cmd, own_h, k_h, climb_max)
-        dz = np.abs(cmd.h_c - own_h)
-        misses.append(predicted_miss(own_pos, vel, int_pos, int_vel, dmod, zthr, dz))
+    misses = [
+        command_miss(own_pos, own_h, vertical_command(desired, own_h, sense, floor_m), int_pos,
+                     int_vel, k_h, climb_max, dmod, zthr)
+        for sense in (1.0, -1.0)
+    ]  # fmt: skip
     tie = np.abs(misses[0] - misses[1]) < TIE_MISS
     coordinated = coordinated_sense(own_pos, int_pos, tie_m)
     return np.where(tie, coordinated, np.where(misses[0] >= misses[1], 1.0, -1.0))
@@ -101,9 +100,7 @@ def perpendicular(
     best = None
     for side in (1.0, -1.0):
         cmd = Command(wrap_pi(los + side * np.pi / 2), own_h + 0.0 * los, own_v + 0.0 * los)
-        miss = predicted_miss(
-            own_pos, command_velocity(cmd, own_h, k_h, climb_max), int_pos, int_vel, dmod, zthr
-        )
+        miss = command_miss(own_pos, own_h, cmd, int_pos, int_vel, k_h, climb_max, dmod, zthr)
         best = (miss, cmd) if best is None else _better(best, (miss, cmd))
     return best[1]
 
@@ -134,11 +131,9 @@ def geometric(
     psi = wrap_pi(desired_psi[:, None] + dpsi)  # (M, C)
     h = np.maximum(own_h[:, None] + dh, floor_m)
     v = np.broadcast_to(own_v[:, None], psi.shape)
-    vel = command_velocity(
-        Command(psi, h, v), own_h[:, None], k_h, np.asarray(climb_max)[..., None]
-    )  # (M, C, 3)
-    miss = predicted_miss(own_pos[:, None, None], vel[:, :, None], int_pos[:, None],
-                          int_vel[:, None], dmod, zthr, np.abs(h - own_h[:, None])[..., None])  # fmt: skip
+    cand = Command(psi[..., None], h[..., None], v[..., None])  # (M, C, 1) against (M, 1, K)
+    miss = command_miss(own_pos[:, None, None], own_h[:, None, None], cand, int_pos[:, None],
+                        int_vel[:, None], k_h, np.asarray(climb_max)[..., None, None], dmod, zthr)  # fmt: skip
     worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (M, C)
     score = np.minimum(worst, 1.5) - 1e-3 * (
         np.abs(dpsi) / np.pi + np.abs(dh) / 100.0

@@ -105,3 +105,15 @@ def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps) -> np.ndarr
     climb = np.clip(climb, -cmd.va_c, cmd.va_c)
     horizontal = np.sqrt(np.maximum(cmd.va_c**2 - climb**2, 0.0))
     return np.stack([horizontal * np.cos(cmd.psi_c), horizontal * np.sin(cmd.psi_c), -climb], -1)
+
+
+def command_miss(
+    own_pos, own_h, cmd: Command, int_pos, int_vel, k_h: float, climb_max_mps, dmod_m, zthr_m
+) -> np.ndarray:
+    """``predicted_miss`` of flying ``cmd``: its velocity (``command_velocity``), the
+    climb or descent levelling off at h^c. Every argument broadcasts as in
+    ``predicted_miss``; ``own_h``, ``cmd`` and ``climb_max_mps`` have its shape less
+    the vector axis."""
+    vel = command_velocity(cmd, own_h, k_h, climb_max_mps)
+    dz = np.abs(cmd.h_c - own_h)
+    return predicted_miss(own_pos, vel, int_pos, int_vel, dmod_m, zthr_m, dz)
