@@ -13,7 +13,7 @@ import numpy as np
 
 from fisra_companion.core import dynamics, follower
 from fisra_companion.core.dynamics import Gains, Limits, State
-from fisra_companion.units import G
+from fisra_companion.core.units import G
 
 DT = 0.05
 

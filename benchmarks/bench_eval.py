@@ -14,10 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.evaluate import Logic, evaluate, fis_controller, run_scenarios
+from fisra_companion.core.units import DEG
+from fisra_companion.fasttime.evaluate import Logic, evaluate, fis_controller, run_scenarios
 from fisra_companion.fis import load_fis
-from fisra_companion.scenario import AircraftSpec, Scenario
-from fisra_companion.units import DEG
+from fisra_companion.formats.scenario import AircraftSpec, Scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -15,9 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion import figure, generate, trajectory
-from fisra_companion.evaluate import evaluate, plot_encounters, resolve_logic, worst
-from fisra_companion.scenario import load_scenario
+from fisra_companion.fasttime import figure
+from fisra_companion.fasttime.evaluate import evaluate, plot_encounters, resolve_logic, worst
+from fisra_companion.formats import trajectory
+from fisra_companion.formats.scenario import load_scenario
+from fisra_companion.studies import generate
 
 ROOT = Path(__file__).resolve().parents[1]
 

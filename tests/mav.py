@@ -13,7 +13,7 @@ from conftest import script
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
-from fisra_companion.demo import free_port_block
+from fisra_companion.studies.demo import free_port_block
 
 
 def free_base_port(count: int = 4) -> int:

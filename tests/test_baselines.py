@@ -35,7 +35,7 @@ def test_vertical_moves_only_vertically_and_perpendicular_only_horizontally(tmp_
         evaluate(
             SCENARIOS / "paper-head-on.yaml", "--logic", logic, "--trajectories", tmp_path / logic
         )
-    from fisra_companion import trajectory
+    from fisra_companion.formats import trajectory
 
     v = trajectory.read(tmp_path / "vertical" / "paper-head-on.csv")
     p = trajectory.read(tmp_path / "perpendicular" / "paper-head-on.csv")
@@ -59,8 +59,8 @@ def test_sense_tie_break_survives_height_error_only_with_its_margin():
     the same one."""
     import numpy as np
 
-    from fisra_companion.avoidance import ESCAPE_TIE_M
     from fisra_companion.core.baselines import coordinated_sense
+    from fisra_companion.decision.avoidance import ESCAPE_TIE_M
 
     rng = np.random.default_rng(0)
     n = 2000

@@ -11,9 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from mav import free_base_port, mav
 
+from fisra_companion.core.geo import Origin
 from fisra_companion.fis import load_fis
-from fisra_companion.geo import Origin
-from fisra_companion.resources import shipped_fis
+from fisra_companion.formats.resources import shipped_fis
 from fisra_companion.service.app import Service
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.traffic import Track

@@ -9,7 +9,7 @@ from conftest import DATA, REFERENCE, run_cli
 
 from fisra_companion.core.detection import NONE, RA, TA, Detector, Volume, detector
 from fisra_companion.core.geometry import relative
-from fisra_companion.units import FPM, FT, KNOT, NMI
+from fisra_companion.core.units import FPM, FT, KNOT, NMI
 
 PAPER = detector("paper")
 

@@ -6,7 +6,7 @@ import pytest
 from fisra_companion.core import dynamics, follower
 from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
-from fisra_companion.units import DEG, G
+from fisra_companion.core.units import DEG, G
 
 DT = 0.05
 

@@ -9,9 +9,9 @@ from conftest import CONFIGS, DATA, SCENARIOS, run_cli
 
 from fisra_companion.core.dynamics import State
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig, frd_to_ned, ned_to_frd, radar_sees
-from fisra_companion.perception import SimulatedSensors
-from fisra_companion.trajectory import COLUMNS
-from fisra_companion.units import DEG
+from fisra_companion.core.units import DEG
+from fisra_companion.fasttime.perception import SimulatedSensors
+from fisra_companion.formats.trajectory import COLUMNS
 
 MANUAL = CONFIGS / "fis" / "manual.yaml"
 PAPER = SCENARIOS / "paper-head-on.yaml"

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from conftest import SCENARIOS, run_cli
 
-from fisra_companion import figure, trajectory
+from fisra_companion.fasttime import figure
+from fisra_companion.formats import trajectory
 
 
 def assert_nontrivial_png(path, min_bytes=30_000):

@@ -13,7 +13,7 @@ from fisra_companion.fis import FIS, load_fis, load_model, save_model
 from fisra_companion.fis.io import dump_model, parse_fis
 from fisra_companion.fis.model import FisModel, Operators, Rule, System, Term, TreeInput, Variable
 from fisra_companion.fis.paper import manual_model
-from fisra_companion.schema import FileFormatError, Node
+from fisra_companion.formats.schema import FileFormatError, Node
 
 MANUAL = CONFIGS / "fis" / "manual.yaml"
 TOL = 0.005  # of each output's range

@@ -11,10 +11,10 @@ import pytest
 from conftest import SCENARIOS, run_cli
 from scipy import stats
 
-from fisra_companion import generate
-from fisra_companion.evaluate import run_scenarios
-from fisra_companion.scenario import parse_scenario
-from fisra_companion.schema import Node
+from fisra_companion.fasttime.evaluate import run_scenarios
+from fisra_companion.formats.scenario import parse_scenario
+from fisra_companion.formats.schema import Node
+from fisra_companion.studies import generate
 
 ALPHA = 0.001
 N = 3000

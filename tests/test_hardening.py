@@ -15,7 +15,7 @@ import pytest
 from conftest import SCENARIOS
 from mav import free_base_port, mav, mavutil, start
 
-from fisra_companion.metrics import NMAC, track_separation
+from fisra_companion.fasttime.metrics import NMAC, track_separation
 
 
 class Autopilot:
@@ -227,7 +227,7 @@ def test_sigterm_mid_resolution_restores_the_mode_and_exits_within_2_s(tmp_path)
         for q in procs[1:]:
             q.send_signal(signal.SIGTERM)
             q.wait(10)
-    from fisra_companion import trajectory
+    from fisra_companion.formats import trajectory
 
     tr = trajectory.read(truth)["uav1"]
     guided = np.nonzero(tr["avoiding"] > 0)[0]
@@ -255,7 +255,7 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
     for q in procs:
         q.send_signal(signal.SIGTERM)
         assert q.wait(10) == 0
-    from fisra_companion import trajectory
+    from fisra_companion.formats import trajectory
 
     t = trajectory.read(truth)
     h, v = track_separation(t["uav1"], t["uav2"])

@@ -13,9 +13,9 @@ from mav import Gcs, free_base_port, mav, start
 from test_replay import FIS_
 from test_service import fly, min_separation
 
-from fisra_companion.replay import replay
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.modes import PX4_MISSION, PX4_OFFBOARD, Modes, px4_mode
+from fisra_companion.service.replay import replay
 
 PX4 = REFERENCE / "px4"
 

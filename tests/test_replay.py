@@ -18,11 +18,11 @@ from test_figure import assert_nontrivial_png
 from test_service import fly, min_separation
 
 from fisra_companion.fis import FIS, load_model
-from fisra_companion.replay import _Offline, replay
-from fisra_companion.resources import shipped_fis
+from fisra_companion.formats.resources import shipped_fis
 from fisra_companion.service.app import Service
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import JUMP_CONFIRM
+from fisra_companion.service.replay import _Offline, replay
 from fisra_companion.service.streams import MSG_IDS, Streams
 
 ARDUPLANE = REFERENCE / "arduplane"

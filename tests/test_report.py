@@ -8,9 +8,9 @@ import math
 import pytest
 from conftest import CONFIGS, run_cli
 
-from fisra_companion import report
-from fisra_companion.evaluate import plan_chunks
-from fisra_companion.scenario import load_scenario
+from fisra_companion.fasttime.evaluate import plan_chunks
+from fisra_companion.formats.scenario import load_scenario
+from fisra_companion.studies import report
 
 VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))
 

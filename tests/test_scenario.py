@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 from conftest import DATA, SCENARIOS, run_cli
 
-from fisra_companion.scenario import FileFormatError, load_scenario
+from fisra_companion.formats.scenario import FileFormatError, load_scenario
 
 BAD = sorted((DATA / "bad").glob("*.yaml"))
 

@@ -14,8 +14,9 @@ import pytest
 from conftest import DATA, SCENARIOS
 from mav import free_base_port, mav, mavutil, start
 
-from fisra_companion import metrics, trajectory
-from fisra_companion.scenario import load_scenario
+from fisra_companion.fasttime import metrics
+from fisra_companion.formats import trajectory
+from fisra_companion.formats.scenario import load_scenario
 
 SHORT = DATA / "scenarios" / "short-head-on.yaml"
 

@@ -10,7 +10,7 @@ import pytest
 from conftest import SCENARIOS, run_cli
 from mav import Gcs, free_base_port, mav, start
 
-from fisra_companion import trajectory
+from fisra_companion.formats import trajectory
 
 PAPER = SCENARIOS / "paper-head-on.yaml"
 

@@ -10,13 +10,13 @@ import numpy as np
 import pytest
 from conftest import SCENARIOS, run_cli
 
-from fisra_companion.avoidance import resolved
 from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import State
+from fisra_companion.core.geo import Origin
 from fisra_companion.core.resolution import predicted_miss
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
-from fisra_companion.geo import Origin
-from fisra_companion.perception import SimulatedSensors
+from fisra_companion.decision.avoidance import resolved
+from fisra_companion.fasttime.perception import SimulatedSensors
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
 from fisra_companion.service.traffic import Track, TrafficTable

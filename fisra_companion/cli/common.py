@@ -8,7 +8,8 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from fisra_companion.schema import FileFormatError
+from fisra_companion.errors import UsageError
+from fisra_companion.formats.schema import FileFormatError
 
 EXIT_USAGE = 2
 
@@ -35,29 +36,6 @@ def run_cli(func: Callable[[argparse.Namespace], int], args: argparse.Namespace,
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
-
-
-class UsageError(Exception):
-    """A bad argument found after parsing (a file that does not exist, ...)."""
-
-
-def expand_folders(items: list[str], pattern: str, what: str = "") -> list[Path]:
-    """Path arguments where a folder stands for its files matching ``pattern``,
-    sorted; a folder without any is an error. Other items pass through unchecked,
-    so the caller (or the loader) reports a missing file in its own words."""
-    paths: list[Path] = []
-    for item in items:
-        p = Path(item)
-        if p.is_dir():
-            found = sorted(p.glob(pattern))
-            if not found:
-                raise UsageError(
-                    f"{what}{': ' if what else ''}{item}: no {pattern} files in this folder"
-                )
-            paths += found
-        else:
-            paths.append(p)
-    return paths
 
 
 def read_signing_key(path: str, private: bool) -> bytes:

@@ -9,7 +9,8 @@ import sys
 from pathlib import Path
 
 from fisra_companion import __version__
-from fisra_companion.cli.common import Parser, UsageError, read_signing_key, run_cli
+from fisra_companion.cli.common import Parser, read_signing_key, run_cli
+from fisra_companion.errors import UsageError
 
 
 def build_parser() -> Parser:
@@ -38,7 +39,7 @@ def build_parser() -> Parser:
 
 def _serve(args) -> int:
     from fisra_companion.fis import load_fis
-    from fisra_companion.resources import config_path, shipped_fis
+    from fisra_companion.formats.resources import config_path, shipped_fis
     from fisra_companion.service.app import Service
     from fisra_companion.service.config import load_config
 

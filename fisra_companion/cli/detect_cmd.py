@@ -11,7 +11,7 @@ import numpy as np
 
 from fisra_companion.core.detection import DETECTORS, LEVEL_NAMES, detector
 from fisra_companion.core.geometry import relative
-from fisra_companion.daa import read_daa
+from fisra_companion.formats.daa import read_daa
 
 COLUMNS = ("time_s", "ownship", "traffic", "alert", "time_to_alert_s", "tcpa_s", "dcpa_m",
            "tau_range_s", "tau_vertical_s", "horizontal_m", "vertical_m")  # fmt: skip

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.cli.common import UsageError
+from fisra_companion.errors import UsageError
 from fisra_companion.fis import FIS, load_model, save_model
 
 

@@ -8,15 +8,17 @@ import sys
 from pathlib import Path
 
 from fisra_companion import __version__
-from fisra_companion.avoidance import ESCAPES
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
-from fisra_companion.cli.common import Parser, UsageError, expand_folders, run_cli
-from fisra_companion.evaluate import LOGICS
+from fisra_companion.cli.common import Parser, run_cli
+from fisra_companion.decision.avoidance import ESCAPES
+from fisra_companion.errors import UsageError
+from fisra_companion.fasttime.evaluate import LOGICS
+from fisra_companion.formats.files import expand_folders
 
 
 def _cmd_eval(args: argparse.Namespace) -> int:
-    from fisra_companion import evaluate
-    from fisra_companion.distributed import dask_client
+    from fisra_companion.fasttime import evaluate
+    from fisra_companion.fasttime.distributed import dask_client
 
     name = "none" if args.no_avoidance else (args.logic or "fis")
     logic = evaluate.resolve_logic(name, args.fis, args.escape)
@@ -39,9 +41,9 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
 
 def _cmd_replay(args: argparse.Namespace) -> int:
-    from fisra_companion import replay
     from fisra_companion.fis import load_fis
-    from fisra_companion.resources import shipped_fis
+    from fisra_companion.formats.resources import shipped_fis
+    from fisra_companion.service import replay
     from fisra_companion.service.config import load_config
 
     fis_path = Path(args.fis) if args.fis else shipped_fis()
@@ -62,7 +64,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(doc, indent=2) + "\n")
     if args.plot:
-        from fisra_companion import figure
+        from fisra_companion.fasttime import figure
 
         tracks = r.tracks()
         if len(tracks) < 2:
@@ -76,7 +78,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
-    from fisra_companion import report
+    from fisra_companion.studies import report
 
     figures: dict[str, list[Path]] = {}
     by_logic = report.load(args.inputs, figures)
@@ -86,7 +88,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
-    from fisra_companion.demo import run
+    from fisra_companion.studies.demo import run
 
     if args.speedup <= 0:
         raise UsageError(f"--speedup: expected > 0, got {args.speedup}")
@@ -96,7 +98,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _cmd_paper(args: argparse.Namespace) -> int:
-    from fisra_companion.paper_results import reproduce
+    from fisra_companion.studies.paper_results import reproduce
 
     for p in reproduce(
         Path(args.out), args.scenario and Path(args.scenario), args.fis and Path(args.fis)

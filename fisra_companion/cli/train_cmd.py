@@ -7,7 +7,8 @@ import shlex
 import sys
 from pathlib import Path
 
-from fisra_companion.cli.common import UsageError, expand_folders
+from fisra_companion.errors import UsageError
+from fisra_companion.formats.files import expand_folders
 
 
 def scenario_files(items: list[str], what: str) -> list[Path]:
@@ -22,11 +23,11 @@ def scenario_files(items: list[str], what: str) -> list[Path]:
 def _train(args: argparse.Namespace) -> int:
     from deap import __version__ as deap_version
 
-    from fisra_companion import training
-    from fisra_companion.distributed import dask_client, n_workers
+    from fisra_companion.fasttime.distributed import dask_client, n_workers
     from fisra_companion.fis import load_model, save_model
-    from fisra_companion.resources import config_path
-    from fisra_companion.scenario import load_scenario
+    from fisra_companion.formats.resources import config_path
+    from fisra_companion.formats.scenario import load_scenario
+    from fisra_companion.studies import training
 
     if args.population < 4 or args.generations < 1:
         raise UsageError("--population must be >= 4 and --generations >= 1")
@@ -99,7 +100,7 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def _generate(args: argparse.Namespace) -> int:
-    from fisra_companion.generate import CLASSES, EQUIPAGE, Mix, generate
+    from fisra_companion.studies.generate import CLASSES, EQUIPAGE, Mix, generate
 
     for flag, value in (("--no-conflict", args.no_conflict), ("--symmetric", args.symmetric)):
         if not 0.0 <= value <= 1.0:
@@ -136,7 +137,7 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def add_parsers(sub) -> None:
-    from fisra_companion.generate import TRAFFIC
+    from fisra_companion.studies.generate import TRAFFIC
 
     t = sub.add_parser("train", help="GA training of a FIS file (eq. 30-31)")
     t.add_argument(
@@ -193,6 +194,6 @@ def add_parsers(sub) -> None:
 
 
 def training_defaults(name: str):
-    from fisra_companion.training import GaSettings
+    from fisra_companion.studies.training import GaSettings
 
     return getattr(GaSettings, name)

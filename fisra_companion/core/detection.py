@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fisra_companion.core.geometry import Relative, relative
-from fisra_companion.units import FT, NMI
+from fisra_companion.core.units import FT, NMI
 
 NONE, TA, RA = 0, 1, 2
 LEVEL_NAMES = ("none", "TA", "RA")

@@ -23,7 +23,7 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
-from fisra_companion.units import DEG, G
+from fisra_companion.core.units import DEG, G
 
 
 @dataclass(frozen=True)

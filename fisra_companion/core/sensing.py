@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fisra_companion.units import DEG, NMI
+from fisra_companion.core.units import DEG, NMI
 
 
 @dataclass(frozen=True)

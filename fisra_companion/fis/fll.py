@@ -17,7 +17,7 @@ from pathlib import Path
 
 from fisra_companion.fis.io import validated
 from fisra_companion.fis.model import FisModel, Operators, Rule, System, Term, TreeInput, Variable
-from fisra_companion.schema import FileFormatError
+from fisra_companion.formats.schema import FileFormatError
 
 _TERM_TO_FLL = {
     "triangle": "Triangle",

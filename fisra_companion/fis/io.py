@@ -25,7 +25,7 @@ from fisra_companion.fis.model import (
     TreeInput,
     Variable,
 )
-from fisra_companion.schema import FileFormatError, Node, load_yaml
+from fisra_companion.formats.schema import FileFormatError, Node, load_yaml
 
 FORMAT = "fisra-fis/1"
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.cli.common import UsageError
+from fisra_companion.errors import UsageError
 from fisra_companion.fis import mf
 from fisra_companion.fis.model import FisModel, System, Variable
 

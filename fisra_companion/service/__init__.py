@@ -1,6 +1,6 @@
 """The companion service: a thin asyncio shell around the shared core.
 
 transport (pymavlink) -> ownship estimator + traffic table -> decision
-(``fisra_companion.avoidance``) -> autopilot profile (command writer) ->
+(``fisra_companion.decision.avoidance``) -> autopilot profile (command writer) ->
 GCS reporter. See docs/service.md.
 """

@@ -24,12 +24,12 @@ import numpy as np
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
-from fisra_companion.avoidance import Avoidance, AvoidanceConfig
 from fisra_companion.core.detection import RA, TA
 from fisra_companion.core.dynamics import Command, Limits
+from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.core.geometry import relative
+from fisra_companion.decision.avoidance import Avoidance, AvoidanceConfig
 from fisra_companion.fis import FIS
-from fisra_companion.geo import geodetic_to_ned
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import (
     POS_HORIZ_ABS,

@@ -7,11 +7,11 @@ from dataclasses import dataclass, fields
 from functools import cached_property
 from pathlib import Path
 
-from fisra_companion.avoidance import ESCAPES
 from fisra_companion.core.detection import DETECTORS
 from fisra_companion.core.sensing import RadarConfig
-from fisra_companion.schema import Node, load_yaml
-from fisra_companion.units import DEG
+from fisra_companion.core.units import DEG
+from fisra_companion.decision.avoidance import ESCAPES
+from fisra_companion.formats.schema import Node, load_yaml
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fisra_companion.core.dynamics import State
-from fisra_companion.geo import Origin, geodetic_to_ned
+from fisra_companion.core.geo import Origin, geodetic_to_ned
 
 # EKF_STATUS_REPORT (ArduPilot) and ESTIMATOR_STATUS (PX4) share these bits.
 POS_HORIZ_ABS = 16  # EKF_POS_HORIZ_ABS / ESTIMATOR_POS_HORIZ_ABS

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
 from fisra_companion.core.angles import wrap_2pi
-from fisra_companion.geo import Origin, ned_to_geodetic
+from fisra_companion.core.geo import Origin, ned_to_geodetic
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.modes import Modes
 

@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
+from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.core.sensing import alpha_beta, frd_to_ned, radar_track_kept
-from fisra_companion.geo import geodetic_to_ned
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from fisra_companion.cli.common import Parser, UsageError, read_signing_key, run_cli
+from fisra_companion.cli.common import Parser, read_signing_key, run_cli
+from fisra_companion.errors import UsageError
 
 
 def build_parser() -> Parser:
@@ -65,7 +66,7 @@ def build_parser() -> Parser:
 
 
 def _run(args) -> int:
-    from fisra_companion.scenario import load_scenario
+    from fisra_companion.formats.scenario import load_scenario
     from fisra_sitl.server import Faults, Sitl
 
     for name in ("loss", "adsb_dropout"):

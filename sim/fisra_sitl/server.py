@@ -26,13 +26,14 @@ import numpy as np
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
-from fisra_companion import simulate, trajectory
 from fisra_companion.core import dynamics, follower
 from fisra_companion.core.angles import wrap_2pi, wrap_pi
 from fisra_companion.core.dynamics import Command, Gains
+from fisra_companion.core.geo import DEFAULT_ORIGIN, Origin, geodetic_to_ned, ned_to_geodetic
 from fisra_companion.core.sensing import RadarConfig, ned_to_frd, radar_sees
-from fisra_companion.geo import DEFAULT_ORIGIN, Origin, geodetic_to_ned, ned_to_geodetic
-from fisra_companion.scenario import Scenario
+from fisra_companion.fasttime import simulate
+from fisra_companion.formats import trajectory
+from fisra_companion.formats.scenario import Scenario
 from fisra_sitl.vehicle import ONLY, STREAMS, Vehicle
 
 LOITER_RADIUS_M = 80.0

@@ -6,12 +6,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from fisra_companion.avoidance import Avoidance, AvoidanceConfig
 from fisra_companion.core import follower
 from fisra_companion.core.dynamics import Command, Limits, State
+from fisra_companion.decision.avoidance import Avoidance, AvoidanceConfig
+from fisra_companion.fasttime.perception import SimulatedSensors
+from fisra_companion.fasttime.simulate import Batch
 from fisra_companion.fis import FIS
-from fisra_companion.perception import SimulatedSensors
-from fisra_companion.simulate import Batch
 
 
 def _flat(x: np.ndarray) -> np.ndarray:

@@ -53,8 +53,8 @@ from fisra_companion.core.resolution import (
     predicted_miss,
 )
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+from fisra_companion.core.units import NMAC_HORIZONTAL_M
 from fisra_companion.fis import FIS
-from fisra_companion.units import NMAC_HORIZONTAL_M
 
 # The escape starts when the FIS's command is predicted to miss by less than the RA
 # volume (DMOD, ZTHR). Since the escape keeps the FIS's turn, 0.5, 1.0 and 2.0 gave

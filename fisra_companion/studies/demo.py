@@ -18,8 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion import metrics, trajectory
-from fisra_companion.resources import config_path
+from fisra_companion.fasttime import metrics
+from fisra_companion.formats import trajectory
+from fisra_companion.formats.resources import config_path
 
 
 def _exe(name: str) -> str:
@@ -58,7 +59,7 @@ def separation(truth: Path) -> tuple[float, float, bool]:
 def run(out_dir: Path, speedup: float, port: int, fis: str | None, scenario: Path | None) -> int:
     out_dir.mkdir(parents=True, exist_ok=True)
     scenario = scenario or config_path("scenarios/paper-head-on.yaml")
-    from fisra_companion.scenario import load_scenario
+    from fisra_companion.formats.scenario import load_scenario
 
     sc = load_scenario(scenario)
     equipped = [k for k, a in enumerate(sc.aircraft) if a.avoidance]
@@ -118,7 +119,7 @@ def run(out_dir: Path, speedup: float, port: int, fis: str | None, scenario: Pat
 
 def _figure(truth: Path, path: Path, name: str, logic: str, avoids: set[str]) -> Path | None:
     try:
-        from fisra_companion import figure
+        from fisra_companion.fasttime import figure
 
         return figure.draw(trajectory.read(truth), path, name, logic, avoids)
     except ImportError:

@@ -47,13 +47,13 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion import metrics, simulate
-from fisra_companion.avoidance import AvoidanceConfig
 from fisra_companion.core.detection import detector
-from fisra_companion.encounter_controller import EncounterController
+from fisra_companion.decision.avoidance import AvoidanceConfig
+from fisra_companion.fasttime import metrics, simulate
+from fisra_companion.fasttime.encounter_controller import EncounterController
 from fisra_companion.fis import FIS
 from fisra_companion.fis.model import FisModel, Rule, Term
-from fisra_companion.scenario import Scenario
+from fisra_companion.formats.scenario import Scenario
 
 FITNESSES = ("normalised", "paper")
 NMAC_PENALTY = 10.0
@@ -253,7 +253,7 @@ def alone_cost(model, genes, alone, fitness, cfg, alone_weight: float) -> np.nda
 
 
 def baseline_results(scenarios: list[Scenario]) -> list[dict]:
-    from fisra_companion.evaluate import run_scenarios
+    from fisra_companion.fasttime.evaluate import run_scenarios
 
     return run_scenarios(scenarios)[0]
 

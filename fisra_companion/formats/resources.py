@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 _CANDIDATES = (
-    Path(__file__).resolve().parents[1] / "configs",
+    Path(__file__).resolve().parents[2] / "configs",
     Path(sys.prefix) / "share" / "fisra-companion",
 )
 

@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion import metrics
 from fisra_companion.core.detection import detector
+from fisra_companion.fasttime import metrics
 
 Tracks = dict[str, dict[str, np.ndarray]]
 

@@ -17,15 +17,16 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion import metrics, simulate, trajectory
-from fisra_companion.avoidance import AvoidanceConfig
-from fisra_companion.cli.common import UsageError
 from fisra_companion.core.detection import detector
-from fisra_companion.encounter_controller import EncounterController
+from fisra_companion.decision.avoidance import AvoidanceConfig
+from fisra_companion.errors import UsageError
+from fisra_companion.fasttime import metrics, simulate
+from fisra_companion.fasttime.encounter_controller import EncounterController
 from fisra_companion.fis import FIS, load_model
 from fisra_companion.fis.model import FisModel
-from fisra_companion.resources import shipped_fis
-from fisra_companion.scenario import Scenario, load_scenario
+from fisra_companion.formats import trajectory
+from fisra_companion.formats.resources import shipped_fis
+from fisra_companion.formats.scenario import Scenario, load_scenario
 
 ControllerFactory = Callable[[simulate.Batch], simulate.Controller]
 
@@ -181,7 +182,7 @@ def plot_encounters(
     defaults have neither, and the flight is the same)."""
     import tempfile
 
-    from fisra_companion import figure
+    from fisra_companion.fasttime import figure
 
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []

@@ -10,7 +10,7 @@ import logging
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-from fisra_companion.cli.common import UsageError
+from fisra_companion.errors import UsageError
 
 
 @contextmanager

@@ -14,14 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion import metrics
-from fisra_companion.avoidance import AvoidanceConfig
 from fisra_companion.core.detection import detector
-from fisra_companion.evaluate import fis_controller, run_scenarios
+from fisra_companion.decision.avoidance import AvoidanceConfig
+from fisra_companion.fasttime import metrics
+from fisra_companion.fasttime.evaluate import fis_controller, run_scenarios
 from fisra_companion.fis import load_fis
 from fisra_companion.fis.plot import _pyplot
-from fisra_companion.resources import config_path, shipped_fis
-from fisra_companion.scenario import load_scenario
+from fisra_companion.formats.resources import config_path, shipped_fis
+from fisra_companion.formats.scenario import load_scenario
 
 
 def _sets(manual: Path, trained: Path | None):

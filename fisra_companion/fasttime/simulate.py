@@ -14,7 +14,7 @@ import numpy as np
 
 from fisra_companion.core import dynamics, follower
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
-from fisra_companion.scenario import Scenario
+from fisra_companion.formats.scenario import Scenario
 
 _PARK_M = 1.0e7  # where padded aircraft sit: far beyond every sensor and metric [m]
 

@@ -33,9 +33,10 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.cli.common import UsageError, expand_folders
-from fisra_companion.generate import CLASSES, EQUIPAGE, parse_equipage
-from fisra_companion.units import FT
+from fisra_companion.core.units import FT
+from fisra_companion.errors import UsageError
+from fisra_companion.formats.files import expand_folders
+from fisra_companion.studies.generate import CLASSES, EQUIPAGE, parse_equipage
 
 Z95 = 1.959963984540054  # the two-sided 95 % normal quantile
 NON_CONFLICT_SLANT_M = 1000 * FT

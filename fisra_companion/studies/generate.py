@@ -45,8 +45,8 @@ import numpy as np
 import yaml
 
 from fisra_companion.core.dynamics import Limits
-from fisra_companion.scenario import FORMAT
-from fisra_companion.units import FT
+from fisra_companion.core.units import FT
+from fisra_companion.formats.scenario import FORMAT
 
 CLASSES = ("head-on", "crossing", "overtaking", "vertical", "converging")
 # No aircraft of the mixed traffic starts, or levels off, below this height [m]: a

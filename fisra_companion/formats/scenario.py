@@ -14,8 +14,8 @@ import numpy as np
 
 from fisra_companion.core.dynamics import Limits, State
 from fisra_companion.core.follower import speed_gain
-from fisra_companion.schema import FileFormatError, Node, load_yaml
-from fisra_companion.units import DEG
+from fisra_companion.core.units import DEG
+from fisra_companion.formats.schema import FileFormatError, Node, load_yaml
 
 FORMAT = "fisra-scenario/1"
 DEFAULT_DT_S = 0.05

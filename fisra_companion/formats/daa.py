@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.schema import FileFormatError
-from fisra_companion.units import FPM, FT, KNOT, NMI
+from fisra_companion.core.units import FPM, FT, KNOT, NMI
+from fisra_companion.formats.schema import FileFormatError
 
 _UNITS = {
     "m": 1.0, "ft": FT, "nmi": NMI, "NM": NMI, "km": 1000.0,

@@ -9,8 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fisra_companion.simulate import Run
-from fisra_companion.units import NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
+from fisra_companion.core.units import NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
+from fisra_companion.fasttime.simulate import Run
 
 
 @dataclass(frozen=True)
