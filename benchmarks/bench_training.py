@@ -33,7 +33,7 @@ from bench_dynamics import loop_step  # noqa: E402
 from oracles import skfuzzy_system  # noqa: E402
 
 from fisra_companion.core.dynamics import Gains, Limits  # noqa: E402
-from fisra_companion.decision.avoidance import AvoidanceConfig  # noqa: E402
+from fisra_companion.decision.config import AvoidanceConfig  # noqa: E402
 from fisra_companion.fis import FIS, load_model  # noqa: E402
 from fisra_companion.fis.io import topological_order  # noqa: E402
 from fisra_companion.formats.scenario import load_scenario  # noqa: E402

@@ -60,7 +60,7 @@ def test_sense_tie_break_survives_height_error_only_with_its_margin():
     import numpy as np
 
     from fisra_companion.core.baselines import coordinated_sense
-    from fisra_companion.decision.avoidance import ESCAPE_TIE_M
+    from fisra_companion.decision.escape import ESCAPE_TIE_M
 
     rng = np.random.default_rng(0)
     n = 2000

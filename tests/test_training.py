@@ -69,7 +69,7 @@ def test_fis_alone_flight_is_charged_for_safety_only():
     path; with a weight of 0, none, or the ``paper`` fitness, it is the plain fitness."""
     import numpy as np
 
-    from fisra_companion.decision.avoidance import AvoidanceConfig
+    from fisra_companion.decision.config import AvoidanceConfig
     from fisra_companion.fis import FIS, load_model
     from fisra_companion.formats.scenario import load_scenario
     from fisra_companion.studies import training

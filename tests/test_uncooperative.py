@@ -15,7 +15,7 @@ from fisra_companion.core.dynamics import State
 from fisra_companion.core.geo import Origin
 from fisra_companion.core.resolution import predicted_miss
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
-from fisra_companion.decision.avoidance import resolved
+from fisra_companion.decision.threats import resolved
 from fisra_companion.fasttime.perception import SimulatedSensors
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship

@@ -10,7 +10,7 @@ from pathlib import Path
 from fisra_companion import __version__
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
 from fisra_companion.cli.common import Parser, run_cli
-from fisra_companion.decision.avoidance import ESCAPES
+from fisra_companion.decision.config import ESCAPES
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime.evaluate import LOGICS
 from fisra_companion.formats.files import expand_folders

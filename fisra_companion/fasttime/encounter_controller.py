@@ -8,7 +8,8 @@ import numpy as np
 
 from fisra_companion.core import follower
 from fisra_companion.core.dynamics import Command, Limits, State
-from fisra_companion.decision.avoidance import Avoidance, AvoidanceConfig
+from fisra_companion.decision.avoidance import Avoidance
+from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.fasttime.perception import SimulatedSensors
 from fisra_companion.fasttime.simulate import Batch
 from fisra_companion.fis import FIS

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from fisra_companion.core.detection import detector
-from fisra_companion.decision.avoidance import AvoidanceConfig
+from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime import metrics, simulate
 from fisra_companion.fasttime.encounter_controller import EncounterController

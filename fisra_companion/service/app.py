@@ -1,21 +1,17 @@
-"""The service's asyncio shell: one pymavlink link, the message handlers, the
-decision cycle driven by vehicle time, and the periodic tasks (heartbeat,
-watchdogs). Shutdown is injectable: ``run(stop)`` returns when ``stop`` is set.
+"""The service's asyncio shell: the message handlers, the decision cycle driven
+by vehicle time, and the periodic tasks (heartbeat, watchdogs). What arrives is
+drained by ``link.Link``; what it tells goes through ``events``. Shutdown is
+injectable: ``run(stop)`` returns when ``stop`` is set.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
-import json
 import logging
 import math
 import os
-import resource
-import select
 import time
-from collections import deque
-from dataclasses import dataclass, field
 from pathlib import Path
 
 os.environ.setdefault("MAVLINK20", "1")
@@ -24,13 +20,15 @@ import numpy as np
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
-from fisra_companion.core.detection import RA, TA
+from fisra_companion.core.detection import RA
 from fisra_companion.core.dynamics import Command, Limits
 from fisra_companion.core.geo import geodetic_to_ned
-from fisra_companion.core.geometry import relative
-from fisra_companion.decision.avoidance import Avoidance, AvoidanceConfig
+from fisra_companion.decision.avoidance import Avoidance
+from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.fis import FIS
 from fisra_companion.service.config import ServiceConfig
+from fisra_companion.service.events import Counters, Reporter, ThreatReports, threat_id, track_name
+from fisra_companion.service.link import Link
 from fisra_companion.service.ownship import (
     POS_HORIZ_ABS,
     UNINITIALIZED,
@@ -38,67 +36,13 @@ from fisra_companion.service.ownship import (
     PositionStatus,
 )
 from fisra_companion.service.profiles import Profile, Resolution
-from fisra_companion.service.streams import MSG_IDS, Streams
+from fisra_companion.service.streams import Streams
 from fisra_companion.service.tlog import Tlog
 from fisra_companion.service.traffic import TrafficTable
 
 log = logging.getLogger("fisra_companion.service")
-log.addHandler(logging.NullHandler())
 
 _AUTOPILOT_TYPES = {mav.MAV_TYPE_FIXED_WING, mav.MAV_TYPE_GENERIC, mav.MAV_TYPE_QUADROTOR}
-_TRAFFIC_IDS = {MSG_IDS["ADSB_VEHICLE"], MSG_IDS["OBSTACLE_DISTANCE_3D"]}
-
-
-_BACKLOG_MAX = 5000  # traffic datagrams held at most (10 s of 500 targets at 1 Hz)
-
-
-def _is_traffic(data: bytes) -> bool:
-    """Whether a datagram's first frame is a traffic report, from its header alone."""
-    if len(data) >= 10 and data[0] == 0xFD:  # MAVLink 2: 24-bit id at bytes 7-9
-        return (data[7] | data[8] << 8 | data[9] << 16) in _TRAFFIC_IDS
-    return len(data) >= 6 and data[0] == 0xFE and data[5] in _TRAFFIC_IDS  # MAVLink 1
-
-
-LOG_PERIOD_S = 10.0  # a rejection reason is logged at most this often
-STATUSTEXT_CHARS = 50  # MAVLink's STATUSTEXT text field
-STATUSTEXT_PREFIX = "FISRA: "
-
-
-@dataclass
-class Counters:
-    received: int = 0
-    bad_data: int = 0
-    ignored_source: int = 0
-    decisions: int = 0
-    rejected: dict = field(default_factory=dict)
-    _logged: dict = field(default_factory=dict)
-
-    def reject(self, why: str, detail: str = "") -> None:
-        """Count a rejected input under its reason ``why``, one of a few fixed strings
-        (so the keys stay bounded); log each reason at most once per LOG_PERIOD_S,
-        with the latest ``detail`` (the values that made it)."""
-        self.rejected[why] = self.rejected.get(why, 0) + 1
-        now = time.monotonic()
-        if now - self._logged.get(why, -math.inf) >= LOG_PERIOD_S:
-            self._logged[why] = now
-            log.warning("rejected input: %s%s (%d so far)", why, f" ({detail})" if detail else "",
-                        self.rejected[why])  # fmt: skip
-
-    def as_dict(self) -> dict:
-        return {"received": self.received, "bad_data": self.bad_data, "ignored_source": self.ignored_source,
-                "decisions": self.decisions, "rejected": dict(self.rejected)}  # fmt: skip
-
-
-def track_name(key: tuple[str, int]) -> str:
-    """A traffic track as a pilot reads it: the ICAO address in hex, or radar:ID."""
-    kind, ident = key
-    return f"{int(ident):06X}" if kind.startswith("adsb") else f"radar:{ident}"
-
-
-def threat_id(key: tuple[str, int]) -> str | int:
-    """A track as the events name it (SPEC, ``fisra replay``): the ICAO address in
-    hex, or the radar track id."""
-    return track_name(key) if key[0].startswith("adsb") else int(key[1])
 
 
 class Service:
@@ -113,12 +57,14 @@ class Service:
         self.conn = conn or mavutil.mavlink_connection(url, source_system=1, source_component=cfg.component_id,
                                                        dialect="ardupilotmega", autoreconnect=True)  # fmt: skip
         self.boot_s = 0.0  # vehicle time [s]: the latest time_boot_ms from the autopilot
-        self.listeners: list = []  # callables given every event dict (``fisra replay``)
         self.last_decision = None  # (track keys, their positions, Decision) of the latest cycle
         self.tlog = Tlog(tlog_path) if tlog_path else None
         if signing_key is not None:
             self.conn.setup_signing(signing_key, sign_outgoing=True, allow_unsigned_callback=None)
-        self.events = open(log_path, "a", buffering=1) if log_path else None  # noqa: SIM115
+        # Through ``self.send``, looked up at each call: ``fisra replay`` and tests replace it.
+        self.reporter = Reporter(lambda msg: self.send(msg), lambda: self.boot_s, log_path)
+        self.report = self.reporter.report
+        self.listeners = self.reporter.listeners
         self.own = Ownship()
         self.position = PositionStatus()
         self.position_valid = False
@@ -126,6 +72,7 @@ class Service:
         self.home_amsl_m: float | None = None
         self.traffic = TrafficTable(cfg)
         self.counters = Counters()
+        self.link = Link(self.conn, self.counters, self.handle, lambda: self.target)
         self.target: tuple[int, int] | None = (
             (cfg.target_system, cfg.target_component or 1) if cfg.target_system else None
         )
@@ -145,12 +92,9 @@ class Service:
         self.streams = Streams(self.send, lambda: self.target)
         self.stream_seen: dict[str, float] = {}
         self.stream_warned: set[str] = set()
-        self.last_collision_report: dict = {}
-        self.last_levels: dict = {}
+        self.threat_reports = ThreatReports(self.report, lambda msg: self.send(msg))
         self.stats_written_s = time.monotonic()
         self.candidates: dict = {}
-        self.target_addrs: set = set()
-        self.traffic_backlog: deque = deque()  # (datagram, address) of traffic not yet parsed
 
     # --- output ---------------------------------------------------------------------------
 
@@ -161,29 +105,6 @@ class Service:
             log.debug("send failed: %s", exc)
         if self.tlog:
             self.tlog.write(msg.get_msgbuf())
-
-    def report(
-        self,
-        event: str,
-        text: str,
-        severity: int = mav.MAV_SEVERITY_WARNING,
-        detail: str | None = None,
-        **fields,
-    ) -> None:
-        """A state change: one log line, one JSON line (with ``fields``), one STATUSTEXT.
-        ``text`` is what the pilot reads on the GCS, at most STATUSTEXT_CHARS with its
-        prefix; ``detail``, the long form, goes to the log line and the JSON only."""
-        log.warning("%s", detail or text)
-        doc = {"t_wall": round(time.time(), 3), "t_vehicle": round(self.boot_s, 3),
-               "event": event, "text": text, **({"detail": detail} if detail else {}), **fields}  # fmt: skip
-        if self.events:
-            self.events.write(json.dumps(doc) + "\n")
-        for listener in self.listeners:
-            listener(doc)
-        line = f"{STATUSTEXT_PREFIX}{text}"
-        if len(line) > STATUSTEXT_CHARS:  # a bug, not a pilot's problem: never cut silently
-            log.error("STATUSTEXT over %d characters, cut: %r", STATUSTEXT_CHARS, line)
-        self.send(mav.MAVLink_statustext_message(severity, line[:STATUSTEXT_CHARS].encode(), 0, 0))
 
     # --- input ----------------------------------------------------------------------------
 
@@ -398,70 +319,18 @@ class Service:
             else:
                 self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE, command=command)
             self.avoiding = avoiding
-        self._report_threats(keys, pos, vel, d.level[0], now)
+        self.threat_reports.update(keys, pos, vel, d.level[0], own, self.advisory, now)
         res = Resolution(
             float(d.command.psi_c[0]), float(d.command.h_c[0]), float(d.command.va_c[0])
         )
         if not self.advisory and not self.telemetry_lost:
             self.profile.update(avoiding, res, own.mode, now)
 
-    def _report_threats(self, keys, pos, vel, levels, now: float) -> None:
-        if not keys:
-            return
-        own_pos, own_vel = self.own.position_ned(), np.array(self.own.vel_ned)
-        rel = None
-        # Only the live tracks' levels are kept, so churning addresses cannot grow memory.
-        prev_levels, self.last_levels = self.last_levels, {}
-        if len(self.last_collision_report) > 2 * len(keys) + 16:
-            self.last_collision_report = {
-                k: t for k, t in self.last_collision_report.items() if now - t < 1.0
-            }
-        for k, key in enumerate(keys):
-            level = int(levels[k])
-            prev = prev_levels.get(key, 0)
-            self.last_levels[key] = level
-            if level < TA:
-                continue
-            if level > prev:
-                log.warning("%s %s: %s", "RA" if level == RA else "TA", *key)
-                if level == TA:
-                    self.report("ta", f"TA: {track_name(key)}", mav.MAV_SEVERITY_WARNING,
-                                threat=threat_id(key))  # fmt: skip
-            if now - self.last_collision_report.get(key, -math.inf) < 1.0:
-                continue
-            self.last_collision_report[key] = now
-            if rel is None:
-                rel = relative(own_pos[None], own_vel[None], pos[0], vel[0])
-            src = (
-                mav.MAV_COLLISION_SRC_ADSB
-                if key[0].startswith("adsb")
-                else mav.MAV_COLLISION_SRC_MAVLINK_GPS_GLOBAL_INT
-            )
-            action = (
-                mav.MAV_COLLISION_ACTION_MOVE_HORIZONTALLY
-                if level == RA and not self.advisory
-                else mav.MAV_COLLISION_ACTION_REPORT
-            )
-            threat = (
-                mav.MAV_COLLISION_THREAT_LEVEL_HIGH
-                if level == RA
-                else mav.MAV_COLLISION_THREAT_LEVEL_LOW
-            )
-            self.send(mav.MAVLink_collision_message(
-                src, int(key[1]) & 0xFFFFFFFF, action, threat, float(max(rel.tcpa_s[k], 0.0)),
-                float(abs(rel.d_v_m[k])), float(rel.dcpa_m[k])))  # fmt: skip
-
     # --- periodic -----------------------------------------------------------------------------
 
     def write_stats(self) -> None:
         """A ``stats`` event: the counters, the table's size and the peak memory."""
-        if self.events:
-            peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # Linux: KiB
-            self.events.write(json.dumps({"t_wall": round(time.time(), 3), "event": "stats",
-                                          "counters": self.counters.as_dict(),
-                                          "commands_sent": self.profile.sent,
-                                          "tracks": len(self.traffic.tracks),
-                                          "peak_rss_mib": round(peak_mib, 1)}) + "\n")  # fmt: skip
+        self.reporter.stats(self.counters, self.profile.sent, len(self.traffic.tracks))
 
     def tick(self, now: float) -> None:
         """1 Hz housekeeping: heartbeat, watchdogs."""
@@ -500,13 +369,13 @@ class Service:
         try:
             while not stop.is_set():
                 now = time.monotonic()
-                self._drain(now)
+                self.link.drain(now)
                 if now >= next_tick:
                     next_tick = now + 1.0
                     self.tick(now)
                 ready.clear()
                 self.streams.tick(now)  # an unanswered request moves on now, not at the next tick
-                if self.traffic_backlog:  # more to do now: only yield to the event loop
+                if self.link.backlog:  # more to do now: only yield to the event loop
                     await asyncio.sleep(0)
                     continue
                 waiter = (
@@ -523,87 +392,7 @@ class Service:
             self.write_stats()
             with contextlib.suppress(OSError):
                 self.conn.close()
-            if self.events:
-                self.events.close()
+            self.reporter.close()
             if self.tlog:
                 self.tlog.close()
         return 0
-
-    def _drain(self, now: float) -> None:
-        if isinstance(self.conn, mavutil.mavudp) and self.conn.udp_server:
-            self._drain_udp(now)
-            return
-        for _ in range(1000):  # bounded: never starve the housekeeping
-            try:
-                m = self.conn.recv_msg()
-            except Exception as exc:  # a malformed input must never stop the service
-                self.counters.bad_data += 1
-                log.debug("receive error: %s", exc)
-                continue
-            if m is None:
-                return
-            self.handle(m, now)
-
-    def _drain_udp(self, now: float) -> None:
-        """Datagrams one by one. A MAVLink frame never spans UDP datagrams, so the
-        parser starts clean on each: a truncated or hostile datagram cannot swallow
-        the next one. Replies go only to addresses that the autopilot spoke from."""
-        sock = self.conn.port
-        for _ in range(1000):  # bounded: never starve the housekeeping
-            try:
-                data, addr = sock.recvfrom(65535)
-            except (BlockingIOError, InterruptedError):
-                break
-            except OSError as exc:
-                log.debug("recvfrom: %s", exc)
-                break
-            if _is_traffic(data):
-                if len(self.traffic_backlog) >= _BACKLOG_MAX:
-                    self.traffic_backlog.popleft()
-                    self.counters.reject("traffic backlog full: oldest report dropped")
-                self.traffic_backlog.append((data, addr))
-            else:
-                self._parse(data, addr, now)
-        # Traffic waits behind ownship and control messages: a burst of hundreds of
-        # ADS-B reports (~90 us each) must not delay the decision on a fix that comes
-        # just after it. A slice at a time, while no new datagram is waiting.
-        for k in range(len(self.traffic_backlog)):
-            if k and k % 16 == 0 and select.select([sock], [], [], 0)[0]:
-                return
-            self._parse(*self.traffic_backlog.popleft(), now)
-
-    def _parse(self, data: bytes, addr, now: float) -> None:
-        """One datagram, parsed on its own."""
-        parser = self.conn.mav
-        parser.buf, parser.buf_index = bytearray(), 0
-        parser.expected_length = mav.HEADER_LEN_V1 + 2
-        try:
-            msgs = parser.parse_buffer(data) or []
-        except Exception as exc:  # pymavlink raises on some malformed input
-            self.counters.bad_data += 1
-            log.debug("parse error: %s", exc)
-            return
-        for m in msgs:
-            self.conn.post_message(m)
-            self._reply_to(m, addr)
-            self.handle(m, now)
-
-    def _reply_to(self, m, addr) -> None:
-        """Replies go to the autopilot's address(es) only; until it is known, to
-        whoever sends an autopilot HEARTBEAT (we only send our heartbeat then)."""
-        if m.get_type() == "BAD_DATA":
-            return
-        src = (m.get_srcSystem(), m.get_srcComponent())
-        if self.target is None:
-            ok = m.get_type() == "HEARTBEAT" and src[1] == mav.MAV_COMP_ID_AUTOPILOT1
-        else:
-            ok = src[0] == self.target[0]
-            stale = [a for a in self.conn.clients if a not in self.target_addrs]
-            for a in stale:  # the autopilot is known now: forget everybody else
-                self.conn.clients.discard(a)
-                self.conn.clients_last_alive.pop(a, None)
-        if ok:
-            if self.target is not None:
-                self.target_addrs.add(addr)
-            self.conn.clients.add(addr)
-            self.conn.clients_last_alive[addr] = time.time()

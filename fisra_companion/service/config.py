@@ -10,7 +10,7 @@ from pathlib import Path
 from fisra_companion.core.detection import DETECTORS
 from fisra_companion.core.sensing import RadarConfig
 from fisra_companion.core.units import DEG
-from fisra_companion.decision.avoidance import ESCAPES
+from fisra_companion.decision.config import ESCAPES
 from fisra_companion.formats.schema import Node, load_yaml
 
 

@@ -22,8 +22,9 @@ from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
 from fisra_companion.fis import FIS
-from fisra_companion.service.app import Service, track_name
+from fisra_companion.service.app import Service
 from fisra_companion.service.config import ServiceConfig
+from fisra_companion.service.events import track_name
 
 
 class _Sink:

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from fisra_companion.core.detection import detector
-from fisra_companion.decision.avoidance import AvoidanceConfig
+from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.fasttime import metrics
 from fisra_companion.fasttime.evaluate import fis_controller, run_scenarios
 from fisra_companion.fis import load_fis

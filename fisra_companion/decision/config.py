@@ -1,0 +1,41 @@
+"""The decision's parameters and its per-cycle output."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fisra_companion.core.dynamics import Command
+from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+
+ESCAPES = ("vertical", "none")
+
+
+@dataclass(frozen=True)
+class AvoidanceConfig:
+    """Decision parameters. Times in seconds, distances in metres."""
+
+    thresholds: str = "paper"  # a name of fisra_companion.core.detection.DETECTORS
+    decision_period_s: float = 0.1  # 10 Hz decision cycle
+    clear_s: float = 3.0  # RA-free time before clear of conflict (hysteresis)
+    smoothing_s: float = 1.0  # first-order time constant of the command filter
+    min_alt_m: float = 30.0  # never command below this height
+    # A track not updated for this long is forgotten; until then it is extrapolated
+    # (the service's traffic table, and the simulated sensors, alike).
+    track_timeout_s: float = 5.0
+    multi_threat: str = "best-miss"  # best-miss | nearest
+    escape: str = "vertical"  # vertical | none: the FIS's vertical escape (decision.escape)
+    logic: str = (
+        "fis"  # fis | vertical | perpendicular | geometric (fisra_companion.core.baselines)
+    )
+    radar: RadarConfig = field(default_factory=RadarConfig)
+    adsb: AdsbConfig = field(default_factory=AdsbConfig)
+
+
+@dataclass
+class Decision:
+    command: Command  # what to fly, (N,)
+    avoiding: np.ndarray  # (N,) bool
+    level: np.ndarray  # (N, K) alert level per intruder
+    threat: np.ndarray  # (N,) index of the threat whose command is flown, -1 none

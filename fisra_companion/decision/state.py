@@ -1,0 +1,58 @@
+"""The resolution's state, what makes the decision a controller: when each
+ownship avoids, clear-of-conflict hysteresis, the held escape sense, and the
+first-order filter between the raw resolution and the command flown."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fisra_companion.core.angles import wrap_pi
+from fisra_companion.core.dynamics import Command, Limits
+
+
+class ResolutionState:
+    """Per-ownship state of N ownships. Times in seconds, headings in radians."""
+
+    def __init__(self, n: int, decision_period_s: float, clear_s: float, smoothing_s: float,
+                 min_alt_m: float):  # fmt: skip
+        self.dt_s, self.clear_s, self.smoothing_s = decision_period_s, clear_s, smoothing_s
+        self.min_alt_m = min_alt_m
+        self.avoiding = np.zeros(n, bool)
+        self.clear_timer = np.zeros(n)
+        self.alerted = np.zeros(n, bool)  # ever threatened
+        # The vertical escape: +1 climb, -1 descend, chosen at onset and held; 0 not escaping.
+        self.escape_sense = np.zeros(n)
+        self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
+
+    def step(
+        self, threatened: np.ndarray, raw: Command, desired: Command, limits: Limits
+    ) -> Command:
+        """Advance one decision period with ``threatened`` (N,) and the raw
+        resolution ``raw``; the command to fly, (N,): the filtered resolution while
+        avoiding (never below ``min_alt_m``), else ``desired``; airspeed within limits."""
+        self.alerted |= threatened
+        onset = threatened & ~self.avoiding
+        self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.dt_s)
+        self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.clear_s)
+        self.escape_sense = np.where(self.avoiding, self.escape_sense, 0.0)
+        # Smooth the command; on onset the filter starts from the follower's command.
+        a = self.dt_s / (self.smoothing_s + self.dt_s)
+        start = lambda f, d: np.where(onset, d, f)  # noqa: E731
+        f_psi, f_h, f_v = (
+            start(getattr(self.filtered, n), getattr(desired, n)) for n in ("psi_c", "h_c", "va_c")
+        )
+        active = threatened  # between threats (clearing) the last command is held
+        self.filtered = Command(
+            psi_c=np.where(active, wrap_pi(f_psi + a * wrap_pi(raw.psi_c - f_psi)), f_psi),
+            h_c=np.where(active, f_h + a * (raw.h_c - f_h), f_h),
+            va_c=np.where(active, f_v + a * (raw.va_c - f_v), f_v),
+        )
+        return Command(
+            psi_c=np.where(self.avoiding, self.filtered.psi_c, desired.psi_c),
+            h_c=np.where(self.avoiding, np.maximum(self.filtered.h_c, self.min_alt_m), desired.h_c),
+            va_c=np.clip(
+                np.where(self.avoiding, self.filtered.va_c, desired.va_c),
+                limits.v_min_mps,
+                limits.v_max_mps,
+            ),
+        )
