@@ -5,6 +5,7 @@ Separation is measured from the SITL's truth CSV."""
 from __future__ import annotations
 
 import json
+import re
 import signal
 import threading
 import time
@@ -21,8 +22,24 @@ from fisra_companion.formats.scenario import load_scenario
 SHORT = DATA / "scenarios" / "short-head-on.yaml"
 
 
+PACE = re.compile(r"^fisra-sitl: pace: (kept|lost) .*$", re.M)
+
+
 def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=None, sitl_args=()):
-    """Run the SITL with one companion per equipped aircraft; returns (truth, events per aircraft)."""
+    """Run the SITL with one companion per equipped aircraft; returns (truth, events per
+    aircraft). A run that did not keep pace (the SITL's ``pace`` line: a loaded machine,
+    not the logic) is flown again at half the speed-up; if that one falls behind too,
+    the test fails as such, never with the NMAC the machine caused."""
+    for attempt, s in enumerate((speedup, max(speedup / 2, 1))):
+        truth, events, pace = _fly_once(scenario, tmp_path / f"run{attempt}", s, companions,
+                                        extra, proxy_for, sitl_args)  # fmt: skip
+        if pace.group(1) == "kept":
+            return truth, events
+        print(f"{pace.group(0)} at {s}x")
+    pytest.fail(f"the SITL could not keep pace, at {speedup}x and at {s}x: {pace.group(0)}")
+
+
+def _fly_once(scenario, tmp_path, speedup, companions, extra, proxy_for, sitl_args):
     sc = load_scenario(scenario)
     tmp_path.mkdir(parents=True, exist_ok=True)
     base = free_base_port(2 * sc.n_aircraft)
@@ -45,6 +62,7 @@ def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=Non
         if proxy:
             proxy.run_until(sitl)
         assert sitl.wait(400) == 0, sitl.stderr.read()
+        stderr = sitl.stderr.read()
     finally:
         for p in procs:
             p.send_signal(signal.SIGTERM)
@@ -57,7 +75,9 @@ def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=Non
         for i, f in logs.items()
         if f.exists()
     }
-    return trajectory.read(truth), events
+    pace = PACE.search(stderr)
+    assert pace, f"no pace line from fisra-sitl: {stderr}"
+    return trajectory.read(truth), events, pace
 
 
 def min_separation(truth) -> tuple[float, bool]:
@@ -217,3 +237,26 @@ def test_refused_commands_are_retried_boundedly_and_reported(tmp_path):
     avoiding_s = truth["uav1"]["avoiding"].sum() * 0.1
     assert len(refused) <= avoiding_s / 5 + 2  # one report per 5 s back-off at most
     assert not min_separation(truth)[1]
+
+
+def test_the_pace_check_sees_a_companion_that_falls_behind():
+    """The check that ``fly`` relies on can fail: a companion frozen for 0.5 s of wall
+    time (5 s of vehicle time at 10x) answers the SITL's TIMESYNC late."""
+    base = free_base_port(2)
+    companions = [start("fisra-companion", "--udp", base + k) for k in range(2)]
+    try:
+        time.sleep(1.5)
+        sitl = start("fisra-sitl", SHORT, "--port", base, "--speedup", 10)
+        time.sleep(3.0)
+        companions[0].send_signal(signal.SIGSTOP)
+        time.sleep(0.5)
+        companions[0].send_signal(signal.SIGCONT)
+        assert sitl.wait(120) == 0
+        pace = PACE.search(sitl.stderr.read())
+        assert pace and pace.group(1) == "lost", pace and pace.group(0)
+        assert "uav1" in pace.group(0)
+    finally:
+        for p in companions:
+            p.send_signal(signal.SIGCONT)
+            p.send_signal(signal.SIGTERM)
+            p.wait(10)

@@ -271,6 +271,12 @@ class Service:
             self.streams.on_ack(m.result, now)
         self.profile.on_ack(m, now)
 
+    def _on_timesync(self, m, now: float) -> None:
+        # MAVLink's time synchronisation: a request (tc1 0) is answered with our clock
+        # and its own ts1. ArduPlane asks every 10 s; the SITL measures its pace by it.
+        if m.tc1 == 0:
+            self.send(mav.MAVLink_timesync_message(time.monotonic_ns(), m.ts1))
+
     def _on_adsb_vehicle(self, m, now: float) -> None:
         why = self.traffic.adsb(m, self.own, self.home_amsl_m)
         if why:

@@ -45,6 +45,11 @@ PX4_ESTIMATOR_BEFORE_FIX = 0x0  # no ESTIMATOR_POS_HORIZ_ABS
 PX4_ESTIMATOR_FIXED = 0x7FF & ~0x400  # attitude, velocities, positions (0x10 among them)
 ZERO_FIX_S = 2.0  # lat/lon exactly 0/0 this long, then dead reckoning drifting near 0/0
 ICAO_BASE = 0xF10000  # ICAO addresses of simulated aircraft: ICAO_BASE + index
+# Keeping pace: the vehicle time [s] that may pass without the links being served,
+# and that a companion's TIMESYNC answer may take beyond the injected latency. Three
+# decision periods of the service (10 Hz); an idle 2-core machine stays under 0.05 s.
+PACE_LIMIT_S = 0.3
+TIMESYNC_PERIOD_S = 1.0  # vehicle seconds; ArduPlane sends one every 10 s
 
 
 @dataclass(frozen=True)
@@ -153,6 +158,9 @@ class Sitl:
         self.rows: list[tuple] = []
         self.next_truth_s = 0.0
         self.next_adsb_s = 0.0
+        self.next_timesync_s = 0.0
+        self.worst_gap_s = 0.0  # vehicle time stepped at most between two servings of the links
+        self.worst_round_trip_s: dict[int, float] = {}  # per vehicle, beyond the injected latency
         self.stop = False
 
     # --- geometry helpers ----------------------------------------------------------------
@@ -260,6 +268,9 @@ class Sitl:
         send_adsb = t + 1e-9 >= self.next_adsb_s
         if send_adsb:
             self.next_adsb_s += 1.0
+        send_timesync = t + 1e-9 >= self.next_timesync_s
+        if send_timesync:
+            self.next_timesync_s += TIMESYNC_PERIOD_S
         fixed = t + 1e-9 >= self.gps_delay_s
         for k, (veh, link) in self.vehicles.items():
             n, e, d = s.p_n[0, k], s.p_e[0, k], s.p_d[0, k]
@@ -310,6 +321,8 @@ class Sitl:
             if setpoint in veh.streams and veh.due(setpoint, t) and flying_mission:
                 out.append(self._mission_setpoint(k, boot_ms))
             out += self._position_status(veh, t, fixed, lat, lon, alt, vel)
+            if send_timesync:  # a request: tc1 0, ts1 our (vehicle) time [ns]
+                out.append(mav.MAVLink_timesync_message(0, round(t * 1e9)))
             for m in out:
                 link.send(m, now_wall)
             # ADS-B In only for an aircraft that has it (its scenario ``sensors``), as in fast time.
@@ -443,6 +456,11 @@ class Sitl:
                                                           m.get_srcComponent()), now_wall)  # fmt: skip
         elif kind == "SET_MODE":
             veh.set_mode(int(m.custom_mode), here)
+        elif kind == "TIMESYNC" and m.tc1 != 0 and 0 <= m.ts1 <= round(self.t_s * 1e9):
+            # An answer to our request: its round trip in vehicle time, less the latency
+            # injected both ways, is how far the companion fell behind.
+            trip = self.t_s - m.ts1 / 1e9 - 2 * self.faults.latency_s * self.speedup
+            self.worst_round_trip_s[k] = max(self.worst_round_trip_s.get(k, 0.0), trip)
         elif kind == "REQUEST_DATA_STREAM":
             veh.request_data_stream(m.req_stream_id, m.req_message_rate, m.start_stop)
         elif kind == "SET_POSITION_TARGET_GLOBAL_INT" and (
@@ -490,6 +508,7 @@ class Sitl:
                 self._send_streams(now)
                 steps += 1
             late_steps += steps >= 200
+            self.worst_gap_s = max(self.worst_gap_s, steps * dt)
             for k, (veh, link) in self.vehicles.items():
                 for m in link.receive(now):
                     self._handle(k, veh, link, m, now)
@@ -501,7 +520,25 @@ class Sitl:
         wall = time.monotonic() - wall0
         self.log(f"fisra-sitl: {self.t_s:.1f} s simulated in {wall:.1f} s wall ({self.t_s / max(wall, 1e-9):.1f}x)"
                  + (" - could not keep pace" if late_steps else ""))  # fmt: skip
+        self.log(self.pace_line())
         return 0
+
+    @property
+    def kept_pace(self) -> bool:
+        """Whether the run is what it would have been at any speed-up: the links were
+        served every PACE_LIMIT_S of vehicle time, and every companion answered its
+        TIMESYNC requests within PACE_LIMIT_S (beyond the injected latency)."""
+        trips = self.worst_round_trip_s.values()
+        return self.worst_gap_s <= PACE_LIMIT_S and all(r <= PACE_LIMIT_S for r in trips)
+
+    def pace_line(self) -> str:
+        """One line for the log, and for tests to read: ``fisra-sitl: pace: kept|lost ...``."""
+        trips = ", ".join(
+            f"{self.sc.aircraft[k].id} {r:.2f} s"
+            for k, r in sorted(self.worst_round_trip_s.items())
+        )
+        return (f"fisra-sitl: pace: {'kept' if self.kept_pace else 'lost'} (vehicle time: worst step gap "
+                f"{self.worst_gap_s:.2f} s, worst companion round trip {trips or 'none answered'}; limit {PACE_LIMIT_S} s)")  # fmt: skip
 
 
 def _before_fix(t_s: float) -> tuple[float, float, float]:
