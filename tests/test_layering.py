@@ -11,10 +11,10 @@ import ast
 import importlib
 import pkgutil
 
+import fisra_sitl
 import pytest
 
 import fisra_companion
-import fisra_sitl
 
 # Lowest first. The package top (its version and its errors) is below everything.
 LAYERS = {

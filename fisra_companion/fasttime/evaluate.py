@@ -18,9 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from fisra_companion.core.detection import detector
+from fisra_companion.core.sensing import RadarConfig
 from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime import metrics, simulate
+from fisra_companion.fasttime.avoidability import avoidability
 from fisra_companion.fasttime.encounter_controller import EncounterController
 from fisra_companion.fis import FIS, load_model
 from fisra_companion.fis.model import FisModel
@@ -82,13 +84,19 @@ class Logic:
     fis: FisModel | None = None
     label: str = ""
     escape: str = AvoidanceConfig.escape
+    radar: RadarConfig = RadarConfig()
+
+    @property
+    def config(self) -> AvoidanceConfig:
+        if self.name == "fis":
+            return AvoidanceConfig(escape=self.escape, radar=self.radar)
+        return AvoidanceConfig(logic=self.name if self.name != "none" else "fis", radar=self.radar)
 
     def factory(self, seed) -> ControllerFactory | None:
         if self.name == "none":
             return None
-        if self.name == "fis":
-            return fis_controller(FIS(self.fis), AvoidanceConfig(escape=self.escape), seed=seed)
-        return fis_controller(None, AvoidanceConfig(logic=self.name), seed=seed)
+        fis = FIS(self.fis) if self.name == "fis" else None
+        return fis_controller(fis, self.config, seed=seed)
 
 
 def evaluate_chunk(
@@ -97,13 +105,20 @@ def evaluate_chunk(
     """One chunk: the logic's results, each with the same encounter flown without
     avoidance under ``baseline`` and the extra path against it. Pure but for the
     optional trajectory files."""
-    fields = simulate.ALL_FIELDS if trajectories_dir else simulate.POSITIONS
+    none = logic.name == "none"
+    fields = simulate.ALL_FIELDS if trajectories_dir or none else simulate.POSITIONS
     results, runs = run_scenarios(scenarios, logic.factory(seed), record_fields=fields)
-    baseline = results if logic.name == "none" else run_scenarios(scenarios)[0]
+    baseline, base_runs = (results, runs) if none else run_scenarios(scenarios)
     metrics.add_extra_path(results, baseline)
+    cfg = logic.config
+    found = {}
+    for run in base_runs:  # what was avoidable is the encounter's and the sensor's, not the logic's
+        found |= dict(zip((sc.name for sc in run.batch.scenarios),
+                          avoidability(run, cfg.radar, cfg.decision_period_s, cfg.min_alt_m), strict=True))  # fmt: skip
     for r, b, sc in zip(results, baseline, scenarios, strict=True):
         r["description"] = sc.description
         r["baseline"] = {k: b[k] for k in metrics.SEPARATION_KEYS}
+        r |= found[sc.name]
     if trajectories_dir:
         for run in runs:
             write_trajectories(run, Path(trajectories_dir))

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fisra_companion.core.units import NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
+from fisra_companion.core.units import FT, NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
 from fisra_companion.fasttime.simulate import Run
 
 
@@ -26,6 +26,8 @@ class Volume:
 
 
 NMAC = Volume(NMAC_HORIZONTAL_M, NMAC_VERTICAL_M)
+# The small-UAS well-clear volume, ASTM F3442's "hockey puck": 2000 ft, 250 ft.
+WELL_CLEAR = Volume(2000 * FT, 250 * FT)
 
 # The per-encounter keys that describe separation alone (the no-avoidance ``baseline``).
 SEPARATION_KEYS = (
@@ -37,6 +39,8 @@ SEPARATION_KEYS = (
     "nmac_equipped",
     "collision_equipped",
     "min_slant_equipped_m",
+    "lowc",
+    "lowc_equipped",
 )
 
 
@@ -102,12 +106,14 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
     slant = np.where(valid, np.hypot(horizontal, vertical), big)
     coll_t = collision.contains(h, v)  # (T, E, P)
     nmac_t = NMAC.contains(h, v)
-    coll, nmac = coll_t.any(axis=(0, 2)), nmac_t.any(axis=(0, 2))
+    lowc_t = WELL_CLEAR.contains(h, v)
+    coll, nmac, lowc = (x.any(axis=(0, 2)) for x in (coll_t, nmac_t, lowc_t))
     i, j = np.triu_indices(run.batch.active.shape[1], k=1)
     avoids = run.batch.avoidance & run.batch.active
     equipped = (avoids[:, i] | avoids[:, j])[None]  # (1, E, P)
     coll_eq = (coll_t & equipped).any(axis=(0, 2))
     nmac_eq = (nmac_t & equipped).any(axis=(0, 2))
+    lowc_eq = (lowc_t & equipped).any(axis=(0, 2))
     slant_eq = np.where(equipped, slant, big)
     lengths = path_lengths(run)
     avoid_time = run.avoiding.sum(axis=0) * run.batch.dt_s
@@ -129,6 +135,8 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
                 "nmac_equipped": bool(nmac_eq[e]),
                 "collision_equipped": bool(coll_eq[e]),
                 "min_slant_equipped_m": _finite(slant_eq[:, e].min()),
+                "lowc": bool(lowc[e]),
+                "lowc_equipped": bool(lowc_eq[e]),
                 "alerted": {i: bool(a) for i, a in zip(ids, alert, strict=True)},
                 "path_length_m": _per(ids, lengths[e, :k]),
                 "path_cost_m": _per(ids, cost[e, :k]),

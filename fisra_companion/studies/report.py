@@ -13,6 +13,13 @@ Definitions (docs/evaluation.md):
 - induced NMAC: an NMAC with the logic in an encounter that had none without;
 - an unalerted NMAC is one in which no aircraft ever had an RA: the sensors
   (range, field of view) missed it, not the resolution;
+- an NMAC is *lost but avoidable* when some constant manoeuvre, started one
+  decision period after the sensors first showed the intruder, keeps clear of
+  it (``fasttime.avoidability``, the ``avoidable`` result key), and
+  *unavoidable with this sensor* otherwise: a logic's real gap is the first;
+- a loss of well clear (LoWC) is a pair inside 2000 ft horizontally and 250 ft
+  vertically at once (ASTM F3442's small-UAS volume); the LoWC ratio is LoWCs
+  with the logic / LoWCs without, on the pairs with an aircraft that avoids;
 - a *non-conflict* is an encounter the generator labelled "no conflict"
   (unlabelled: one whose unmitigated minimum slant range is >= 1000 ft), and
   the alert rate is the fraction of non-conflicts in which any aircraft alerted;
@@ -79,6 +86,10 @@ class Summary:
     conflicts: int  # NMACs without avoidance
     nmac: int
     nmac_unalerted: int  # NMACs in which no aircraft alerted: what sensing, not the logic, missed
+    nmac_avoidable: (
+        int  # NMACs that some manoeuvre from the first detection avoids: the logic's gap
+    )
+    nmac_unavoidable: int  # NMACs that no manoeuvre from the first detection avoids
     nmac_blind: int  # encounters whose only NMACs are between aircraft that do not avoid
     induced_nmac: int
     collisions: int
@@ -87,6 +98,12 @@ class Summary:
     false_alerts: int
     extra_path_pct: tuple[float, ...]  # per manoeuvring aircraft
     time_avoiding_s: tuple[float, ...]  # per manoeuvring aircraft
+    lowc: int = 0  # losses of well clear with the logic
+    lowc_without: int = 0  # ... and without avoidance
+
+    @property
+    def lowc_ratio(self) -> float:
+        return self.lowc / self.lowc_without if self.lowc_without else math.nan
 
     @property
     def risk_ratio(self) -> float:
@@ -128,6 +145,8 @@ def summarise(results: list[dict]) -> Summary:
         conflicts=sum(scoped(r["baseline"], "nmac") for r in results),
         nmac=sum(scoped(r, "nmac") for r in results),
         nmac_unalerted=sum(scoped(r, "nmac") and not any(r["alerted"].values()) for r in results),
+        nmac_avoidable=sum(scoped(r, "nmac") and r.get("avoidable") is True for r in results),
+        nmac_unavoidable=sum(scoped(r, "nmac") and r.get("avoidable") is False for r in results),
         nmac_blind=sum(r["nmac"] and not scoped(r, "nmac") for r in results),
         induced_nmac=sum(scoped(r, "nmac") and not scoped(r["baseline"], "nmac") for r in results),
         collisions=sum(scoped(r, "collision") for r in results),
@@ -136,6 +155,8 @@ def summarise(results: list[dict]) -> Summary:
         false_alerts=false_alerts,
         extra_path_pct=tuple(extra),
         time_avoiding_s=tuple(avoiding),
+        lowc=sum(bool(r.get("lowc_equipped")) for r in results),
+        lowc_without=sum(bool(r["baseline"].get("lowc_equipped")) for r in results),
     )
 
 
@@ -252,7 +273,8 @@ def _rr(s: Summary) -> str:
 
 def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list[str]]]:
     head = ["logic", "encounters", "NMAC / conflicts", "risk ratio [95 % CI]", "NMAC unalerted",
-            "NMAC between blind aircraft only", "collisions",
+            "NMAC lost but avoidable", "NMAC unavoidable with this sensor",
+            "NMAC between blind aircraft only", "LoWC ratio (LoWC / without)", "collisions",
             "collision ratio", "induced NMAC", "alert rate (non-conflicts)",
             "extra path median", "extra path p95", "time avoiding (mean)"]  # fmt: skip
     rows = []
@@ -265,7 +287,10 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
                 f"{s.nmac} / {s.conflicts}",
                 _rr(s),
                 "-" if label == "none" else str(s.nmac_unalerted),
+                str(s.nmac_avoidable),
+                str(s.nmac_unavoidable),
                 str(s.nmac_blind),
+                f"{_num(s.lowc_ratio)} ({s.lowc} / {s.lowc_without})",
                 f"{s.collisions} (without: {s.collisions_without})",
                 _num(s.collision_ratio),
                 f"{s.induced_nmac} ({_pct(s.induced_rate, 2)})",
@@ -294,10 +319,13 @@ def breakdown_table(by_logic: dict[str, list[dict]], by: int) -> tuple[list[str]
 
 
 def _cell(s: Summary) -> str:
-    """NMACs / conflicts (risk ratio [95 % Wilson]), and how many of the NMACs were unalerted."""
+    """NMACs / conflicts (risk ratio [95 % Wilson]), and how many of the NMACs were
+    unalerted, lost but avoidable, and unavoidable with this sensor."""
     lo, hi = s.risk_ratio_ci
     text = f"{s.nmac}/{s.conflicts} ({_num(s.risk_ratio, 2)} [{_num(lo, 2)}, {_num(hi, 2)}])"
-    return text + (f", {s.nmac_unalerted} unalerted" if s.nmac_unalerted else "")
+    notes = [f"{n} {what}" for n, what in ((s.nmac_unalerted, "unalerted"),
+             (s.nmac_avoidable, "avoidable"), (s.nmac_unavoidable, "unavoidable")) if n]  # fmt: skip
+    return text + "".join(f", {n}" for n in notes)
 
 
 def _plots(by_logic: dict[str, list[dict]], out: Path) -> list[Path]:
@@ -399,8 +427,12 @@ def write(
         "vertically at once) when flown without avoidance. NMACs count in the pairs "
         "with at least one aircraft that avoids; NMACs between two blind aircraft are "
         "outside any logic's reach and are counted apart. Risk ratio = NMACs with the "
-        "logic / NMACs without; the interval is the 95 % Wilson score interval. Extra path "
-        "is per aircraft that manoeuvred."
+        "logic / NMACs without; the interval is the 95 % Wilson score interval. An NMAC is "
+        "avoidable when some constant manoeuvre (turn, climb or descent at the limit, speed, "
+        "and their combinations) from one decision period after the sensors first showed "
+        "the intruder keeps clear of it, and unavoidable with this sensor otherwise. LoWC: "
+        "inside 2000 ft and 250 ft at once (ASTM F3442). Extra path is per aircraft that "
+        "manoeuvred."
     )
     md = [f"# {title}", "", note, ""]
     body = [f"<h1>{html.escape(title)}</h1>", f"<p>{html.escape(note)}</p>"]
