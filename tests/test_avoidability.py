@@ -29,8 +29,7 @@ def test_a_head_on_seen_at_the_radar_range_is_avoidable():
                      for f in ("p_n", "p_e")))  # fmt: skip
     k = round(r["first_detected_s"] / run.batch.dt_s)
     assert 700 < sep[k] <= RadarConfig().range_m + 1e-6
-    assert 700 < sep[k - 2]  # ... and not one decision earlier: it was out of range
-    assert sep[k - 2] > RadarConfig().range_m
+    assert sep[k - 2] > RadarConfig().range_m  # one decision earlier it was out of range
 
 
 def test_never_detected_before_the_nmac_is_unavoidable_with_this_sensor():

@@ -10,7 +10,10 @@ intruder it meets in an NMAC, with the same dynamics and limits as every other
 flight, against the intruders as they flew without avoidance. The encounter is
 *avoidable* when one of them keeps clear of the NMAC volume with every
 intruder; an intruder that no sensor ever detects before the NMAC makes it
-*unavoidable with this sensor*.
+*unavoidable with this sensor*. With several such intruders, each must be
+detected before its NMAC, and the manoeuvre starts after the first detection.
+A command is judged until HORIZON_S after the last NMAC without avoidance: held
+for ever, a turn-away may meet the intruder again, which no logic would do.
 
 A logic's real gap is what it lost of the avoidable ones. Pure array code over
 (encounters x commands); the evaluator and the sweep are its shells.
@@ -27,7 +30,7 @@ from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.sensing import RadarConfig, radar_sees
 from fisra_companion.core.units import DEG, NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
-from fisra_companion.fasttime.simulate import Run
+from fisra_companion.fasttime.simulate import ALL_FIELDS, Run
 
 
 @dataclass(frozen=True)
@@ -48,6 +51,7 @@ class Grid:
 
 
 GRID = Grid()
+HORIZON_S = 30.0  # how long after the last unmitigated NMAC a command is judged [s]
 
 
 def ownship_index(run: Run) -> np.ndarray:
@@ -79,8 +83,8 @@ def first_detection(run: Run, own: np.ndarray, radar: RadarConfig, period_s: flo
 
 
 def nmac_pairs(run: Run, own: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(E, A) whether the ownship meets each aircraft in an NMAC, and the first
-    time of it [s] (inf none), within each scenario's duration."""
+    """(E, A) whether the ownship meets each aircraft in an NMAC, and the first and
+    last times of it [s] (inf and -inf none), within each scenario's duration."""
     s, b = run.states, run.batch
     e = np.arange(own.size)
     o = np.maximum(own, 0)
@@ -91,31 +95,40 @@ def nmac_pairs(run: Run, own: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     hit = (dh < NMAC_HORIZONTAL_M) & (dv < NMAC_VERTICAL_M) & in_time[..., None] & b.active
     hit[:, e, o] = False
     hit &= (own >= 0)[None, :, None]
-    return hit.any(0), np.where(hit.any(0), run.t_s[np.argmax(hit, 0)], np.inf)
+    last = run.t_s[hit.shape[0] - 1 - np.argmax(hit[::-1], 0)]
+    any_ = hit.any(0)
+    return any_, np.where(any_, run.t_s[np.argmax(hit, 0)], np.inf), np.where(any_, last, -np.inf)
 
 
 def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
-                 gains: Gains = Gains(), grid: Grid = GRID) -> list[dict]:  # fmt: skip
+                 gains: Gains = Gains(), grid: Grid = GRID, judge=None) -> list[dict]:  # fmt: skip
     """Per encounter of a run *without avoidance* (positions and attitudes
     recorded): ``first_detected_s`` (when the ownship's sensors first showed an
-    intruder it meets in an NMAC, None if never or no NMAC), ``avoidable`` (True
+    intruder it meets in an NMAC; None without an NMAC, or where one of those is
+    not detected before its NMAC: unavoidable with this sensor), ``avoidable`` (True
     where there is no NMAC, or where one constant command of ``grid`` from one
-    decision period after that keeps clear of every intruder)."""
+    decision period after that keeps clear of every intruder). ``judge`` (E,) bool
+    limits the costly part to those encounters (the evaluator: those its logic
+    lost); the others get ``avoidable`` None."""
     b = run.batch
     own = ownship_index(run)
-    met, met_t = nmac_pairs(run, own)
+    met, met_t, met_last = nmac_pairs(run, own)
     detected = first_detection(run, own, radar, period_s)
-    # The manoeuvre answers the first detection of an aircraft met in an NMAC, if
-    # that detection comes before the NMAC itself.
-    t_det = np.where(met & (detected < met_t), detected, np.inf).min(-1)
-    t_start = t_det + period_s
+    # Every aircraft met in an NMAC must be detected before it; the manoeuvre then
+    # starts one decision period after the first of those detections.
     conflict = met.any(-1)
-    check = np.nonzero(conflict & np.isfinite(t_start) & (t_start < met_t.min(-1)))[0]
+    all_seen = ~(met & ~(detected < met_t)).any(-1)
+    t_det = np.where(all_seen, np.where(met, detected, np.inf).min(-1), np.inf)
+    t_start = t_det + period_s
+    judged = np.ones(conflict.shape, bool) if judge is None else np.asarray(judge, bool)
+    check = np.nonzero(judged & conflict & np.isfinite(t_start) & (t_start < met_t.min(-1)))[0]
     ok = ~conflict
     if check.size:
-        ok[check] = _any_command_clears(
-            run, own[check], check, t_start[check], floor_m, gains, grid
-        )
+        # Judged up to HORIZON_S after the last NMAC of the flight without avoidance: a
+        # command held for ever may meet the intruder again, which no logic would do.
+        until = met_last.max(-1)[check] + HORIZON_S
+        ok[check] = _any_command_clears(run, own[check], check, t_start[check], until, floor_m,
+                                        gains, grid)  # fmt: skip
     out = []
     for e in range(len(b.scenarios)):
         t = float(t_det[e]) if conflict[e] and np.isfinite(t_det[e]) else None
@@ -125,42 +138,71 @@ def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
     return out
 
 
-def _any_command_clears(run: Run, own, enc, t_start, floor_m, gains, grid: Grid) -> np.ndarray:
+def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m, gains,
+                        grid: Grid) -> np.ndarray:  # fmt: skip
     """(C,) for encounters ``enc`` with ownships ``own``: whether any grid command,
-    flown from ``t_start`` [s] to the end, keeps clear of the NMAC volume."""
+    flown from ``t_start`` to ``until_s`` [s] (or the scenario's end), keeps clear
+    of the NMAC volume. One lane per (encounter, command); a lane that meets an
+    intruder is dropped, so the work shrinks as the flights go on."""
     b, s = run.batch, run.states
     dt = b.dt_s
     k0 = np.ceil(t_start / dt - 1e-9).astype(int)
     end = np.array([round(b.scenarios[e].duration_s / dt) for e in enc])
-    n_cmd = grid.size
-    at = lambda x: x[k0, enc, own][:, None]  # noqa: E731  (C, 1) at the start
-    state = State.from_arrays(**{f: np.broadcast_to(at(getattr(s, f)), (enc.size, n_cmd))
-                                 for f in ("p_n", "p_e", "p_d", "v_a", "psi", "gamma", "phi", "phi_dot")})  # fmt: skip
-    lim = b.limits
-    limits = Limits(**{k: np.asarray(v)[enc, own][:, None] for k, v in vars(lim).items()})
-    turn, climb, speed = (a.ravel() for a in np.meshgrid(
+    end = np.minimum(end, np.ceil(until_s / dt).astype(int))
+    row = np.repeat(np.arange(enc.size), grid.size)  # each lane's encounter (index into enc)
+    e, o = enc[row], own[row]
+    state = State.from_arrays(**{f: getattr(s, f)[k0[row], e, o] for f in ALL_FIELDS})
+    limits = Limits(
+        **{k: np.broadcast_to(np.asarray(v), b.shape)[e, o] for k, v in vars(b.limits).items()}
+    )
+    turn, climb, speed = (np.tile(a.ravel(), enc.size) for a in np.meshgrid(
         np.array(grid.turns_rad), np.array(grid.climbs_m), np.arange(len(grid.speeds)), indexing="ij"))  # fmt: skip
     names = np.array(grid.speeds)[speed]
     va = np.where(
         names == "min", limits.v_min_mps, np.where(names == "max", limits.v_max_mps, state.v_a)
     )
-    cmd = Command(
-        psi_c=wrap_pi(state.psi + turn),
-        h_c=np.maximum(state.h + climb, floor_m),
-        va_c=np.broadcast_to(va, state.v_a.shape),
-    )
-    clear = np.ones((enc.size, n_cmd), bool)
+    cmd = Command(wrap_pi(state.psi + turn), np.maximum(state.h + climb, floor_m), va)
     others = b.active[enc].copy()
     others[np.arange(enc.size), own] = False
+    found = np.zeros(enc.size, bool)
+    lanes = np.arange(row.size)
     for k in range(1, int((end - k0).max()) + 1):
+        r = row[lanes]
+        done = k0[r] + k > end[r]
+        if done.any():  # these reached their end clear
+            found[r[done]] = True
+            keep = ~done
+            lanes, state, limits, cmd, r = (
+                lanes[keep],
+                _take(state, keep),
+                _take(limits, keep),
+                _take(cmd, keep),
+                r[keep],
+            )
+            if not lanes.size:
+                break
         state = dynamics.step(state, cmd, limits, gains, dt)
-        i = np.minimum(k0 + k, end)
-        live = (k0 + k <= end)[:, None]
-        dn = s.p_n[i, enc][:, None, :] - state.p_n[..., None]  # (C, cmd, A)
-        de = s.p_e[i, enc][:, None, :] - state.p_e[..., None]
-        dd = s.p_d[i, enc][:, None, :] - state.p_d[..., None]
-        hit = (np.hypot(dn, de) < NMAC_HORIZONTAL_M) & (np.abs(dd) < NMAC_VERTICAL_M)
-        clear &= ~((hit & others[:, None, :]).any(-1) & live)
-        if not clear.any(-1).any():
-            break
-    return clear.any(-1)
+        i, e = k0[r] + k, enc[r]
+        dn = s.p_n[i, e] - state.p_n[:, None]  # (lanes, A)
+        de = s.p_e[i, e] - state.p_e[:, None]
+        dd = s.p_d[i, e] - state.p_d[:, None]
+        hit = (
+            (np.hypot(dn, de) < NMAC_HORIZONTAL_M) & (np.abs(dd) < NMAC_VERTICAL_M) & others[r]
+        ).any(-1)
+        if hit.any():
+            keep = ~hit
+            lanes, state, limits, cmd = (
+                lanes[keep],
+                _take(state, keep),
+                _take(limits, keep),
+                _take(cmd, keep),
+            )
+            if not lanes.size:
+                break
+    found[row[lanes]] = True  # clear to the end of the longest window
+    return found
+
+
+def _take(x, keep: np.ndarray):
+    """The lanes ``keep`` of every field of a State, Limits or Command."""
+    return type(x)(**{k: np.asarray(v)[keep] for k, v in vars(x).items()})

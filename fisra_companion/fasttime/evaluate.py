@@ -112,9 +112,12 @@ def evaluate_chunk(
     metrics.add_extra_path(results, baseline)
     cfg = logic.config
     found = {}
+    lost = {r["scenario"] for r in results if r["nmac_equipped"]}
     for run in base_runs:  # what was avoidable is the encounter's and the sensor's, not the logic's
-        found |= dict(zip((sc.name for sc in run.batch.scenarios),
-                          avoidability(run, cfg.radar, cfg.decision_period_s, cfg.min_alt_m), strict=True))  # fmt: skip
+        names = [sc.name for sc in run.batch.scenarios]
+        judge = [n in lost for n in names]  # the costly part only where the logic lost
+        found |= dict(zip(names, avoidability(run, cfg.radar, cfg.decision_period_s, cfg.min_alt_m,
+                                               judge=judge), strict=True))  # fmt: skip
     for r, b, sc in zip(results, baseline, scenarios, strict=True):
         r["description"] = sc.description
         r["baseline"] = {k: b[k] for k in metrics.SEPARATION_KEYS}
