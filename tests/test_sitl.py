@@ -109,7 +109,10 @@ def test_truth_matches_fast_time_evaluator(sitl, tmp_path):
 def test_packet_loss_degrades_but_nothing_crashes(sitl):
     p, gcs, _ = sitl("--loss", "0.2", "--duration", "40", speedup=10)
     gcs.connect()
-    gcs.request_streams(10)
+    # A fifth of the datagrams are lost, requests too: ask three times, as a GCS
+    # that repeats its stream requests does (one lost request left 1 Hz).
+    for _ in range(3):
+        gcs.request_streams(10)
     got = 0
     first = gcs.wait("GLOBAL_POSITION_INT")
     last = first

@@ -16,6 +16,40 @@ from fisra_companion.fasttime.evaluate import LOGICS
 from fisra_companion.formats.files import expand_folders
 
 
+def _floats(flag: str, text: str, low: float, high: float) -> tuple[float, ...]:
+    """A comma-separated list of numbers within [low, high], for ``fisra sweep``."""
+    try:
+        values = tuple(float(x) for x in text.split(","))
+    except ValueError:
+        raise UsageError(f"{flag}: expected numbers separated by commas, got {text!r}") from None
+    bad = [v for v in values if not low <= v <= high]
+    if bad:
+        raise UsageError(f"{flag}: expected values in [{low:g}, {high:g}], got {bad[0]:g}")
+    return values
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from fisra_companion.fasttime import evaluate
+    from fisra_companion.fasttime.distributed import dask_client
+    from fisra_companion.formats.scenario import load_scenario
+    from fisra_companion.studies import sweep
+
+    cells = sweep.grid(_floats("--ranges", args.ranges, 1.0, 1e5),
+                       _floats("--azimuths", args.azimuths, 1.0, 180.0),
+                       _floats("--elevations", args.elevations, 1.0, 90.0))  # fmt: skip
+    names = args.logic or ["fis"]
+    logics = [evaluate.resolve_logic(n, args.fis if n == "fis" else None,
+                                     args.escape if n == "fis" else None) for n in names]  # fmt: skip
+    if len({lg.label for lg in logics}) != len(logics):
+        raise UsageError("--logic: each logic once")
+    scenarios = [load_scenario(p) for p in expand_folders(args.scenarios, "*.yaml")]
+    with dask_client(args.workers, args.dask) as client:
+        results = sweep.sweep(scenarios, logics, cells, args.seed, client)
+    for path in sweep.write(results, Path(args.out)):
+        print(path)
+    return 0
+
+
 def _cmd_eval(args: argparse.Namespace) -> int:
     from fisra_companion.fasttime import evaluate
     from fisra_companion.fasttime.distributed import dask_client
@@ -138,6 +172,32 @@ def build_parser() -> Parser:
     d.add_argument("--workers", type=int, metavar="N", help="spread chunks on a local Dask cluster")
     d.add_argument("--dask", metavar="ADDRESS", help="spread chunks on a running Dask scheduler")
     e.set_defaults(func=_cmd_eval)
+
+    sw = sub.add_parser(
+        "sweep", help="which radar is needed: logics over a grid of radar range and view"
+    )
+    sw.add_argument("scenarios", nargs="+", metavar="SCENARIO",
+                    help="fisra-scenario/1 files, or folders of *.yaml")  # fmt: skip
+    sw.add_argument("--logic", action="append", choices=[x for x in LOGICS if x != "none"],
+                    help="a logic to sweep (repeat for several; default fis)")  # fmt: skip
+    sw.add_argument(
+        "--fis", metavar="FILE", help="FIS file of --logic fis (default: the shipped one)"
+    )
+    sw.add_argument(
+        "--escape", choices=ESCAPES, help="the FIS's vertical escape (default vertical)"
+    )
+    sw.add_argument("--ranges", default="500,1000,2000,3000,4000", metavar="M,M,...",
+                    help="radar ranges [m] (default 500,1000,2000,3000,4000)")  # fmt: skip
+    sw.add_argument("--azimuths", default="60,90,110", metavar="DEG,...",
+                    help="azimuth half-angles [deg] (default 60,90,110)")  # fmt: skip
+    sw.add_argument("--elevations", default="30,45", metavar="DEG,...",
+                    help="elevation half-angles [deg] (default 30,45)")  # fmt: skip
+    sw.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
+    sw.add_argument("--out", required=True, metavar="DIR", help="sweep.md, sweep.json, sweep-K.png")
+    d = sw.add_mutually_exclusive_group()
+    d.add_argument("--workers", type=int, metavar="N", help="spread tasks on a local Dask cluster")
+    d.add_argument("--dask", metavar="ADDRESS", help="spread tasks on a running Dask scheduler")
+    sw.set_defaults(func=_cmd_sweep)
 
     rp = sub.add_parser("replay", help="the service in shadow mode on a recorded flight (tlog)")
     rp.add_argument(

@@ -132,9 +132,8 @@ def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
     out = []
     for e in range(len(b.scenarios)):
         t = float(t_det[e]) if conflict[e] and np.isfinite(t_det[e]) else None
-        out.append(
-            {"first_detected_s": None if t is None else round(t, 3), "avoidable": bool(ok[e])}
-        )
+        out.append({"first_detected_s": None if t is None else round(t, 3),
+                    "avoidable": bool(ok[e]) if judged[e] else None})  # fmt: skip
     return out
 
 

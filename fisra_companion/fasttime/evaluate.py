@@ -58,13 +58,14 @@ def run_scenarios(
     controller_factory: ControllerFactory | None = None,
     thresholds: str = "paper",
     record_fields: tuple[str, ...] = simulate.ALL_FIELDS,
+    chunk: int = CHUNK,
 ) -> tuple[list[dict], list[simulate.Run]]:
-    """Simulate scenarios in lock-step chunks; results keep input order."""
+    """Simulate scenarios in lock-step chunks of at most ``chunk``; results keep input order."""
     results: list[dict | None] = [None] * len(scenarios)
     runs = []
     ra = detector(thresholds).ra
     volume = metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m)
-    for members in plan_chunks(scenarios):
+    for members in plan_chunks(scenarios, chunk):
         batch = simulate.pack([scenarios[k] for k in members])
         controller = controller_factory(batch) if controller_factory else simulate.no_avoidance
         run = simulate.run(batch, controller, record_fields=record_fields)
@@ -109,10 +110,22 @@ def evaluate_chunk(
     fields = simulate.ALL_FIELDS if trajectories_dir or none else simulate.POSITIONS
     results, runs = run_scenarios(scenarios, logic.factory(seed), record_fields=fields)
     baseline, base_runs = (results, runs) if none else run_scenarios(scenarios)
+    finish(results, scenarios, baseline, base_runs, logic.config)
+    if trajectories_dir:
+        for run in runs:
+            write_trajectories(run, Path(trajectories_dir))
+    return results
+
+
+def finish(results: list[dict], scenarios: list[Scenario], baseline: list[dict],
+           base_runs: list[simulate.Run], cfg: AvoidanceConfig) -> None:  # fmt: skip
+    """Complete a logic's ``results`` in place against the same encounters flown
+    without avoidance (``baseline``, ``base_runs`` with every field recorded): the
+    extra path, the baseline's separation keys, and what was avoidable with the
+    sensors of ``cfg``, judged where the logic lost."""
     metrics.add_extra_path(results, baseline)
-    cfg = logic.config
-    found = {}
     lost = {r["scenario"] for r in results if r["nmac_equipped"]}
+    found = {}
     for run in base_runs:  # what was avoidable is the encounter's and the sensor's, not the logic's
         names = [sc.name for sc in run.batch.scenarios]
         judge = [n in lost for n in names]  # the costly part only where the logic lost
@@ -122,10 +135,6 @@ def evaluate_chunk(
         r["description"] = sc.description
         r["baseline"] = {k: b[k] for k in metrics.SEPARATION_KEYS}
         r |= found[sc.name]
-    if trajectories_dir:
-        for run in runs:
-            write_trajectories(run, Path(trajectories_dir))
-    return results
 
 
 def evaluate(

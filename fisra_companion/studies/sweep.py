@@ -1,0 +1,233 @@
+"""``fisra sweep``: which radar a user needs. An encounter set flown over a grid of
+radar range and field of view, for each logic (docs/sensors.md).
+
+Each cell is ``fisra eval`` with that radar: risk ratio, what was lost although
+some manoeuvre from the first detection would have avoided it, and the loss of
+well clear. Work that every cell shares is done once: each chunk of encounters
+is flown without avoidance once for all its cells, and an encounter in which no
+aircraft that avoids has a radar flies alike in every cell, so it is flown once
+per logic and its results stand in every cell.
+
+Pure but for ``write`` (the table, the JSON and the figures).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from fisra_companion.core.sensing import RadarConfig
+from fisra_companion.core.units import DEG
+from fisra_companion.fasttime import simulate
+from fisra_companion.fasttime.evaluate import Logic, finish, plan_chunks, run_scenarios
+from fisra_companion.formats.scenario import Scenario
+from fisra_companion.studies.report import SENSING, Summary, classify, sensing, summarise
+
+RANGES_M = (500.0, 1000.0, 2000.0, 3000.0, 4000.0)
+AZIMUTHS_DEG = (60.0, 90.0, 110.0)
+ELEVATIONS_DEG = (30.0, 45.0)
+RADAR_NEEDED = SENSING[2]
+# Encounters per lock-step batch: larger than ``fisra eval``'s, since a sweep flies each
+# many times and per-step Python overhead is shared by more encounters.
+CHUNK = 1000
+# The result keys that ``report.summarise`` reads: what a cell keeps of each encounter.
+_KEEP = ("scenario", "description", "nmac", "nmac_equipped", "collision", "collision_equipped",
+         "alerted", "time_avoiding_s", "extra_path_pct", "baseline", "avoidable", "lowc_equipped")  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One radar: range [m], half-angles of its field of view [deg]."""
+
+    range_m: float
+    azimuth_deg: float
+    elevation_deg: float
+
+    @property
+    def fov(self) -> str:
+        return f"±{self.azimuth_deg:g}° / ±{self.elevation_deg:g}°"
+
+    def radar(self, base: RadarConfig = RadarConfig()) -> RadarConfig:
+        return replace(base, range_m=self.range_m, azimuth_max_rad=self.azimuth_deg * DEG,
+                       elevation_max_rad=self.elevation_deg * DEG)  # fmt: skip
+
+
+def grid(ranges=RANGES_M, azimuths=AZIMUTHS_DEG, elevations=ELEVATIONS_DEG) -> list[Cell]:
+    return [Cell(r, a, e) for a in azimuths for e in elevations for r in ranges]
+
+
+def radar_matters(sc: Scenario) -> bool:
+    """Whether the radar's range and view can change the encounter: some aircraft
+    that avoids has one."""
+    return any(a.avoidance and "radar" in a.sensors for a in sc.aircraft)
+
+
+def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell],
+                seed) -> dict[tuple[str, Cell], list[dict]]:  # fmt: skip
+    """One chunk flown without avoidance once, then with each logic in each cell:
+    the slim results per (logic label, cell)."""
+    baseline, base_runs = run_scenarios(scenarios, chunk=CHUNK)
+    out = {}
+    for logic in logics:
+        for cell in cells:
+            lg = replace(logic, radar=cell.radar(logic.radar))
+            results, _ = run_scenarios(scenarios, lg.factory(seed), record_fields=simulate.POSITIONS,
+                                       chunk=CHUNK)  # fmt: skip
+            finish(results, scenarios, baseline, base_runs, lg.config)
+            out[(logic.label, cell)] = [{k: r[k] for k in _KEEP} for r in results]
+    return out
+
+
+def sweep(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell], seed: int = 0,
+          client=None) -> dict[tuple[str, Cell], list[dict]]:  # fmt: skip
+    """Results per (logic label, cell), each in the input order of ``scenarios``.
+    One task per chunk and field of view (its ranges together), on Dask when
+    ``client`` is given; the encounters the radar cannot change fly in one cell."""
+    matters = [radar_matters(sc) for sc in scenarios]
+    tasks = []  # (scenario indices, cells flown, cells they stand for)
+    fovs = sorted({(c.azimuth_deg, c.elevation_deg) for c in cells})
+    for k, members in enumerate(plan_chunks(scenarios, CHUNK)):
+        sens = [i for i in members if matters[i]]
+        rest = [i for i in members if not matters[i]]
+        for fov in fovs:
+            group = [c for c in cells if (c.azimuth_deg, c.elevation_deg) == fov]
+            if sens:
+                tasks.append((sens, group, group, k))
+        if rest:
+            tasks.append((rest, cells[:1], cells, k))
+    parts = [[scenarios[i] for i in t[0]] for t in tasks]
+    seeds = [np.random.SeedSequence([seed, t[3]]) for t in tasks]
+    flown = [t[1] for t in tasks]
+    if client is None:
+        done = [sweep_chunk(p, logics, c, s) for p, c, s in zip(parts, flown, seeds, strict=True)]
+    else:
+        n = len(parts)
+        done = client.gather(client.map(sweep_chunk, parts, [logics] * n, flown, seeds, pure=False))
+    out: dict[tuple[str, Cell], list] = {
+        (lg.label, c): [None] * len(scenarios) for lg in logics for c in cells
+    }
+    for (members, cells_flown, stands_for, _), res in zip(tasks, done, strict=True):
+        for lg in logics:
+            for cell in stands_for:
+                got = res[(lg.label, cell if cell in cells_flown else cells_flown[0])]
+                for i, r in zip(members, got, strict=True):
+                    out[(lg.label, cell)][i] = r
+    return out
+
+
+@dataclass(frozen=True)
+class Row:
+    label: str
+    cell: Cell
+    overall: Summary
+    radar_needed: Summary
+
+
+def rows(results: dict[tuple[str, Cell], list[dict]]) -> list[Row]:
+    out = []
+    for (label, cell), rs in results.items():
+        needed = [r for r in rs if sensing(classify(r)[1]) == RADAR_NEEDED]
+        out.append(Row(label, cell, summarise(rs), summarise(needed)))
+    return out
+
+
+def smallest_range(table: list[Row], label: str, below: float) -> dict[str, float | None]:
+    """Per field of view, the smallest swept range whose radar-needed risk ratio is
+    under ``below`` (None if none is)."""
+    best: dict[str, float | None] = {}
+    for r in sorted((r for r in table if r.label == label), key=lambda r: r.cell.range_m):
+        rr = r.radar_needed.risk_ratio
+        best.setdefault(r.cell.fov, None)
+        if best[r.cell.fov] is None and not math.isnan(rr) and rr < below:
+            best[r.cell.fov] = r.cell.range_m
+    return best
+
+
+# --- output ---------------------------------------------------------------------------------
+
+
+def _num(x: float, digits: int = 3) -> str:
+    return "n/a" if math.isnan(x) else f"{x:.{digits}f}"
+
+
+def markdown(table: list[Row]) -> str:
+    head = ["logic", "range [m]", "field of view (az / el)", "NMAC / conflicts", "risk ratio",
+            "radar needed: NMAC / conflicts", "radar needed: risk ratio [95 %]",
+            "radar needed: lost but avoidable", "radar needed: unavoidable", "LoWC ratio"]  # fmt: skip
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in table:
+        o, n = r.overall, r.radar_needed
+        lo, hi = n.risk_ratio_ci
+        lines.append("| " + " | ".join([
+            r.label, f"{r.cell.range_m:g}", r.cell.fov, f"{o.nmac} / {o.conflicts}", _num(o.risk_ratio),
+            f"{n.nmac} / {n.conflicts}", f"{_num(n.risk_ratio)} [{_num(lo)}, {_num(hi)}]",
+            str(n.nmac_avoidable), str(n.nmac_unavoidable), _num(o.lowc_ratio)]) + " |")  # fmt: skip
+    labels = list(dict.fromkeys(r.label for r in table))
+    for label in labels:
+        for below in (0.1, 0.05):
+            found = smallest_range(table, label, below)
+            text = ", ".join(
+                f"{fov}: {'none swept' if m is None else f'{m:g} m'}" for fov, m in found.items()
+            )
+            lines += ["", f"{label}, radar-needed risk ratio under {below:g}: {text}"]
+    return "\n".join(lines) + "\n"
+
+
+def figure(table: list[Row], label: str, path: Path) -> Path:
+    """Risk ratio (radar needed, and overall) and lost-but-avoidable against range,
+    one line per field of view."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    mine = [r for r in table if r.label == label]
+    for fov in dict.fromkeys(r.cell.fov for r in mine):
+        line = sorted((r for r in mine if r.cell.fov == fov), key=lambda r: r.cell.range_m)
+        x = [r.cell.range_m for r in line]
+        (p,) = a.plot(x, [r.radar_needed.risk_ratio for r in line], marker="o", label=fov)
+        a.plot(x, [r.overall.risk_ratio for r in line], ls=":", color=p.get_color())
+        b.plot(x, [r.radar_needed.nmac_avoidable for r in line], marker="o", label=fov)
+    for y in (0.1, 0.05):
+        a.axhline(y, color="grey", ls="--", lw=0.8)
+    a.set(xlabel="radar range [m]", ylabel="NMAC risk ratio", yscale="log",
+          title="radar needed (solid), all encounters (dotted)")  # fmt: skip
+    b.set(xlabel="radar range [m]", ylabel="NMACs", title="radar needed: lost but avoidable")
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, title="azimuth / elevation", title_fontsize=8)
+    fig.suptitle(f"fisra sweep: {label}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def write(results: dict[tuple[str, Cell], list[dict]], out: Path, plots: bool = True) -> list[Path]:
+    """``sweep.md``, ``sweep.json`` and one ``sweep-<k>.png`` per logic into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    table = rows(results)
+    (out / "sweep.md").write_text(markdown(table))
+    doc = [{"logic": r.label, "range_m": r.cell.range_m, "azimuth_deg": r.cell.azimuth_deg,
+            "elevation_deg": r.cell.elevation_deg, "nmac": r.overall.nmac,
+            "conflicts": r.overall.conflicts, "risk_ratio": r.overall.risk_ratio,
+            "radar_needed_nmac": r.radar_needed.nmac, "radar_needed_conflicts": r.radar_needed.conflicts,
+            "radar_needed_risk_ratio": r.radar_needed.risk_ratio,
+            "radar_needed_avoidable": r.radar_needed.nmac_avoidable,
+            "radar_needed_unavoidable": r.radar_needed.nmac_unavoidable,
+            "lowc_ratio": r.overall.lowc_ratio} for r in table]  # fmt: skip
+    doc = [
+        {k: None if isinstance(v, float) and math.isnan(v) else v for k, v in d.items()}
+        for d in doc
+    ]
+    (out / "sweep.json").write_text(json.dumps(doc, indent=2) + "\n")
+    paths = [out / "sweep.md", out / "sweep.json"]
+    if plots:
+        labels = list(dict.fromkeys(r.label for r in table))
+        paths += [figure(table, lab, out / f"sweep-{k}.png") for k, lab in enumerate(labels)]
+    return paths

@@ -1,0 +1,62 @@
+"""``fisra sweep``: cells equal ``fisra eval`` with that radar; shared work is shared."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from conftest import run_cli
+
+from fisra_companion.fasttime import evaluate
+from fisra_companion.formats.scenario import load_scenario
+from fisra_companion.studies import sweep
+from fisra_companion.studies.generate import Mix, generate
+
+
+@pytest.fixture(scope="module")
+def encounters(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep-set")
+    generate(60, 11, out, mix=Mix(no_conflict=0.1))
+    return sorted(out.glob("*.yaml"))
+
+
+def test_a_cell_is_fisra_eval_with_that_radar(encounters):
+    scenarios = [load_scenario(p) for p in encounters]
+    logic = evaluate.resolve_logic("vertical", None)
+    cells = sweep.grid(ranges=(300.0, 741.0), azimuths=(60.0,), elevations=(30.0,))
+    results = sweep.sweep(scenarios, [logic], cells)
+    assert any(not sweep.radar_matters(s) for s in scenarios)  # some fly once for all cells
+    for cell in cells:
+        alone = evaluate.evaluate(scenarios, evaluate.Logic("vertical", label="vertical",
+                                                            radar=cell.radar()))  # fmt: skip
+        got = results[("vertical", cell)]
+        for a, b in zip(alone, got, strict=True):
+            assert {k: a[k] for k in b} == b
+    short, spec = (sweep.rows(results)[k].radar_needed for k in (0, 1))
+    assert short.conflicts == spec.conflicts > 0
+    assert short.nmac > spec.nmac  # a 300 m radar loses more than the SPEC's 741 m
+
+
+def test_fisra_sweep_writes_table_json_and_figure(encounters, tmp_path):
+    p = run_cli("fisra", "sweep", *encounters[:20], "--logic", "vertical", "--ranges", "500,4000",
+                "--azimuths", "60", "--elevations", "30,45", "--out", tmp_path, timeout=600)  # fmt: skip
+    assert p.returncode == 0, p.stderr
+    doc = json.loads((tmp_path / "sweep.json").read_text())
+    assert {(d["range_m"], d["elevation_deg"]) for d in doc} == {
+        (500, 30),
+        (500, 45),
+        (4000, 30),
+        (4000, 45),
+    }
+    assert "radar-needed risk ratio under 0.05" in (tmp_path / "sweep.md").read_text()
+    assert (tmp_path / "sweep-0.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--ranges", "500,x"], "--ranges: expected numbers separated by commas"),
+    (["--azimuths", "200"], "--azimuths: expected values in [1, 180], got 200"),
+    (["--logic", "vertical", "--logic", "vertical"], "--logic: each logic once"),
+])  # fmt: skip
+def test_bad_sweep_arguments_are_one_line_errors(encounters, tmp_path, args, message):
+    p = run_cli("fisra", "sweep", encounters[0], *args, "--out", tmp_path)
+    assert p.returncode == 2 and message in p.stderr and len(p.stderr.splitlines()) == 1, p.stderr
