@@ -5,6 +5,7 @@ vertical escape whatever sensor sees the threat, and ends an RA once the threat
 is resolved rather than when the range exceeds DMOD."""
 
 import csv
+import json
 
 import numpy as np
 import pytest
@@ -14,7 +15,7 @@ from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import State
 from fisra_companion.core.geo import Origin
 from fisra_companion.core.resolution import predicted_miss
-from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+from fisra_companion.core.sensing import AdsbConfig, RadarConfig, radar_track_kept
 from fisra_companion.decision.threats import resolved
 from fisra_companion.fasttime.perception import SimulatedSensors
 from fisra_companion.service.config import ServiceConfig
@@ -155,3 +156,41 @@ def test_service_traffic_table_keeps_radar_tracks_out_of_view_alike():
     own.yaw_rad = 0.0  # facing the predictions again, and no update came
     table.expire(10.1, own)
     assert not table.tracks
+
+
+def test_radar_measure_reports_what_its_errors_allow():
+    """RadarConfig's measurement fields: exact by default; p_detect thins the
+    reports; range and angle errors scatter them with the configured sigmas."""
+    from fisra_companion.core.sensing import radar_measure
+
+    rng = np.random.default_rng(1)
+    rel = np.broadcast_to(np.array([400.0, 100.0, -50.0]), (20000, 3))
+    same, seen = radar_measure(rel, 0.0, 0.0, 0.0, RadarConfig(), rng)
+    assert same is rel and seen.all()
+    _, seen = radar_measure(rel, 0.0, 0.0, 0.0, RadarConfig(p_detect=0.3), rng)
+    assert abs(seen.mean() - 0.3) < 0.02
+    noisy, _ = radar_measure(rel, 0.0, 0.0, 0.0, RadarConfig(range_noise_m=10.0), rng)
+    r = np.linalg.norm(noisy, axis=-1)
+    assert abs(r.std() - 10.0) < 0.5 and abs(r.mean() - np.linalg.norm(rel[0])) < 0.5
+    turned, _ = radar_measure(rel, 0.0, 0.0, 0.0, RadarConfig(angle_noise_rad=0.01), rng)
+    az = np.arctan2(turned[:, 1], turned[:, 0])
+    assert abs(az.std() - 0.01) < 0.001
+    assert np.allclose(np.linalg.norm(turned, axis=-1), np.linalg.norm(rel[0]))
+    # A slow radar's tracks are kept three scans, in fast time and the service alike.
+    kept = radar_track_kept(12.0, rel[:1], 0.0, 0.0, 0.0, RadarConfig(update_period_s=5.0), 5.0)
+    assert kept.all()
+    assert not radar_track_kept(12.0, rel[:1], 0.0, 0.0, 0.0, RadarConfig(), 5.0).any()
+
+
+def test_fast_time_reads_the_radar_of_a_service_config(tmp_path):
+    cfg = tmp_path / "radar.yaml"
+    cfg.write_text("radar_p_detect: 0.5\nradar_range_noise_m: 10\nradar_update_period_s: 1.0\n")
+    args = [SCENARIOS / "noncoop-radar.yaml", "--logic", "vertical", "--json"]
+    exact, noisy = tmp_path / "exact.json", tmp_path / "noisy.json"
+    assert run_cli("fisra", "eval", *args, exact).returncode == 0
+    assert run_cli("fisra", "eval", *args, noisy, "--config", cfg).returncode == 0
+    a, b = (json.loads(p.read_text())["results"][0] for p in (exact, noisy))
+    assert a["min_slant_m"] != b["min_slant_m"]
+    cfg.write_text("radar_p_detect: 1.5\n")
+    p = run_cli("fisra", "eval", *args, noisy, "--config", cfg)
+    assert p.returncode == 2 and "radar_p_detect: expected a probability in [0, 1]" in p.stderr

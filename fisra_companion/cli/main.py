@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from fisra_companion import __version__
@@ -28,6 +29,13 @@ def _floats(flag: str, text: str, low: float, high: float) -> tuple[float, ...]:
     return values
 
 
+def _radar(config: str | None):
+    """The radar of a fisra-companion config file (its radar_* keys), as the service reads it."""
+    from fisra_companion.service.config import load_config
+
+    return load_config(config).radar
+
+
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from fisra_companion.fasttime import evaluate
     from fisra_companion.fasttime.distributed import dask_client
@@ -38,8 +46,10 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
                        _floats("--azimuths", args.azimuths, 1.0, 180.0),
                        _floats("--elevations", args.elevations, 1.0, 90.0))  # fmt: skip
     names = args.logic or ["fis"]
-    logics = [evaluate.resolve_logic(n, args.fis if n == "fis" else None,
-                                     args.escape if n == "fis" else None) for n in names]  # fmt: skip
+    radar = _radar(args.config)
+    logics = [replace(evaluate.resolve_logic(n, args.fis if n == "fis" else None,
+                                             args.escape if n == "fis" else None), radar=radar)
+              for n in names]  # fmt: skip
     if len({lg.label for lg in logics}) != len(logics):
         raise UsageError("--logic: each logic once")
     scenarios = [load_scenario(p) for p in expand_folders(args.scenarios, "*.yaml")]
@@ -55,7 +65,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from fisra_companion.fasttime.distributed import dask_client
 
     name = "none" if args.no_avoidance else (args.logic or "fis")
-    logic = evaluate.resolve_logic(name, args.fis, args.escape)
+    logic = replace(evaluate.resolve_logic(name, args.fis, args.escape), radar=_radar(args.config))
     with dask_client(args.workers, args.dask) as client:
         # A missing file is left to the scenario loader's one-line error.
         paths = expand_folders(args.scenarios, "*.yaml")
@@ -162,6 +172,8 @@ def build_parser() -> Parser:
     e.add_argument("--escape", choices=ESCAPES,
                    help="the FIS's vertical escape (default vertical; none: the FIS alone)")  # fmt: skip
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
+    e.add_argument("--config", metavar="FILE",
+                   help="a fisra-companion config whose radar_* keys describe the radar (docs/config.md)")  # fmt: skip
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
     e.add_argument("--plots", metavar="DIR",
@@ -193,6 +205,8 @@ def build_parser() -> Parser:
     sw.add_argument("--elevations", default="30,45", metavar="DEG,...",
                     help="elevation half-angles [deg] (default 30,45)")  # fmt: skip
     sw.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
+    sw.add_argument("--config", metavar="FILE",
+                    help="a fisra-companion config whose radar_* keys describe the radar's errors")  # fmt: skip
     sw.add_argument("--out", required=True, metavar="DIR", help="sweep.md, sweep.json, sweep-K.png")
     d = sw.add_mutually_exclusive_group()
     d.add_argument("--workers", type=int, metavar="N", help="spread tasks on a local Dask cluster")

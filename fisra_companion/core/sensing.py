@@ -31,6 +31,12 @@ class RadarConfig:
     # A track predicted outside the field of view (the ownship turned away from it) is
     # coasted this long since its last update (``radar_track_kept``) [s].
     coast_out_of_view_s: float = 60.0
+    # The radar's measurement (``radar_measure``). The defaults: a detection every
+    # decision cycle, exact positions.
+    update_period_s: float = 0.0  # time between scans [s]; 0: every decision cycle
+    p_detect: float = 1.0  # probability that a target in view is reported on a scan
+    range_noise_m: float = 0.0  # 1-sigma error of the measured range [m]
+    angle_noise_rad: float = 0.0  # 1-sigma error of the measured azimuth and elevation [rad]
 
 
 @dataclass(frozen=True)
@@ -79,6 +85,29 @@ def radar_sees(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig) -> np.nda
     )
 
 
+def radar_measure(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig,
+                  rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """One scan of targets at ``rel_ned`` (ownship -> target, NED, (..., 3)): where the
+    radar reports them (NED, (..., 3)) and which it reports ((...) bool). A target in
+    the view is reported with probability ``p_detect``, its range and angles about
+    the nose off by the configured 1-sigma errors; without them, exactly where it is.
+    ``rng`` is drawn from only for what is configured."""
+    seen = radar_sees(rel_ned, psi, theta, phi, cfg)
+    if cfg.p_detect < 1.0:
+        seen = seen & (rng.random(seen.shape) < cfg.p_detect)
+    if cfg.range_noise_m > 0 or cfg.angle_noise_rad > 0:
+        b = ned_to_frd(rel_ned, psi, theta, phi)
+        r = np.sqrt((b * b).sum(-1)) + rng.normal(0.0, cfg.range_noise_m, seen.shape)
+        az = np.arctan2(b[..., 1], b[..., 0]) + rng.normal(0.0, cfg.angle_noise_rad, seen.shape)
+        el = np.arctan2(-b[..., 2], np.hypot(b[..., 0], b[..., 1]))
+        el = el + rng.normal(0.0, cfg.angle_noise_rad, seen.shape)
+        frd = np.stack(
+            [r * np.cos(el) * np.cos(az), r * np.cos(el) * np.sin(az), -r * np.sin(el)], -1
+        )
+        rel_ned = frd_to_ned(frd, psi, theta, phi)
+    return rel_ned, seen
+
+
 def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig, timeout_s: float,
                      moving=True):  # fmt: skip
     """True where a radar track last updated ``age_s`` ago is still believed.
@@ -91,8 +120,10 @@ def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig, timeout_
     Without this, an ownship that turns away from a threat loses it from its
     field of view, forgets it and turns back into it. A track predicted inside
     the view and still not updated is gone, and so is a single sighting, whose
-    prediction would stand still where it was seen."""
+    prediction would stand still where it was seen. A radar that scans slowly
+    (``update_period_s``) keeps a track at least three scans."""
     age = np.asarray(age_s)
+    timeout_s = max(timeout_s, 3.0 * cfg.update_period_s)
     out_of_view = ~radar_sees(rel_ned, psi, theta, phi, cfg) & moving
     return (age <= timeout_s + 1e-9) | (out_of_view & (age <= cfg.coast_out_of_view_s + 1e-9))
 

@@ -27,7 +27,7 @@ from fisra_companion.core.sensing import (
     AdsbConfig,
     RadarConfig,
     alpha_beta,
-    radar_sees,
+    radar_measure,
     radar_track_kept,
 )
 
@@ -45,6 +45,7 @@ class SimulatedSensors:
         self.not_self = ~np.eye(shape[1], dtype=bool)
         self.queue: deque = deque()
         self.next_report_s = 0.0
+        self.next_scan_s = 0.0
         self.last_pos = np.zeros((*shape, 3))
         self.last_vel = np.zeros((*shape, 3))
         self.last_t = np.full(shape, -np.inf)
@@ -79,10 +80,19 @@ class SimulatedSensors:
 
         rel = pos[:, None, :, :] - pos[:, :, None, :]  # [e, i, j] = j relative to i
         own = lambda x: x[:, :, None]  # noqa: E731
-        radar_seen = self.has_radar[:, :, None] & radar_sees(
-            rel, own(s.psi), own(s.gamma), own(s.phi), self.radar
+        scan = self.radar.update_period_s <= 0 or t_s >= self.next_scan_s - 1e-9
+        if self.radar.update_period_s > 0 and scan:
+            self.next_scan_s += self.radar.update_period_s
+        measured, in_view = radar_measure(
+            rel, own(s.psi), own(s.gamma), own(s.phi), self.radar, self.rng
         )
-        z = np.broadcast_to(pos[:, None], rel.shape)  # what i's radar measures of j
+        radar_seen = self.has_radar[:, :, None] & in_view & scan
+        # What i's radar measures of j; exactly where j is unless the radar has errors.
+        z = (
+            np.broadcast_to(pos[:, None], rel.shape)
+            if measured is rel
+            else pos[:, :, None] + measured
+        )
         if self.radar.noise_m > 0:
             z = z + self.rng.normal(0.0, self.radar.noise_m, rel.shape)
         # The service's tracker: a track starts at rest, its second point gives the

@@ -45,6 +45,12 @@ class ServiceConfig:
     radar_azimuth_deg: float = 60.0  # half-width about the nose (RadarConfig, in degrees)
     radar_elevation_deg: float = 30.0
     radar_coast_s: float = RadarConfig.coast_out_of_view_s  # a track out of view is kept this long
+    # The radar's measurement, for fast time and the SITL, which simulate it (``fisra eval
+    # --config``); the service keeps a slow radar's tracks three scans at least.
+    radar_update_period_s: float = RadarConfig.update_period_s  # 0: every decision cycle
+    radar_p_detect: float = RadarConfig.p_detect
+    radar_range_noise_m: float = RadarConfig.range_noise_m
+    radar_angle_noise_deg: float = 0.0
     telemetry_timeout_s: float = 2.0  # ownship silent this long (wall): stop commanding
     stats_period_s: float = 60.0  # a "stats" event in the --log file this often (wall)
     stream_silent_s: float = 5.0  # warn when a requested stream stays silent this long
@@ -63,7 +69,10 @@ class ServiceConfig:
         return RadarConfig(range_m=self.radar_range_m, azimuth_max_rad=self.radar_azimuth_deg * DEG,
                            elevation_max_rad=self.radar_elevation_deg * DEG,
                            alpha=self.radar_alpha, beta=self.radar_beta,
-                           coast_out_of_view_s=self.radar_coast_s)  # fmt: skip
+                           coast_out_of_view_s=self.radar_coast_s,
+                           update_period_s=self.radar_update_period_s, p_detect=self.radar_p_detect,
+                           range_noise_m=self.radar_range_noise_m,
+                           angle_noise_rad=self.radar_angle_noise_deg * DEG)  # fmt: skip
 
 
 _CHOICES = {
@@ -96,5 +105,8 @@ def _value(node: Node, key: str, default):
     if isinstance(default, int):
         return node.integer(minimum=-1 if key == "own_icao" else 0)
     if isinstance(default, float):
-        return node.number(minimum=0.0)
+        value = node.number(minimum=0.0)
+        if key == "radar_p_detect" and value > 1.0:
+            raise node.error(f"expected a probability in [0, 1], got {value}")
+        return value
     return node.string()

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from fisra_companion.cli.common import Parser, read_signing_key, run_cli
 from fisra_companion.errors import UsageError
+from fisra_companion.service.config import load_config
 
 
 def build_parser() -> Parser:
@@ -33,6 +34,8 @@ def build_parser() -> Parser:
         help="aircraft k sends to 127.0.0.1:BASE+k",
     )
     p.add_argument("--out", metavar="URL", help="a custom pymavlink endpoint for aircraft 0")
+    p.add_argument("--config", metavar="FILE",
+                   help="a fisra-companion config whose radar_* keys describe the radar (docs/config.md)")  # fmt: skip
     p.add_argument("--truth", metavar="FILE", help="write the truth trajectory CSV here")
     p.add_argument(
         "--duration", type=float, metavar="S", help="simulated seconds (default: the scenario's)"
@@ -86,7 +89,7 @@ def _run(args) -> int:
     sitl = Sitl(scenario, speedup=args.speedup, base_port=args.port, truth=args.truth and Path(args.truth),
                 out_url=args.out, duration_s=args.duration, seed=args.seed, faults=faults, signing_key=key,
                 log=lambda m: print(m, file=sys.stderr), gps_delay_s=args.gps_delay,
-                autopilot=args.autopilot)  # fmt: skip
+                autopilot=args.autopilot, radar=load_config(args.config).radar)  # fmt: skip
     return sitl.run()
 
 

@@ -30,7 +30,7 @@ from fisra_companion.core import dynamics, follower
 from fisra_companion.core.angles import wrap_2pi, wrap_pi
 from fisra_companion.core.dynamics import Command, Gains
 from fisra_companion.core.geo import DEFAULT_ORIGIN, Origin, geodetic_to_ned, ned_to_geodetic
-from fisra_companion.core.sensing import RadarConfig, ned_to_frd, radar_sees
+from fisra_companion.core.sensing import RadarConfig, ned_to_frd, radar_measure
 from fisra_companion.fasttime import simulate
 from fisra_companion.formats import trajectory
 from fisra_companion.formats.scenario import Scenario
@@ -128,6 +128,7 @@ class Sitl:
         log=print,
         gps_delay_s: float = 0.0,
         autopilot: str = "arduplane",
+        radar: RadarConfig = RadarConfig(),
     ):
         self.sc = scenario
         self.speedup = speedup
@@ -142,7 +143,7 @@ class Sitl:
         self.batch = simulate.pack([scenario])
         self.state = self.batch.state0
         self.gains = Gains()
-        self.radar = RadarConfig()
+        self.radar = radar
         self.vehicles: dict[int, tuple[Vehicle, Link]] = {}
         for k, a in enumerate(scenario.aircraft):
             if not a.avoidance:
@@ -153,6 +154,8 @@ class Sitl:
             streams = frozenset(n for n in STREAMS if n not in other
                                 and (n != "OBSTACLE_DISTANCE_3D" or "radar" in a.sensors))  # fmt: skip
             v = Vehicle(k, a.sysid or k + 1, a.v_min_mps, a.v_max_mps, streams, autopilot)
+            if radar.update_period_s > 0:  # the radar's own scan rate
+                v.interval_s["OBSTACLE_DISTANCE_3D"] = radar.update_period_s
             self.vehicles[k] = (v, Link(url, v.sysid, faults, self.rng, signing_key))
         self.t_s = 0.0
         self.rows: list[tuple] = []
@@ -420,9 +423,10 @@ class Sitl:
                 [s.p_n[0, j] - s.p_n[0, k], s.p_e[0, j] - s.p_e[0, k], s.p_d[0, j] - s.p_d[0, k]]
             )
             psi, th, ph = s.psi[0, k], s.gamma[0, k], s.phi[0, k]
-            if not radar_sees(rel, psi, th, ph, self.radar):
+            measured, seen = radar_measure(rel, psi, th, ph, self.radar, self.rng)
+            if not seen:
                 continue
-            x, y, z = ned_to_frd(rel, psi, th, ph)
+            x, y, z = ned_to_frd(measured, psi, th, ph)
             out.append(mav.MAVLink_obstacle_distance_3d_message(
                 boot_ms, mav.MAV_DISTANCE_SENSOR_RADAR, mav.MAV_FRAME_BODY_FRD, j + 1,
                 float(x), float(y), float(z), 1.0, float(self.radar.range_m)))  # fmt: skip

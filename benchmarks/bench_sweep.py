@@ -1,0 +1,62 @@
+"""``fisra sweep`` of the shipped logic over the whole default grid (30 cells:
+range 500-4000 m, azimuth +-60/90/110 deg, elevation +-30/45 deg) on the 5,000-set
+(``fisra generate --count 5000 --seed 2026 --no-conflict 0.1``), on a local Dask
+cluster of 2 workers; and, on the first N encounters, the sweep against its naive
+baseline measured in the same run: one ``fisra eval`` per cell, each flying its own
+no-avoidance baseline, in chunks of 250.
+
+    python benchmarks/bench_sweep.py [N_SUBSET] [--skip-full]
+"""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from fisra_companion.fasttime.distributed import dask_client
+from fisra_companion.fasttime.evaluate import evaluate, resolve_logic
+from fisra_companion.formats.scenario import load_scenario
+from fisra_companion.studies import sweep
+from fisra_companion.studies.generate import Mix, generate
+
+
+def main() -> None:
+    subset = int(next((a for a in sys.argv[1:] if a.isdigit()), 500))
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = generate(5000, 2026, Path(tmp), prefix="test", mix=Mix(no_conflict=0.1))
+        scenarios = [load_scenario(p) for p in paths]
+    logic = resolve_logic("fis", None)
+    cells = sweep.grid()
+    print(
+        f"{len(cells)} cells, {sum(map(sweep.radar_matters, scenarios))} of 5000 encounters radar-sensitive"
+    )
+    with dask_client(2, None) as client:
+        part = scenarios[:subset]
+        t0 = time.perf_counter()
+        fast = sweep.sweep(part, [logic], cells, client=client)
+        t_sweep = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        naive = {c: evaluate(part, replace(logic, radar=c.radar()), client=client) for c in cells}
+        t_naive = time.perf_counter() - t0
+        same = all(
+            [{k: a[k] for k in b} for a, b in zip(naive[c], fast[(logic.label, c)], strict=True)]
+            == fast[(logic.label, c)] for c in cells
+        )  # fmt: skip
+        print(f"{subset} encounters x {len(cells)} cells: sweep {t_sweep:.1f} s, one eval per cell "
+              f"{t_naive:.1f} s: {t_naive / t_sweep:.2f}x; same results: {same}")  # fmt: skip
+        if "--skip-full" in sys.argv:
+            return
+        t0 = time.perf_counter()
+        full = sweep.sweep(scenarios, [logic], cells, client=client)
+        t_full = time.perf_counter() - t0
+    print(
+        f"5000 encounters x {len(cells)} cells, 2 Dask workers: {t_full:.0f} s ({t_full / 60:.1f} min)"
+    )
+    print(sweep.markdown(sweep.rows(full)))
+
+
+if __name__ == "__main__":
+    main()
