@@ -25,7 +25,7 @@ from fisra_companion.core.geometry import relative
 from fisra_companion.core.resolution import command_velocity
 from fisra_companion.decision.candidates import baseline_candidates, fis_candidates, geometric
 from fisra_companion.decision.config import AvoidanceConfig, Decision
-from fisra_companion.decision.escape import vertical_escape
+from fisra_companion.decision.escape import urgent_escape, vertical_escape
 from fisra_companion.decision.state import ResolutionState
 from fisra_companion.decision.threats import Situation, choose, threat_pairs
 from fisra_companion.fis import FIS
@@ -98,6 +98,19 @@ class Avoidance:
             cand = baseline_candidates(sit, rows, cols, self.cfg.logic, vol, k_h, floor)
         raw, chosen = choose(sit, cand, self.cfg.multi_threat, vol, k_h, floor)
         if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
-            raw, sense = vertical_escape(sit, raw, chosen, self.state.escape_sense, vol, k_h, floor)
-            self.state.escape_sense[np.nonzero(sit.ra.any(-1))[0]] = sense
+            st, r = self.state, np.nonzero(sit.ra.any(-1))[0]
+            raw, st.escape_sense[r] = vertical_escape(
+                sit, raw, chosen, st.escape_sense, vol, k_h, floor
+            )
+            raw, st.urgent_turn[r], st.urgent_heading[r] = urgent_escape(
+                sit,
+                raw,
+                chosen,
+                st.escape_sense,
+                st.urgent_turn,
+                st.urgent_heading,
+                vol,
+                k_h,
+                floor,
+            )
         return raw, np.where(sit.ra.any(-1), chosen, -1)

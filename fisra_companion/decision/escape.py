@@ -14,8 +14,10 @@ from __future__ import annotations
 import numpy as np
 
 from fisra_companion.core import baselines
+from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.detection import Volume
 from fisra_companion.core.dynamics import Command
+from fisra_companion.core.units import NMAC_HORIZONTAL_M
 from fisra_companion.decision.threats import Situation, worst_miss
 
 # The escape starts when the FIS's command is predicted to miss by less than the RA
@@ -32,6 +34,14 @@ ESCAPE_REVERSE_BY = 0.1
 # (baselines.coordinated_sense): the SITL's radar tracks, one aircraft's height seen
 # from the other's attitude, were off by about a metre and picked the same sense.
 ESCAPE_TIE_M = (15.0, 50.0)
+# Time is short when the threat reaches the NMAC cylinder's edge within this, at the
+# pair's current horizontal closure [s]: then, if the escape still falls short, it
+# flies at full performance (``urgent_escape``).
+SHORT_S = 8.0
+# ... and the command so far is predicted to miss by less than this (normalised, as
+# ESCAPE_BELOW): about the NMAC cylinder, 500 ft of DMOD's 0.32 nmi (0.26).
+URGENT_BELOW = 0.3
+TURN_AWAY_RAD = np.pi / 2  # the urgent escape's turn, from the heading flown [rad]
 
 
 def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense: np.ndarray,
@@ -75,3 +85,47 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     for f in ("psi_c", "h_c", "va_c"):
         getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))
     return out, np.where(e, sense, 0.0)
+
+
+def time_to_nmac(own_pos, own_vel, int_pos, int_vel) -> np.ndarray:
+    """Seconds until a pair (..., 3 NED) reaches the NMAC cylinder's horizontal edge
+    at its current horizontal closure: 0 inside it, inf where the range opens."""
+    d, v = (int_pos - own_pos)[..., :2], (int_vel - own_vel)[..., :2]
+    rng = np.hypot(d[..., 0], d[..., 1])
+    closure = -(d * v).sum(-1) / np.maximum(rng, 1e-9)
+    gap = np.maximum(rng - NMAC_HORIZONTAL_M, 0.0)
+    return np.where(gap <= 0, 0.0, np.where(closure > 0, gap / np.maximum(closure, 1e-9), np.inf))
+
+
+def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.ndarray,
+                  held_turn: np.ndarray, held_heading: np.ndarray, ra: Volume, k_h: float,
+                  floor_m: float) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
+    """When time is short (SHORT_S) and the command so far is predicted to miss by
+    little more than the NMAC volume (URGENT_BELOW): escape at full performance, a climb or descent at the limit
+    (``sense`` (N,), the vertical escape's, else the pair's best) with a turn of
+    TURN_AWAY_RAD from the heading flown, to whichever side predicts the larger
+    worst miss. The turn and its heading are held until clear (``held_turn`` (N,):
+    +1 right, -1 left, 0 none; ``held_heading`` (N,) [rad]). Returns the command
+    (N,), and the turn and heading per threatened ownship (in
+    ``np.nonzero(sit.ra.any(-1))`` order)."""
+    r = np.nonzero(sit.ra.any(-1))[0]
+    c = chosen[r]
+    own, h, held = sit.own, sit.own.h[r], held_turn[r]
+    sense = sense[r]
+    own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
+    now = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
+    short = time_to_nmac(own_pos, own.velocity_ned()[r], int_pos, int_vel) < SHORT_S
+    best = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], now, k_h,
+                                    ra.dmod_m, ra.zthr_m, ESCAPE_TIE_M, floor_m)  # fmt: skip
+    vs = np.where(sense != 0, sense, best)
+    up_or_down = np.maximum(h + vs * baselines.VERTICAL_STEP_M, floor_m)
+    side = [Command(own.psi[r] + s * TURN_AWAY_RAD, up_or_down, now.va_c) for s in (1.0, -1.0)]
+    right, left = (worst_miss(sit, r, cmd, ra, k_h, floor_m) for cmd in side)
+    turn = np.where(held != 0, held, np.where(right >= left, 1.0, -1.0))
+    miss, now_miss = np.where(turn > 0, right, left), worst_miss(sit, r, now, ra, k_h, floor_m)
+    urgent = (held != 0) | (short & (now_miss < URGENT_BELOW) & (miss > now_miss))
+    heading = np.where(held != 0, held_heading[r], wrap_pi(own.psi[r] + turn * TURN_AWAY_RAD))
+    out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
+    out.psi_c[r] = np.where(urgent, heading, now.psi_c)
+    out.h_c[r] = np.where(urgent, up_or_down, now.h_c)
+    return out, np.where(urgent, turn, 0.0), heading

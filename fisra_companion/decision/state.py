@@ -22,6 +22,9 @@ class ResolutionState:
         self.alerted = np.zeros(n, bool)  # ever threatened
         # The vertical escape: +1 climb, -1 descend, chosen at onset and held; 0 not escaping.
         self.escape_sense = np.zeros(n)
+        # The urgent escape's turn (+1 right, -1 left, 0 none) and heading [rad], held.
+        self.urgent_turn = np.zeros(n)
+        self.urgent_heading = np.zeros(n)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
 
     def step(
@@ -35,8 +38,10 @@ class ResolutionState:
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.dt_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.clear_s)
         self.escape_sense = np.where(self.avoiding, self.escape_sense, 0.0)
+        urgent = self.urgent_turn != 0  # full performance: no smoothing
+        self.urgent_turn = np.where(self.avoiding, self.urgent_turn, 0.0)
         # Smooth the command; on onset the filter starts from the follower's command.
-        a = self.dt_s / (self.smoothing_s + self.dt_s)
+        a = np.where(urgent, 1.0, self.dt_s / (self.smoothing_s + self.dt_s))
         start = lambda f, d: np.where(onset, d, f)  # noqa: E731
         f_psi, f_h, f_v = (
             start(getattr(self.filtered, n), getattr(desired, n)) for n in ("psi_c", "h_c", "va_c")

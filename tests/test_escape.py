@@ -1,0 +1,35 @@
+"""The urgent escape: when time is short, full performance from the first returns."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+from conftest import DATA, run_cli
+
+from fisra_companion.decision.escape import time_to_nmac
+from fisra_companion.formats import trajectory
+
+LATE = DATA / "scenarios" / "radar-late-overtaker.yaml"
+
+
+def test_time_to_nmac_is_the_closure_to_the_cylinder_edge():
+    own = np.zeros(3)
+    assert time_to_nmac(own, np.zeros(3), np.array([652.4, 0, 0]), np.array([-50.0, 0, 0])) == 10.0
+    assert time_to_nmac(own, np.zeros(3), np.array([100.0, 0, 0]), np.zeros(3)) == 0.0  # inside
+    assert time_to_nmac(own, np.zeros(3), np.array([300.0, 0, 0]), np.array([5.0, 0, 0])) == np.inf
+
+
+def test_a_radar_intruder_seen_late_is_escaped_at_full_performance(tmp_path):
+    """test-01218 of the 5,000 set: seen 155 m away, 1.6 s before the NMAC. The FIS's
+    turn and the smoothed climb left an NMAC (126 m slant, 96 m horizontally while
+    the climb was still under 100 ft); banking to the limit at once avoids it."""
+    p = run_cli("fisra", "eval", LATE, "--trajectories", tmp_path, "--json", tmp_path / "r.json")
+    assert p.returncode == 0, p.stderr
+    (r,) = json.loads((tmp_path / "r.json").read_text())["results"]
+    assert r["baseline"]["nmac"] and r["avoidable"] is None and not r["nmac"], r["min_slant_m"]
+    uav = trajectory.read(tmp_path / "radar-late-overtaker.csv")["uav1"]
+    first = uav["t_s"][np.argmax(uav["avoiding"] > 0)]
+    soon = (uav["t_s"] >= first) & (uav["t_s"] <= first + 2.0)
+    assert np.abs(uav["roll_deg"][soon]).max() > 40.0  # the bank limit is 45 deg
+    assert first < 26.0  # alerted within a second of the first return (25.1 s)
