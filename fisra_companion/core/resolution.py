@@ -63,6 +63,7 @@ def ca_command(
 # if that is later), sampled at PREDICTION_SAMPLES + 1 times plus the CPA itself [s].
 PREDICTION_HORIZON_S = 30.0
 PREDICTION_SAMPLES = 20
+_GRID = np.linspace(0.0, 1.0, PREDICTION_SAMPLES + 1)  # built once: predicted_miss runs often
 
 
 def predicted_miss(
@@ -85,9 +86,8 @@ def predicted_miss(
         speed2 > 1e-9, -(d[..., :2] * v[..., :2]).sum(-1) / np.maximum(speed2, 1e-9), 0.0
     )
     t_cpa = np.maximum(t_cpa, 0.0)
-    grid = np.linspace(0.0, 1.0, PREDICTION_SAMPLES + 1)
     t = np.concatenate(
-        [t_cpa[..., None], np.maximum(t_cpa, PREDICTION_HORIZON_S)[..., None] * grid], -1
+        [t_cpa[..., None], np.maximum(t_cpa, PREDICTION_HORIZON_S)[..., None] * _GRID], -1
     )
     h = np.hypot(d[..., None, 0] + v[..., None, 0] * t, d[..., None, 1] + v[..., None, 1] * t)
     z = d[..., None, 2] + v[..., None, 2] * t

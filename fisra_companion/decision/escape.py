@@ -108,13 +108,19 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
     +1 right, -1 left, 0 none; ``held_heading`` (N,) [rad]). Returns the command
     (N,), and the turn and heading per threatened ownship (in
     ``np.nonzero(sit.ra.any(-1))`` order)."""
-    r = np.nonzero(sit.ra.any(-1))[0]
-    c = chosen[r]
+    r_all = np.nonzero(sit.ra.any(-1))[0]
+    c = chosen[r_all]
+    short = time_to_nmac(sit.own_pos[r_all], sit.own.velocity_ned()[r_all], sit.int_pos[r_all, c],
+                         sit.int_vel[r_all, c]) < SHORT_S  # fmt: skip
+    turn_all, heading_all = np.zeros(r_all.size), held_heading[r_all].copy()
+    pick = short | (held_turn[r_all] != 0)  # only these can escape urgently: the rest is cheap
+    if not pick.any():
+        return raw, turn_all, heading_all
+    r, c, short = r_all[pick], c[pick], short[pick]
     own, h, held = sit.own, sit.own.h[r], held_turn[r]
     sense = sense[r]
     own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
     now = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
-    short = time_to_nmac(own_pos, own.velocity_ned()[r], int_pos, int_vel) < SHORT_S
     best = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], now, k_h,
                                     ra.dmod_m, ra.zthr_m, ESCAPE_TIE_M, floor_m)  # fmt: skip
     vs = np.where(sense != 0, sense, best)
@@ -128,4 +134,5 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
     out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
     out.psi_c[r] = np.where(urgent, heading, now.psi_c)
     out.h_c[r] = np.where(urgent, up_or_down, now.h_c)
-    return out, np.where(urgent, turn, 0.0), heading
+    turn_all[pick], heading_all[pick] = np.where(urgent, turn, 0.0), heading
+    return out, turn_all, heading_all

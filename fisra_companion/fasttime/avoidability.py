@@ -60,41 +60,41 @@ def ownship_index(run: Run) -> np.ndarray:
     return np.where(avoids.any(-1), np.argmax(avoids, -1), -1)
 
 
-def first_detection(run: Run, own: np.ndarray, radar: RadarConfig, period_s: float) -> np.ndarray:
-    """(E, A) vehicle time [s] at which ownship ``own`` (E,) first senses each
-    aircraft, inf never: at once by ADS-B (it receives, the other broadcasts),
-    else at the first decision time the other is in its radar's view."""
-    b = run.batch
-    e = np.arange(own.size)
-    o = np.maximum(own, 0)
-    s = run.states
+def first_detection(run: Run, enc: np.ndarray, own: np.ndarray, radar: RadarConfig,
+                    period_s: float) -> np.ndarray:  # fmt: skip
+    """(C, A) vehicle time [s] at which ownship ``own`` (C,) of encounters ``enc`` (C,)
+    first senses each aircraft, inf never: at once by ADS-B (it receives, the other
+    broadcasts), else at the first decision time the other is in its radar's view."""
+    b, s = run.batch, run.states
     every = max(1, round(period_s / b.dt_s))
-    pos = np.stack([s.p_n[::every], s.p_e[::every], s.p_d[::every]], -1)  # (T', E, A, 3)
-    rel = pos - pos[:, e, o][:, :, None]
-    ang = lambda x: x[::every][:, e, o][:, :, None]  # noqa: E731
+    pick = lambda x: x[::every][:, enc]  # noqa: E731  (T', C, A)
+    pos = np.stack([pick(s.p_n), pick(s.p_e), pick(s.p_d)], -1)
+    c = np.arange(enc.size)
+    rel = pos - pos[:, c, own][:, :, None]
+    ang = lambda x: pick(x)[:, c, own][:, :, None]  # noqa: E731
     seen = radar_sees(rel, ang(s.psi), ang(s.gamma), ang(s.phi), radar)
-    seen &= (b.has_radar[e, o] & b.active[e, o])[None, :, None]
+    seen &= (b.has_radar[enc, own] & b.active[enc, own])[None, :, None]
     t = run.t_s[::every]
     radar_t = np.where(seen.any(0), t[np.argmax(seen, 0)], np.inf)
-    adsb = (b.has_adsb[e, o][:, None] & b.adsb_out) & b.active
+    adsb = (b.has_adsb[enc, own][:, None] & b.adsb_out[enc]) & b.active[enc]
     out = np.where(adsb, 0.0, radar_t)
-    out[e, o] = np.inf  # itself
-    return np.where((own >= 0)[:, None], out, np.inf)
+    out[c, own] = np.inf  # itself
+    return out
 
 
-def nmac_pairs(run: Run, own: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(E, A) whether the ownship meets each aircraft in an NMAC, and the first and
-    last times of it [s] (inf and -inf none), within each scenario's duration."""
+def nmac_pairs(run: Run, enc: np.ndarray, own: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(C, A) whether ownship ``own`` (C,) of encounters ``enc`` (C,) meets each
+    aircraft in an NMAC, and the first and last times of it [s] (inf and -inf
+    none), within each scenario's duration."""
     s, b = run.states, run.batch
-    e = np.arange(own.size)
-    o = np.maximum(own, 0)
-    dh = np.hypot(s.p_n - s.p_n[:, e, o][:, :, None], s.p_e - s.p_e[:, e, o][:, :, None])
-    dv = np.abs(s.p_d - s.p_d[:, e, o][:, :, None])
-    end = np.array([round(sc.duration_s / b.dt_s) for sc in b.scenarios])
+    c = np.arange(enc.size)
+    n, e, d = (x[:, enc] for x in (s.p_n, s.p_e, s.p_d))
+    dh = np.hypot(n - n[:, c, own][:, :, None], e - e[:, c, own][:, :, None])
+    dv = np.abs(d - d[:, c, own][:, :, None])
+    end = np.array([round(b.scenarios[k].duration_s / b.dt_s) for k in enc])
     in_time = np.arange(run.t_s.size)[:, None] <= end[None, :]
-    hit = (dh < NMAC_HORIZONTAL_M) & (dv < NMAC_VERTICAL_M) & in_time[..., None] & b.active
-    hit[:, e, o] = False
-    hit &= (own >= 0)[None, :, None]
+    hit = (dh < NMAC_HORIZONTAL_M) & (dv < NMAC_VERTICAL_M) & in_time[..., None] & b.active[enc]
+    hit[:, c, own] = False
     last = run.t_s[hit.shape[0] - 1 - np.argmax(hit[::-1], 0)]
     any_ = hit.any(0)
     return any_, np.where(any_, run.t_s[np.argmax(hit, 0)], np.inf), np.where(any_, last, -np.inf)
@@ -108,32 +108,37 @@ def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
     not detected before its NMAC: unavoidable with this sensor), ``avoidable`` (True
     where there is no NMAC, or where one constant command of ``grid`` from one
     decision period after that keeps clear of every intruder). ``judge`` (E,) bool
-    limits the costly part to those encounters (the evaluator: those its logic
-    lost); the others get ``avoidable`` None."""
-    b = run.batch
-    own = ownship_index(run)
-    met, met_t, met_last = nmac_pairs(run, own)
-    detected = first_detection(run, own, radar, period_s)
+    limits the work to those encounters (the evaluator: those its logic lost); the
+    others get None for both."""
+    n = len(run.batch.scenarios)
+    owner = ownship_index(run)
+    judged = np.ones(n, bool) if judge is None else np.asarray(judge, bool)
+    enc = np.nonzero(judged & (owner >= 0))[0]
+    out = [{"first_detected_s": None, "avoidable": None} for _ in range(n)]
+    for e in np.nonzero(judged & (owner < 0))[0]:  # nobody avoids: nothing to judge by
+        out[e]["avoidable"] = False
+    if not enc.size:
+        return out
+    own = owner[enc]
+    met, met_t, met_last = nmac_pairs(run, enc, own)
+    detected = first_detection(run, enc, own, radar, period_s)
     # Every aircraft met in an NMAC must be detected before it; the manoeuvre then
     # starts one decision period after the first of those detections.
     conflict = met.any(-1)
     all_seen = ~(met & ~(detected < met_t)).any(-1)
     t_det = np.where(all_seen, np.where(met, detected, np.inf).min(-1), np.inf)
     t_start = t_det + period_s
-    judged = np.ones(conflict.shape, bool) if judge is None else np.asarray(judge, bool)
-    check = np.nonzero(judged & conflict & np.isfinite(t_start) & (t_start < met_t.min(-1)))[0]
+    check = np.nonzero(conflict & np.isfinite(t_start) & (t_start < met_t.min(-1)))[0]
     ok = ~conflict
     if check.size:
         # Judged up to HORIZON_S after the last NMAC of the flight without avoidance: a
         # command held for ever may meet the intruder again, which no logic would do.
         until = met_last.max(-1)[check] + HORIZON_S
-        ok[check] = _any_command_clears(run, own[check], check, t_start[check], until, floor_m,
-                                        gains, grid)  # fmt: skip
-    out = []
-    for e in range(len(b.scenarios)):
-        t = float(t_det[e]) if conflict[e] and np.isfinite(t_det[e]) else None
-        out.append({"first_detected_s": None if t is None else round(t, 3),
-                    "avoidable": bool(ok[e]) if judged[e] else None})  # fmt: skip
+        ok[check] = _any_command_clears(run, own[check], enc[check], t_start[check], until,
+                                        floor_m, gains, grid)  # fmt: skip
+    for k, e in enumerate(enc):
+        t = float(t_det[k]) if conflict[k] and np.isfinite(t_det[k]) else None
+        out[e] = {"first_detected_s": None if t is None else round(t, 3), "avoidable": bool(ok[k])}
     return out
 
 

@@ -116,14 +116,18 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
     lowc_eq = (lowc_t & equipped).any(axis=(0, 2))
     slant_eq = np.where(equipped, slant, big)
     lengths = path_lengths(run)
-    avoid_time = run.avoiding.sum(axis=0) * run.batch.dt_s
+    # Only within each scenario's own duration: a batch flies its longest, and what
+    # happens after a scenario's end must not depend on which batch it was in.
+    avoiding = run.avoiding & in_time
+    avoid_time = avoiding.sum(axis=0) * run.batch.dt_s
+    alerts = avoiding.any(axis=0)  # an RA at any time (an aircraft avoids from its RA on)
     ttt = time_to_target(run)
     cost = lengths + remaining_to_target(run)
     results = []
     for e, sc in enumerate(run.batch.scenarios):
         ids = [a.id for a in sc.aircraft]
         k = len(ids)
-        alert = alerted[e, :k] if alerted is not None else np.zeros(k, bool)
+        alert = alerts[e, :k] & alerted[e, :k] if alerted is not None else np.zeros(k, bool)
         results.append(
             {
                 "scenario": sc.name,

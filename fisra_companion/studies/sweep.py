@@ -90,7 +90,10 @@ def sweep(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell], see
     matters = [radar_matters(sc) for sc in scenarios]
     tasks = []  # (scenario indices, cells flown, cells they stand for)
     fovs = sorted({(c.azimuth_deg, c.elevation_deg) for c in cells})
-    for k, members in enumerate(plan_chunks(scenarios, CHUNK)):
+    # A batch flies as long as its longest encounter: chunks of like durations waste least.
+    order = sorted(range(len(scenarios)), key=lambda i: scenarios[i].duration_s)
+    for k, planned in enumerate(plan_chunks([scenarios[i] for i in order], CHUNK)):
+        members = [order[i] for i in planned]
         sens = [i for i in members if matters[i]]
         rest = [i for i in members if not matters[i]]
         for fov in fovs:
