@@ -9,7 +9,8 @@ lives in its own module:
 - ``threats``: which pairs are threats, and which candidate an ownship with
   several flies (the multi-threat logic);
 - ``candidates``: one command per threat, from the FIS or a baseline;
-- ``escape``: the FIS's vertical escape, when its command falls short;
+- ``escape``: the FIS's vertical escape when its command falls short, and the urgent
+  escape at full performance when time is short too;
 - ``state``: when each ownship avoids, hysteresis and command smoothing.
 
 With one threat and ``escape: none`` this is the paper's logic exactly.
@@ -103,14 +104,5 @@ class Avoidance:
                 sit, raw, chosen, st.escape_sense, vol, k_h, floor
             )
             raw, st.urgent_turn[r], st.urgent_heading[r] = urgent_escape(
-                sit,
-                raw,
-                chosen,
-                st.escape_sense,
-                st.urgent_turn,
-                st.urgent_heading,
-                vol,
-                k_h,
-                floor,
-            )
+                sit, raw, chosen, st.escape_sense, st.urgent_turn, st.urgent_heading, vol, k_h, floor)  # fmt: skip
         return raw, np.where(sit.ra.any(-1), chosen, -1)

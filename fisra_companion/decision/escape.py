@@ -101,10 +101,10 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
                   held_turn: np.ndarray, held_heading: np.ndarray, ra: Volume, k_h: float,
                   floor_m: float) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
     """When time is short (SHORT_S) and the command so far is predicted to miss by
-    little more than the NMAC volume (URGENT_BELOW): escape at full performance, a climb or descent at the limit
-    (``sense`` (N,), the vertical escape's, else the pair's best) with a turn of
-    TURN_AWAY_RAD from the heading flown, to whichever side predicts the larger
-    worst miss. The turn and its heading are held until clear (``held_turn`` (N,):
+    little more than the NMAC volume (URGENT_BELOW): escape at full performance, a
+    climb or descent at the limit (``sense`` (N,), the vertical escape's, else the
+    pair's best) with a turn of TURN_AWAY_RAD from the heading flown, to whichever
+    side predicts the larger worst miss. The turn and its heading are held until clear (``held_turn`` (N,):
     +1 right, -1 left, 0 none; ``held_heading`` (N,) [rad]). Returns the command
     (N,), and the turn and heading per threatened ownship (in
     ``np.nonzero(sit.ra.any(-1))`` order)."""
