@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.core.sensing import RadarConfig
+from fisra_companion.core.sensing import RadarConfig, radar_sees
 from fisra_companion.core.units import DEG
 from fisra_companion.fasttime import simulate
 from fisra_companion.fasttime.evaluate import Logic, finish, plan_chunks, run_scenarios
@@ -69,16 +69,53 @@ def radar_matters(sc: Scenario) -> bool:
 def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell],
                 seed) -> dict[tuple[str, Cell], list[dict]]:  # fmt: skip
     """One chunk flown without avoidance once, then with each logic in each cell:
-    the slim results per (logic label, cell)."""
+    the slim results per (logic label, cell).
+
+    Each logic first flies the chunk with a radar that sees nothing. An encounter
+    in which no radar of an aircraft that avoids would have had an intruder in its
+    view along that flight, in a cell, flies exactly that flight in the cell: the
+    radar is the only input a cell changes, and it would have shown nothing. Only
+    the others are flown again (with sensor noise, from other draws than
+    ``fisra eval``'s, which flies whole chunks)."""
     baseline, base_runs = run_scenarios(scenarios, chunk=CHUNK)
     out = {}
     for logic in logics:
+        blind_logic = replace(logic, radar=replace(logic.radar, range_m=0.0))
+        blind, blind_runs = run_scenarios(scenarios, blind_logic.factory(seed), chunk=CHUNK)
         for cell in cells:
             lg = replace(logic, radar=cell.radar(logic.radar))
-            results, _ = run_scenarios(scenarios, lg.factory(seed), record_fields=simulate.POSITIONS,
-                                       chunk=CHUNK)  # fmt: skip
-            finish(results, scenarios, baseline, base_runs, lg.config)
+            cfg = lg.config
+            sees = {}
+            for run in blind_runs:
+                seen = would_see(run, cfg.radar, cfg.decision_period_s)
+                sees |= dict(zip((sc.name for sc in run.batch.scenarios), seen, strict=True))
+            fly = [sc for sc in scenarios if sees[sc.name]]
+            flown = run_scenarios(fly, lg.factory(seed), record_fields=simulate.POSITIONS,
+                                  chunk=CHUNK)[0] if fly else []  # fmt: skip
+            again = dict(zip((sc.name for sc in fly), flown, strict=True))
+            results = [
+                dict(again.get(sc.name) or b) for sc, b in zip(scenarios, blind, strict=True)
+            ]
+            finish(results, scenarios, baseline, base_runs, cfg)
             out[(logic.label, cell)] = [{k: r[k] for k in _KEEP} for r in results]
+    return out
+
+
+def would_see(run: simulate.Run, radar: RadarConfig, period_s: float) -> np.ndarray:
+    """(E,) whether, along a recorded flight, any aircraft that avoids and has a
+    radar would have had another aircraft in its view at a decision time."""
+    b, s = run.batch, run.states
+    every = max(1, round(period_s / b.dt_s))
+    pos = np.stack([s.p_n[::every], s.p_e[::every], s.p_d[::every]], -1)  # (T', E, A, 3)
+    looks = b.has_radar & b.avoidance & b.active  # (E, A)
+    out = np.zeros(b.shape[0], bool)
+    for i in range(b.shape[1]):  # each possible ownship: (T', E, A) at a time
+        if not looks[:, i].any():
+            continue
+        att = (getattr(s, f)[::every][:, :, i, None] for f in ("psi", "gamma", "phi"))
+        view = radar_sees(pos - pos[:, :, i, None], *att, radar) & b.active[None]
+        view[:, :, i] = False
+        out |= looks[:, i] & view.any(axis=(0, 2))
     return out
 
 
