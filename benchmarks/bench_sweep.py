@@ -5,7 +5,10 @@ cluster of 2 workers; and, on the first N encounters, the sweep against its naiv
 baseline measured in the same run: one ``fisra eval`` per cell, each flying its own
 no-avoidance baseline, in chunks of 250.
 
-    python benchmarks/bench_sweep.py [N_SUBSET] [--skip-full]
+    python benchmarks/bench_sweep.py [N_SUBSET] [--skip-full] [--out DIR]
+
+With ``--out DIR`` the full sweep's table, JSON and figure are written there
+(docs/sensors.md shows them).
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ from fisra_companion.studies.generate import Mix, generate
 
 
 def main() -> None:
-    subset = int(next((a for a in sys.argv[1:] if a.isdigit()), 500))
+    subset = int(next((a for a in sys.argv[1:] if a.isdigit()), 300))
     with tempfile.TemporaryDirectory() as tmp:
         paths = generate(5000, 2026, Path(tmp), prefix="test", mix=Mix(no_conflict=0.1))
         scenarios = [load_scenario(p) for p in paths]
@@ -56,6 +59,9 @@ def main() -> None:
         f"5000 encounters x {len(cells)} cells, 2 Dask workers: {t_full:.0f} s ({t_full / 60:.1f} min)"
     )
     print(sweep.markdown(sweep.rows(full)))
+    if "--out" in sys.argv:
+        for path in sweep.write(full, Path(sys.argv[sys.argv.index("--out") + 1])):
+            print(path)
 
 
 if __name__ == "__main__":

@@ -217,22 +217,24 @@ def markdown(table: list[Row]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def figure(table: list[Row], label: str, path: Path) -> Path:
+def figure(doc: list[dict], label: str, path: Path) -> Path:
     """Risk ratio (radar needed, and overall) and lost-but-avoidable against range,
-    one line per field of view."""
+    one line per field of view, from ``sweep.json``'s records of one logic."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-    mine = [r for r in table if r.label == label]
-    for fov in dict.fromkeys(r.cell.fov for r in mine):
-        line = sorted((r for r in mine if r.cell.fov == fov), key=lambda r: r.cell.range_m)
-        x = [r.cell.range_m for r in line]
-        (p,) = a.plot(x, [r.radar_needed.risk_ratio for r in line], marker="o", label=fov)
-        a.plot(x, [r.overall.risk_ratio for r in line], ls=":", color=p.get_color())
-        b.plot(x, [r.radar_needed.nmac_avoidable for r in line], marker="o", label=fov)
+    mine = [d for d in doc if d["logic"] == label]
+    fov = lambda d: f"±{d['azimuth_deg']:g}° / ±{d['elevation_deg']:g}°"  # noqa: E731
+    nan = lambda x: math.nan if x is None else x  # noqa: E731
+    for view in dict.fromkeys(map(fov, mine)):
+        line = sorted((d for d in mine if fov(d) == view), key=lambda d: d["range_m"])
+        x = [d["range_m"] for d in line]
+        (p,) = a.plot(x, [nan(d["radar_needed_risk_ratio"]) for d in line], marker="o", label=view)
+        a.plot(x, [nan(d["risk_ratio"]) for d in line], ls=":", color=p.get_color())
+        b.plot(x, [d["radar_needed_avoidable"] for d in line], marker="o", label=view)
     for y in (0.1, 0.05):
         a.axhline(y, color="grey", ls="--", lw=0.8)
     a.set(xlabel="radar range [m]", ylabel="NMAC risk ratio", yscale="log",
@@ -248,11 +250,8 @@ def figure(table: list[Row], label: str, path: Path) -> Path:
     return path
 
 
-def write(results: dict[tuple[str, Cell], list[dict]], out: Path, plots: bool = True) -> list[Path]:
-    """``sweep.md``, ``sweep.json`` and one ``sweep-<k>.png`` per logic into ``out``."""
-    out.mkdir(parents=True, exist_ok=True)
-    table = rows(results)
-    (out / "sweep.md").write_text(markdown(table))
+def records(table: list[Row]) -> list[dict]:
+    """``sweep.json``: one record per logic and cell (NaN written as null)."""
     doc = [{"logic": r.label, "range_m": r.cell.range_m, "azimuth_deg": r.cell.azimuth_deg,
             "elevation_deg": r.cell.elevation_deg, "nmac": r.overall.nmac,
             "conflicts": r.overall.conflicts, "risk_ratio": r.overall.risk_ratio,
@@ -261,13 +260,21 @@ def write(results: dict[tuple[str, Cell], list[dict]], out: Path, plots: bool = 
             "radar_needed_avoidable": r.radar_needed.nmac_avoidable,
             "radar_needed_unavoidable": r.radar_needed.nmac_unavoidable,
             "lowc_ratio": r.overall.lowc_ratio} for r in table]  # fmt: skip
-    doc = [
+    return [
         {k: None if isinstance(v, float) and math.isnan(v) else v for k, v in d.items()}
         for d in doc
     ]
+
+
+def write(results: dict[tuple[str, Cell], list[dict]], out: Path, plots: bool = True) -> list[Path]:
+    """``sweep.md``, ``sweep.json`` and one ``sweep-<k>.png`` per logic into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    table = rows(results)
+    (out / "sweep.md").write_text(markdown(table))
+    doc = records(table)
     (out / "sweep.json").write_text(json.dumps(doc, indent=2) + "\n")
     paths = [out / "sweep.md", out / "sweep.json"]
     if plots:
         labels = list(dict.fromkeys(r.label for r in table))
-        paths += [figure(table, lab, out / f"sweep-{k}.png") for k, lab in enumerate(labels)]
+        paths += [figure(doc, lab, out / f"sweep-{k}.png") for k, lab in enumerate(labels)]
     return paths
