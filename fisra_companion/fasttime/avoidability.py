@@ -101,7 +101,7 @@ def nmac_pairs(run: Run, enc: np.ndarray, own: np.ndarray) -> tuple[np.ndarray, 
 
 
 def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
-                 gains: Gains = Gains(), grid: Grid = GRID, judge=None) -> list[dict]:  # fmt: skip
+                 gains: Gains = Gains(), grid: Grid = GRID, judge=None, owners=None) -> list[dict]:  # fmt: skip
     """Per encounter of a run *without avoidance* (positions and attitudes
     recorded): ``first_detected_s`` (when the ownship's sensors first showed an
     intruder it meets in an NMAC; None without an NMAC, or where one of those is
@@ -109,9 +109,11 @@ def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
     where there is no NMAC, or where one constant command of ``grid`` from one
     decision period after that keeps clear of every intruder). ``judge`` (E,) bool
     limits the work to those encounters (the evaluator: those its logic lost); the
-    others get None for both."""
+    others get None for both. ``owners`` (E,) names each encounter's ownship (the
+    evaluator: the first aircraft that avoids among those in the logic's NMACs);
+    by default the first aircraft that avoids."""
     n = len(run.batch.scenarios)
-    owner = ownship_index(run)
+    owner = ownship_index(run) if owners is None else np.asarray(owners, int)
     judged = np.ones(n, bool) if judge is None else np.asarray(judge, bool)
     enc = np.nonzero(judged & (owner >= 0))[0]
     out = [{"first_detected_s": None, "avoidable": None} for _ in range(n)]

@@ -124,13 +124,17 @@ def finish(results: list[dict], scenarios: list[Scenario], baseline: list[dict],
     extra path, the baseline's separation keys, and what was avoidable with the
     sensors of ``cfg``, judged where the logic lost."""
     metrics.add_extra_path(results, baseline)
-    lost = {r["scenario"] for r in results if r["nmac_equipped"]}
+    # Judged where the logic lost, for the first aircraft that avoids among those in
+    # its NMACs: a manoeuvre of the UAV cannot avoid an NMAC between two intruders.
+    lost = {r["scenario"]: r["nmac_aircraft"] for r in results if r["nmac_equipped"]}
     found = {}
     for run in base_runs:  # what was avoidable is the encounter's and the sensor's, not the logic's
-        names = [sc.name for sc in run.batch.scenarios]
-        judge = [n in lost for n in names]  # the costly part only where the logic lost
-        found |= dict(zip(names, avoidability(run, cfg.radar, cfg.decision_period_s, cfg.min_alt_m,
-                                               judge=judge), strict=True))  # fmt: skip
+        scs = run.batch.scenarios
+        judge = [sc.name in lost for sc in scs]  # the costly part only where the logic lost
+        owners = [next((k for k, a in enumerate(sc.aircraft) if a.avoidance
+                        and a.id in lost.get(sc.name, ())), -1) for sc in scs]  # fmt: skip
+        found |= dict(zip((sc.name for sc in scs), avoidability(
+            run, cfg.radar, cfg.decision_period_s, cfg.min_alt_m, judge=judge, owners=owners), strict=True))  # fmt: skip
     for r, b, sc in zip(results, baseline, scenarios, strict=True):
         r["description"] = sc.description
         r["baseline"] = {k: b[k] for k in metrics.SEPARATION_KEYS}

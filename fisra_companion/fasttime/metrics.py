@@ -113,6 +113,7 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
     equipped = (avoids[:, i] | avoids[:, j])[None]  # (1, E, P)
     coll_eq = (coll_t & equipped).any(axis=(0, 2))
     nmac_eq = (nmac_t & equipped).any(axis=(0, 2))
+    nmac_pair = (nmac_t & equipped).any(axis=0)  # (E, P): which pairs met
     lowc_eq = (lowc_t & equipped).any(axis=(0, 2))
     slant_eq = np.where(equipped, slant, big)
     lengths = path_lengths(run)
@@ -138,6 +139,9 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
                 "nmac": bool(nmac[e]),
                 "nmac_equipped": bool(nmac_eq[e]),
                 "collision_equipped": bool(coll_eq[e]),
+                "nmac_aircraft": [
+                    ids[a] for a in range(k) if (nmac_pair[e] & ((i == a) | (j == a))).any()
+                ],
                 "min_slant_equipped_m": _finite(slant_eq[:, e].min()),
                 "lowc": bool(lowc[e]),
                 "lowc_equipped": bool(lowc_eq[e]),
