@@ -50,6 +50,16 @@ def test_the_grid_is_what_avoids():
     assert late["first_detected_s"] is not None and not late["avoidable"]
 
 
+def test_the_judged_aircraft_is_the_one_named():
+    """An NMAC is judged for an aircraft in it: the evaluator names the first that
+    avoids among them, so a UAV is not credited with what two intruders met."""
+    run = _baseline("paper-head-on.yaml")
+    (by_uav2,) = avoidability(run, RadarConfig(), 0.1, 30.0, owners=[1])
+    assert by_uav2 == avoidability(run, RadarConfig(), 0.1, 30.0)[0]  # symmetric head-on
+    (nobody,) = avoidability(run, RadarConfig(), 0.1, 30.0, owners=[-1])
+    assert nobody["avoidable"] is False
+
+
 def test_adsb_shows_the_intruder_at_once():
     run = _baseline("adsb-head-on.yaml")
     (r,) = avoidability(run, RadarConfig(range_m=1.0), 0.1, 30.0)
@@ -65,6 +75,7 @@ def test_eval_and_report_count_avoidable_and_unavoidable_and_lowc(tmp_path):
         assert p.returncode == 0, p.stderr
     results = json.loads((runs / "none.json").read_text())["results"]
     assert all(r["avoidable"] and r["baseline"]["lowc_equipped"] for r in results)
+    assert [r["nmac_aircraft"] for r in results] == [["uav1", "uav2"], ["uav1", "intruder"]]
     s = report.summarise(results)
     assert (s.nmac, s.nmac_avoidable, s.nmac_unavoidable) == (2, 2, 0)
     assert s.lowc == s.lowc_without == 2 and s.lowc_ratio == 1.0
