@@ -60,6 +60,10 @@ def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def _ratio(k: int, n: int) -> float:
+    return k / n if n else math.nan
+
+
 def scoped(result: dict, key: str):
     """``nmac``, ``collision`` or ``min_slant_m`` of the pairs with an aircraft that
     avoids; the all-pairs figure in files of earlier versions, which lack them."""
@@ -103,11 +107,11 @@ class Summary:
 
     @property
     def lowc_ratio(self) -> float:
-        return self.lowc / self.lowc_without if self.lowc_without else math.nan
+        return _ratio(self.lowc, self.lowc_without)
 
     @property
     def risk_ratio(self) -> float:
-        return self.nmac / self.conflicts if self.conflicts else math.nan
+        return _ratio(self.nmac, self.conflicts)
 
     @property
     def risk_ratio_ci(self) -> tuple[float, float]:
@@ -115,15 +119,15 @@ class Summary:
 
     @property
     def collision_ratio(self) -> float:
-        return self.collisions / self.collisions_without if self.collisions_without else math.nan
+        return _ratio(self.collisions, self.collisions_without)
 
     @property
     def induced_rate(self) -> float:
-        return self.induced_nmac / self.encounters if self.encounters else math.nan
+        return _ratio(self.induced_nmac, self.encounters)
 
     @property
     def alert_rate(self) -> float:
-        return self.false_alerts / self.non_conflicts if self.non_conflicts else math.nan
+        return _ratio(self.false_alerts, self.non_conflicts)
 
     def extra_path(self, q: float) -> float:
         return float(np.percentile(self.extra_path_pct, q)) if self.extra_path_pct else math.nan
