@@ -47,11 +47,6 @@ class Avoidance:
             n, cfg.decision_period_s, cfg.clear_s, cfg.smoothing_s, cfg.min_alt_m
         )
 
-    @property
-    def alerted(self) -> np.ndarray:
-        """(N,) bool: whether each ownship was ever threatened."""
-        return self.state.alerted
-
     def decide(
         self,
         own: State,

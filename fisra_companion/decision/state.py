@@ -19,7 +19,6 @@ class ResolutionState:
         self.min_alt_m = min_alt_m
         self.avoiding = np.zeros(n, bool)
         self.clear_timer = np.zeros(n)
-        self.alerted = np.zeros(n, bool)  # ever threatened
         # The vertical escape: +1 climb, -1 descend, chosen at onset and held; 0 not escaping.
         self.escape_sense = np.zeros(n)
         # The urgent escape's turn (+1 right, -1 left, 0 none) and heading [rad], held.
@@ -33,7 +32,6 @@ class ResolutionState:
         """Advance one decision period with ``threatened`` (N,) and the raw
         resolution ``raw``; the command to fly, (N,): the filtered resolution while
         avoiding (never below ``min_alt_m``), else ``desired``; airspeed within limits."""
-        self.alerted |= threatened
         onset = threatened & ~self.avoiding
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.dt_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.clear_s)

@@ -51,11 +51,6 @@ class EncounterController:
         self.held = None
         self.avoiding = np.zeros(batch.shape, bool)
 
-    @property
-    def alerted(self) -> np.ndarray:
-        """(E, A): aircraft that had an RA at any time."""
-        return self.avoidance.alerted.reshape(self.batch.shape)
-
     def __call__(self, t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
         if t_s >= self.next_decision_s - 1e-9:
             self.next_decision_s += self.cfg.decision_period_s

@@ -69,8 +69,7 @@ def run_scenarios(
         batch = simulate.pack([scenarios[k] for k in members])
         controller = controller_factory(batch) if controller_factory else simulate.no_avoidance
         run = simulate.run(batch, controller, record_fields=record_fields)
-        alerted = getattr(controller, "alerted", None)
-        for k, res in zip(members, metrics.encounter_metrics(run, volume, alerted), strict=True):
+        for k, res in zip(members, metrics.encounter_metrics(run, volume), strict=True):
             results[k] = res
         runs.append(run)
     return results, runs  # type: ignore[return-value]

@@ -89,7 +89,7 @@ def time_to_target(run: Run) -> np.ndarray:
     return np.where(reached.any(axis=0), run.t_s[first], np.nan)
 
 
-def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = None) -> list[dict]:
+def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
     """One result dict per scenario, with SPEC §3's fixed keys and a few more.
 
     ``nmac``, ``collision`` and ``min_slant_m`` take every pair (SPEC §3). The
@@ -121,14 +121,15 @@ def encounter_metrics(run: Run, collision: Volume, alerted: np.ndarray | None = 
     # happens after a scenario's end must not depend on which batch it was in.
     avoiding = run.avoiding & in_time
     avoid_time = avoiding.sum(axis=0) * run.batch.dt_s
-    alerts = avoiding.any(axis=0)  # an RA at any time (an aircraft avoids from its RA on)
+    # An RA at any time: an aircraft avoids from its first RA on, so this is derived.
+    alerts = avoiding.any(axis=0)
     ttt = time_to_target(run)
     cost = lengths + remaining_to_target(run)
     results = []
     for e, sc in enumerate(run.batch.scenarios):
         ids = [a.id for a in sc.aircraft]
         k = len(ids)
-        alert = alerts[e, :k] & alerted[e, :k] if alerted is not None else np.zeros(k, bool)
+        alert = alerts[e, :k]
         results.append(
             {
                 "scenario": sc.name,

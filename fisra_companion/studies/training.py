@@ -219,9 +219,7 @@ def simulate_population(
     ctrl = EncounterController(batch, fis, cfg, seed=0, fis_lane=lanes)
     run = simulate.run(batch, ctrl, record_fields=simulate.POSITIONS)
     ra = detector(cfg.thresholds).ra
-    res = metrics.encounter_metrics(
-        run, metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m), ctrl.alerted
-    )
+    res = metrics.encounter_metrics(run, metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m))
     return [res[i * n_sc : (i + 1) * n_sc] for i in range(n_ind)]
 
 
