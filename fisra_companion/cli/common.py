@@ -62,3 +62,21 @@ def read_signing_key(path: str, private: bool) -> bytes:
             f"--signing-key: {path}: expected 32 bytes or 64 hex digits, got {len(data)} bytes"
         )
     return data
+
+
+def add_aircraft_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--aircraft", metavar="PROFILE",
+                   help="the response of every aircraft that avoids: a shipped profile "
+                        "(arduplane, generic) or a fisra-aircraft/1 file (docs/dynamics.md)")  # fmt: skip
+
+
+def aircraft_profile(text: str | None):
+    """``--aircraft``'s profile, or None (the model's defaults, and any scenario's own)."""
+    from fisra_companion.formats.aircraft import load_aircraft
+
+    if text is None:
+        return None
+    try:
+        return load_aircraft(text)
+    except (FileFormatError, OSError) as exc:
+        raise UsageError(f"--aircraft: {exc}") from None

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from fisra_companion import __version__
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
-from fisra_companion.cli.common import Parser, run_cli
+from fisra_companion.cli.common import Parser, add_aircraft_option, aircraft_profile, run_cli
 from fisra_companion.decision.config import ESCAPES
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime.evaluate import LOGICS
@@ -53,6 +53,8 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     if len({lg.label for lg in logics}) != len(logics):
         raise UsageError("--logic: each logic once")
     scenarios = [load_scenario(p) for p in expand_folders(args.scenarios, "*.yaml")]
+    if (profile := aircraft_profile(args.aircraft)) is not None:
+        scenarios = [sc.with_aircraft(profile) for sc in scenarios]
     with dask_client(args.workers, args.dask) as client:
         results = sweep.sweep(scenarios, logics, cells, args.seed, client)
     for path in sweep.write(results, Path(args.out)):
@@ -74,6 +76,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         report = evaluate.evaluate_files(
             paths, logic, args.trajectories, seed=args.seed, client=client,
             plots_dir=args.plots, plots_worst=args.plots_worst,
+            aircraft=aircraft_profile(args.aircraft),
         )  # fmt: skip
     text = json.dumps(report, indent=2, sort_keys=True)
     if args.json:
@@ -118,6 +121,21 @@ def _cmd_replay(args: argparse.Namespace) -> int:
                 tracks, args.plot, Path(args.tlog).name, f"replay, {fis_path.name}", {"ownship"}
             )
         )
+    return 0
+
+
+def _cmd_fit_aircraft(args: argparse.Namespace) -> int:
+    from fisra_companion.formats import aircraft
+    from fisra_companion.studies import fit
+
+    rec = fit.read_tlog(args.tlog)
+    profile = fit.fit(rec, args.name, seed=args.seed)
+    # Judged as written: the file's rounded numbers, not the optimiser's.
+    written = aircraft.parse_text(aircraft.dump(profile), args.out)
+    table = fit.report(rec, written)
+    aircraft.write(replace(written, fit=table), args.out)
+    print(fit.markdown(table), end="")
+    print(args.out)
     return 0
 
 
@@ -174,6 +192,7 @@ def build_parser() -> Parser:
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--config", metavar="FILE",
                    help="a fisra-companion config whose radar_* keys describe the radar (docs/config.md)")  # fmt: skip
+    add_aircraft_option(e)
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
     e.add_argument("--plots", metavar="DIR",
@@ -207,6 +226,7 @@ def build_parser() -> Parser:
     sw.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")
     sw.add_argument("--config", metavar="FILE",
                     help="a fisra-companion config whose radar_* keys describe the radar's errors")  # fmt: skip
+    add_aircraft_option(sw)
     sw.add_argument("--out", required=True, metavar="DIR", help="sweep.md, sweep.json, sweep-K.png")
     d = sw.add_mutually_exclusive_group()
     d.add_argument("--workers", type=int, metavar="N", help="spread tasks on a local Dask cluster")
@@ -232,6 +252,15 @@ def build_parser() -> Parser:
 
     fis_cmd.add_parser(sub)
     detect_cmd.add_parser(sub)
+
+    fa = sub.add_parser("fit-aircraft",
+                        help="fit the aircraft response model to a tlog of GUIDED steps")  # fmt: skip
+    fa.add_argument("tlog", metavar="TLOG",
+                    help="the companion link's tlog: GUIDED heading/altitude/speed targets and the response")  # fmt: skip
+    fa.add_argument("--out", required=True, metavar="FILE", help="the fisra-aircraft/1 profile to write")
+    fa.add_argument("--name", default="fitted", help="the profile's name (default fitted)")
+    fa.add_argument("--seed", type=int, default=0, help="seed of the optimiser (default 0)")
+    fa.set_defaults(func=_cmd_fit_aircraft)
 
     pp = sub.add_parser(
         "paper", help="reproduce the paper's three result sets (figures 5-9, table)"

@@ -7,6 +7,7 @@ import shlex
 import sys
 from pathlib import Path
 
+from fisra_companion.cli.common import add_aircraft_option, aircraft_profile
 from fisra_companion.errors import UsageError
 from fisra_companion.formats.files import expand_folders
 
@@ -48,6 +49,10 @@ def _train(args: argparse.Namespace) -> int:
         else [config_path("scenarios/paper-head-on.yaml")]
     )
     alone_sc = [load_scenario(p) for p in alone_paths]
+    if (profile := aircraft_profile(args.aircraft)) is not None:  # train on that aircraft
+        train_sc, val_sc, alone_sc = (
+            [sc.with_aircraft(profile) for sc in group] for group in (train_sc, val_sc, alone_sc)
+        )
     settings = training.GaSettings(
         population=args.population,
         generations=args.generations,
@@ -161,6 +166,7 @@ def add_parsers(sub) -> None:
                         "training scenario; none with no files)")  # fmt: skip
     t.add_argument("--alone-weight", type=float, default=training_defaults("alone_weight"),
                    metavar="W", help="weight of that flight in the fitness (normalised only)")  # fmt: skip
+    add_aircraft_option(t)
     t.add_argument("--start", metavar="FIS", help="initial FIS (default configs/fis/manual.yaml)")
     t.add_argument("--resume", metavar="CHECKPOINT", help="continue a run from its checkpoint")
     t.add_argument("--checkpoint", metavar="FILE", help="checkpoint path (default: OUT with .ckpt)")

@@ -28,8 +28,10 @@ from fisra_companion.core.units import DEG, G
 
 @dataclass(frozen=True)
 class Gains:
-    """Inner-loop gains of eq. 11-15. The defaults give a well-damped response
-    for a 15-35 m/s small fixed-wing (see docs/dynamics.md for the step tests)."""
+    """Inner-loop gains of eq. 11-15 (floats, or arrays broadcastable to the state:
+    one per aircraft). The defaults give a well-damped response for a 15-35 m/s
+    small fixed-wing (see docs/dynamics.md for the step tests); an aircraft profile
+    (``formats/aircraft.py``) fits them to a real autopilot's recorded responses."""
 
     k_h: float = 0.3  # altitude error -> climb-rate demand, eq. 11 [1/s]
     k_gamma: float = 2.0  # flight-path-angle loop, eq. 12 [1/s]
@@ -37,6 +39,19 @@ class Gains:
     k_va: float = 0.3  # airspeed loop, eq. 13 [1/s]
     kp_phi: float = 12.0  # roll PD proportional gain, eq. 15 [1/s^2]
     kd_phi: float = 6.0  # roll PD derivative gain, eq. 15 [1/s]
+    # The share of the speed loop's demand for kinetic energy, V dV/dt / g [m/s], that
+    # is taken from the climb limit: a total-energy controller (ArduPilot's TECS)
+    # climbs slower while it accelerates. 0: climb and speed independent.
+    energy_share: float = 0.0
+    # The airspeed at which eq. 14's turn-rate demand holds [m/s]. At other speeds the
+    # same bank is demanded for the same heading error, so the turn is faster when
+    # slower, as ArduPlane's heading controller flies it. 0: eq. 14 as the paper has
+    # it (the turn rate independent of speed).
+    heading_speed_ref_mps: float = 0.0
+    # The share of the coordinated turn rate g tan(phi) / V that the heading shows
+    # (eq. 10). A real ArduPlane turns at about 0.75 of it for its bank; the bank the
+    # heading loop demands grows to match. 1: the paper's coordinated turn.
+    turn_efficiency: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -48,6 +63,10 @@ class Limits:
     bank_max_rad: np.ndarray | float = 45.0 * DEG
     gamma_max_rad: np.ndarray | float = 15.0 * DEG
     climb_max_mps: np.ndarray | float = 8.0
+    # The speed loop's acceleration and deceleration [m/s^2]: thrust and drag bound
+    # them on a real aircraft (the point mass of the paper has no bound).
+    accel_max_mps2: np.ndarray | float = np.inf
+    decel_max_mps2: np.ndarray | float = np.inf
 
 
 @dataclass(frozen=True)
@@ -107,14 +126,25 @@ def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) 
     gamma to +-gamma_max and the bank demand of eq. 14 to +-bank_max.
     """
     v = state.v_a
-    # eq. 11: V sin(gamma^c) = sat(k_h (h^c - h)); the climb limit tightens the paper's +-V_g.
-    climb_lim = np.minimum(limits.climb_max_mps, v)
-    climb_demand = _clip(gains.k_h * (cmd.h_c - state.h), -climb_lim, climb_lim)
+    va_c = _clip(cmd.va_c, limits.v_min_mps, limits.v_max_mps)
+    # eq. 13's first-order airspeed loop, its acceleration bounded.
+    accel = _clip(gains.k_va * (va_c - v), -limits.decel_max_mps2, limits.accel_max_mps2)
+    # eq. 11: V sin(gamma^c) = sat(k_h (h^c - h)); the climb limit tightens the paper's
+    # +-V_g, and gives up to a total-energy controller what the speed loop demands.
+    accel_energy = np.maximum(v * accel / G, 0.0)  # V dV/dt / g [m/s]
+    sink_lim = np.minimum(limits.climb_max_mps, v)
+    climb_lim = np.minimum(
+        np.maximum(limits.climb_max_mps - gains.energy_share * accel_energy, 0.0), v
+    )
+    climb_demand = _clip(gains.k_h * (cmd.h_c - state.h), -sink_lim, climb_lim)
     gamma_c = _clip(np.arcsin(climb_demand / v), -limits.gamma_max_rad, limits.gamma_max_rad)
     # eq. 14: (g / V) tan(phi^c) = k_psi (psi^c - psi), heading error wrapped (erratum 8).
     turn_demand = gains.k_psi * wrap_pi(cmd.psi_c - state.psi)
-    phi_c = _clip(np.arctan(turn_demand * v / G), -limits.bank_max_rad, limits.bank_max_rad)
-    va_c = _clip(cmd.va_c, limits.v_min_mps, limits.v_max_mps)
+    v_turn = np.where(gains.heading_speed_ref_mps > 0, gains.heading_speed_ref_mps, v)
+    turn_g = gains.turn_efficiency * G
+    phi_c = _clip(
+        np.arctan(turn_demand * v_turn / turn_g), -limits.bank_max_rad, limits.bank_max_rad
+    )
 
     # eq. 15: roll PD; the bank is held inside its limit (no overshoot past it).
     phi_ddot = gains.kp_phi * (phi_c - state.phi) - gains.kd_phi * state.phi_dot
@@ -124,7 +154,7 @@ def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) 
     phi = _clip(phi, -limits.bank_max_rad, limits.bank_max_rad)
     phi_dot = phi_dot * inside
     # eq. 13 and 12: first-order airspeed and flight-path-angle loops.
-    v_a = _clip(v + dt_s * gains.k_va * (va_c - v), limits.v_min_mps, limits.v_max_mps)
+    v_a = _clip(v + dt_s * accel, limits.v_min_mps, limits.v_max_mps)
     gamma = _clip(
         state.gamma + dt_s * gains.k_gamma * (gamma_c - state.gamma),
         -limits.gamma_max_rad,
@@ -138,7 +168,7 @@ def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) 
         sin_gamma[over] = capped / v_a[over]
         gamma[over] = np.arcsin(sin_gamma[over])
     # eq. 10: coordinated turn.
-    psi = wrap_pi(state.psi + dt_s * G * np.tan(phi) / v_a)
+    psi = wrap_pi(state.psi + dt_s * turn_g * np.tan(phi) / v_a)
     # eq. 7-9 with the new speed and angles (semi-implicit Euler).
     # |gamma| <= 15 deg, so cos(gamma) > 0: sqrt is exact to rounding and 5x cheaper.
     horizontal = v_a * np.sqrt(1.0 - sin_gamma * sin_gamma)

@@ -71,18 +71,30 @@ def frd_to_ned(vec_frd: np.ndarray, psi, theta, phi) -> np.ndarray:
     return np.stack([n, e, d], -1)
 
 
-def radar_sees(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig) -> np.ndarray:
-    """True where a target at ``rel_ned`` (ownship -> target, (..., 3)) is inside
-    the radar's range and field of view about the nose."""
+def radar_polar(rel_ned: np.ndarray, psi, theta, phi) -> tuple[np.ndarray, ...]:
+    """Range [m], azimuth and elevation about the nose [rad] of targets at
+    ``rel_ned`` (ownship -> target, (..., 3))."""
     b = ned_to_frd(rel_ned, psi, theta, phi)
     rng = np.sqrt((b * b).sum(-1))
     az = np.arctan2(b[..., 1], b[..., 0])
     el = np.arctan2(-b[..., 2], np.hypot(b[..., 0], b[..., 1]))
+    return rng, az, el
+
+
+def in_view(rng, az, el, cfg: RadarConfig) -> np.ndarray:
+    """True where range [m], azimuth and elevation [rad] are inside the radar's
+    range and field of view."""
     return (
         (rng <= cfg.range_m)
         & (np.abs(az) <= cfg.azimuth_max_rad)
         & (np.abs(el) <= cfg.elevation_max_rad)
     )
+
+
+def radar_sees(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig) -> np.ndarray:
+    """True where a target at ``rel_ned`` (ownship -> target, (..., 3)) is inside
+    the radar's range and field of view about the nose."""
+    return in_view(*radar_polar(rel_ned, psi, theta, phi), cfg)
 
 
 def radar_measure(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig,

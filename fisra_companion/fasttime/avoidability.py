@@ -27,7 +27,7 @@ import numpy as np
 
 from fisra_companion.core import dynamics
 from fisra_companion.core.angles import wrap_pi
-from fisra_companion.core.dynamics import Command, Gains, Limits, State
+from fisra_companion.core.dynamics import Command, State
 from fisra_companion.core.sensing import RadarConfig, radar_sees
 from fisra_companion.core.units import DEG, NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
 from fisra_companion.fasttime.simulate import ALL_FIELDS, Run
@@ -101,7 +101,7 @@ def nmac_pairs(run: Run, enc: np.ndarray, own: np.ndarray) -> tuple[np.ndarray, 
 
 
 def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
-                 gains: Gains = Gains(), grid: Grid = GRID, judge=None, owners=None) -> list[dict]:  # fmt: skip
+                 grid: Grid = GRID, judge=None, owners=None) -> list[dict]:  # fmt: skip
     """Per encounter of a run *without avoidance* (positions and attitudes
     recorded): ``first_detected_s`` (when the ownship's sensors first showed an
     intruder it meets in an NMAC; None without an NMAC, or where one of those is
@@ -137,14 +137,14 @@ def avoidability(run: Run, radar: RadarConfig, period_s: float, floor_m: float,
         # command held for ever may meet the intruder again, which no logic would do.
         until = met_last.max(-1)[check] + HORIZON_S
         ok[check] = _any_command_clears(run, own[check], enc[check], t_start[check], until,
-                                        floor_m, gains, grid)  # fmt: skip
+                                        floor_m, grid)  # fmt: skip
     for k, e in enumerate(enc):
         t = float(t_det[k]) if conflict[k] and np.isfinite(t_det[k]) else None
         out[e] = {"first_detected_s": None if t is None else round(t, 3), "avoidable": bool(ok[k])}
     return out
 
 
-def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m, gains,
+def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m,
                         grid: Grid) -> np.ndarray:  # fmt: skip
     """(C,) for encounters ``enc`` with ownships ``own``: whether any grid command,
     flown from ``t_start`` to ``until_s`` [s] (or the scenario's end), keeps clear
@@ -158,8 +158,9 @@ def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m, gains,
     row = np.repeat(np.arange(enc.size), grid.size)  # each lane's encounter (index into enc)
     e, o = enc[row], own[row]
     state = State.from_arrays(**{f: getattr(s, f)[k0[row], e, o] for f in ALL_FIELDS})
-    limits = Limits(
-        **{k: np.broadcast_to(np.asarray(v), b.shape)[e, o] for k, v in vars(b.limits).items()}
+    limits, gains = (
+        type(x)(**{k: np.broadcast_to(np.asarray(v), b.shape)[e, o] for k, v in vars(x).items()})
+        for x in (b.limits, b.gains)
     )
     turn, climb, speed = (np.tile(a.ravel(), enc.size) for a in np.meshgrid(
         np.array(grid.turns_rad), np.array(grid.climbs_m), np.arange(len(grid.speeds)), indexing="ij"))  # fmt: skip
@@ -178,13 +179,8 @@ def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m, gains,
         if done.any():  # these reached their end clear
             found[r[done]] = True
             keep = ~done
-            lanes, state, limits, cmd, r = (
-                lanes[keep],
-                _take(state, keep),
-                _take(limits, keep),
-                _take(cmd, keep),
-                r[keep],
-            )
+            lanes, r = lanes[keep], r[keep]
+            state, limits, gains, cmd = (_take(x, keep) for x in (state, limits, gains, cmd))
             if not lanes.size:
                 break
         state = dynamics.step(state, cmd, limits, gains, dt)
@@ -197,12 +193,8 @@ def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m, gains,
         ).any(-1)
         if hit.any():
             keep = ~hit
-            lanes, state, limits, cmd = (
-                lanes[keep],
-                _take(state, keep),
-                _take(limits, keep),
-                _take(cmd, keep),
-            )
+            lanes = lanes[keep]
+            state, limits, gains, cmd = (_take(x, keep) for x in (state, limits, gains, cmd))
             if not lanes.size:
                 break
     found[row[lanes]] = True  # clear to the end of the longest window
@@ -210,5 +202,5 @@ def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m, gains,
 
 
 def _take(x, keep: np.ndarray):
-    """The lanes ``keep`` of every field of a State, Limits or Command."""
+    """The lanes ``keep`` of every field of a State, Limits, Gains or Command."""
     return type(x)(**{k: np.asarray(v)[keep] for k, v in vars(x).items()})

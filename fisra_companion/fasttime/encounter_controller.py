@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from fisra_companion.core import follower
-from fisra_companion.core.dynamics import Command, Limits, State
+from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.decision.avoidance import Avoidance
 from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.fasttime.perception import SimulatedSensors
@@ -43,7 +43,12 @@ class EncounterController:
             seed,
             cfg.track_timeout_s,
         )
-        self.avoidance = Avoidance(fis, batch.active.size, cfg)
+        # The decision predicts the ownship's climb with one altitude gain: the aircraft's
+        # where they share one (one profile), else their mean.
+        k_h, equipped = batch.gains.k_h, batch.avoidance & batch.active
+        if not np.isscalar(k_h):
+            k_h = float(np.mean(k_h[equipped])) if equipped.any() else Gains.k_h
+        self.avoidance = Avoidance(fis, batch.active.size, cfg, Gains(k_h=k_h))
         self.equipped = _flat(batch.avoidance & batch.active)
         self.limits = Limits(**{k: _flat(np.asarray(v)) for k, v in vars(batch.limits).items()})
         self.fis_lane = None if fis_lane is None else _flat(np.asarray(fis_lane))

@@ -27,6 +27,7 @@ from fisra_companion.fasttime.encounter_controller import EncounterController
 from fisra_companion.fis import FIS, load_model
 from fisra_companion.fis.model import FisModel
 from fisra_companion.formats import trajectory
+from fisra_companion.formats.aircraft import AircraftProfile
 from fisra_companion.formats.resources import shipped_fis
 from fisra_companion.formats.scenario import Scenario, load_scenario
 
@@ -235,10 +236,14 @@ def evaluate_files(
     client=None,
     plots_dir: str | None = None,
     plots_worst: int = 10,
+    aircraft: AircraftProfile | None = None,
 ) -> dict:
     """The ``fisra eval --json`` document for scenario files; with ``plots_dir``, the
-    encounter figures of the ``plots_worst`` closest encounters there too."""
+    encounter figures of the ``plots_worst`` closest encounters there too; with
+    ``aircraft``, every aircraft that avoids flies that profile."""
     scenarios = [load_scenario(p) for p in paths]
+    if aircraft is not None:
+        scenarios = [sc.with_aircraft(aircraft) for sc in scenarios]
     names = [s.name for s in scenarios]
     if len(set(names)) != len(names):
         dup = sorted({n for n in names if names.count(n) > 1})[:5]
@@ -247,6 +252,8 @@ def evaluate_files(
         raise UsageError("--trajectories: not with --workers/--dask (workers cannot write here)")
     results = evaluate(scenarios, logic, seed, client, trajectories_dir)
     doc = {"logic": logic.label, "seed": seed, "encounters": len(results), "results": results}
+    if aircraft is not None:
+        doc["aircraft"] = aircraft.name
     if plots_dir:
         chosen = [scenarios[k] for k in worst(results, plots_worst)]
         pngs = plot_encounters(chosen, logic, seed, Path(plots_dir))

@@ -12,7 +12,7 @@ from typing import Protocol
 
 import numpy as np
 
-from fisra_companion.core import dynamics, follower
+from fisra_companion.core import dynamics, follower, tracks
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.formats.scenario import Scenario
 
@@ -27,6 +27,7 @@ class Batch:
     active: np.ndarray  # (E, A) bool
     state0: State  # (E, A)
     limits: Limits  # fields (E, A)
+    gains: Gains  # fields (E, A), or floats where every aircraft has the same
     targets_ned: np.ndarray  # (E, A, 3) [m]
     k_vad: np.ndarray  # (E, A) [1/s]
     avoidance: np.ndarray  # (E, A) bool: equipped with the FIS resolution
@@ -35,6 +36,11 @@ class Batch:
     adsb_out: np.ndarray  # (E, A) bool: seen by others' ADS-B
     dt_s: float
     n_steps: int
+    # Aircraft that fly a recorded track: (E, A) bool, and their positions and
+    # velocities (NED) at every step, (n_steps + 1, tracked aircraft, 3).
+    tracked: np.ndarray
+    track_pos: np.ndarray
+    track_vel: np.ndarray
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -55,6 +61,7 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
     state_fields["v_a"][:] = 20.0
     state_fields["p_n"][:] = _PARK_M * (1 + np.arange(n_ac))  # padded ones apart, too
     limit_fields = {f.name: np.full((n_enc, n_ac), f.default) for f in fields(Limits)}
+    gain_fields = {f.name: np.full((n_enc, n_ac), f.default) for f in fields(Gains)}
     targets = np.zeros((n_enc, n_ac, 3))
     targets[..., 0] = state_fields["p_n"]
     k_vad = np.zeros((n_enc, n_ac))
@@ -68,6 +75,9 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
             state_fields[name][e, :k] = getattr(s0, name)
         for name in limit_fields:
             limit_fields[name][e, :k] = getattr(lim, name)
+        gn = sc.gains()
+        for name in gain_fields:
+            gain_fields[name][e, :k] = getattr(gn, name)
         targets[e, :k] = sc.targets_ned()
         k_vad[e, :k] = sc.speed_gains()
         avoidance[e, :k] = [a.avoidance for a in sc.aircraft]
@@ -75,11 +85,29 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
         has_adsb[e, :k] = ["adsb" in a.sensors for a in sc.aircraft]
         adsb_out[e, :k] = [a.adsb_out for a in sc.aircraft]
     duration = max(s.duration_s for s in scenarios)
+    n_steps = round(duration / scenarios[0].dt_s)
+    tracked = np.zeros((n_enc, n_ac), bool)
+    times = np.arange(n_steps + 1) * scenarios[0].dt_s
+    samples = []  # once per tracked aircraft at packing, never per step
+    for e, sc in enumerate(scenarios):
+        for k, a in enumerate(sc.aircraft):
+            if a.track is not None:
+                tracked[e, k] = True
+                samples.append(tracks.sample(times, a.track.t_s, a.track.ned))
+    track_pos, track_vel = (
+        (np.stack([x[j] for x in samples], 1) for j in (0, 1))
+        if samples else (np.zeros((n_steps + 1, 0, 3)),) * 2
+    )  # fmt: skip
+    # A gain all aircraft share stays a float: the step is as fast as without profiles.
+    for k, v in gain_fields.items():
+        if (v == v.flat[0]).all():
+            gain_fields[k] = float(v.flat[0])
     return Batch(
         scenarios=scenarios,
         active=active,
         state0=State(**state_fields),
         limits=Limits(**limit_fields),
+        gains=Gains(**gain_fields),
         targets_ned=targets,
         k_vad=k_vad,
         avoidance=avoidance,
@@ -87,8 +115,28 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
         has_adsb=has_adsb,
         adsb_out=adsb_out,
         dt_s=float(scenarios[0].dt_s),
-        n_steps=round(duration / scenarios[0].dt_s),
+        n_steps=n_steps,
+        tracked=tracked,
+        track_pos=track_pos,
+        track_vel=track_vel,
     )
+
+
+def on_tracks(state: State, batch: Batch, step: int) -> State:
+    """``state`` with every tracked aircraft where its track has it at ``step``
+    (beyond the batch's last step, where it has it then): on the path, the path's
+    velocity, wings level."""
+    if not batch.tracked.any():
+        return state
+    e, a = np.nonzero(batch.tracked)
+    k = min(step, batch.track_pos.shape[0] - 1)
+    pos, vel = batch.track_pos[k], batch.track_vel[k]
+    v_a, psi, gamma = tracks.attitude(vel)
+    out = {f.name: np.array(getattr(state, f.name)) for f in fields(State)}
+    for name, value in (("p_n", pos[:, 0]), ("p_e", pos[:, 1]), ("p_d", pos[:, 2]),
+                        ("v_a", v_a), ("psi", psi), ("gamma", gamma), ("phi", 0.0), ("phi_dot", 0.0)):  # fmt: skip
+        out[name][e, a] = value
+    return State(**out)
 
 
 class Controller(Protocol):
@@ -121,13 +169,12 @@ POSITIONS = ("p_n", "p_e", "p_d")  # all that the metrics need
 def run(
     batch: Batch,
     controller: Controller = no_avoidance,
-    gains: Gains = Gains(),
     record_fields: tuple[str, ...] = ALL_FIELDS,
 ) -> Run:
     """Simulate the batch for its longest duration, recording every step (t = 0
     included). Fields not in ``record_fields`` are left as NaN-free zeros of shape
     (1, E, A) to save memory (the trainer records positions only)."""
-    state = batch.state0
+    state = on_tracks(batch.state0, batch, 0)
     n = batch.n_steps + 1
     record = {name: np.empty((n, *batch.shape)) for name in record_fields}
     avoiding = np.zeros((n, *batch.shape), bool)
@@ -138,7 +185,8 @@ def run(
         for name in record:
             record[name][i] = getattr(state, name)
         if i + 1 < n:
-            state = dynamics.step(state, cmd, batch.limits, gains, batch.dt_s)
+            state = on_tracks(dynamics.step(state, cmd, batch.limits, batch.gains, batch.dt_s),
+                              batch, i + 1)  # fmt: skip
     avoiding &= batch.active
     for name in ALL_FIELDS:
         record.setdefault(name, np.zeros((1, *batch.shape)))

@@ -7,15 +7,18 @@ heights are up positive; the loaded dataclasses are SI and radians.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.core.dynamics import Limits, State
+from fisra_companion.core import tracks
+from fisra_companion.core.dynamics import Gains, Limits, State
 from fisra_companion.core.follower import speed_gain
 from fisra_companion.core.units import DEG
+from fisra_companion.formats.aircraft import AircraftProfile, load_aircraft
 from fisra_companion.formats.schema import FileFormatError, Node, load_yaml
+from fisra_companion.formats.trajectory import read_track
 
 FORMAT = "fisra-scenario/1"
 DEFAULT_DT_S = 0.05
@@ -24,7 +27,7 @@ SENSORS = ("radar", "adsb")
 _TOP_KEYS = {"format", "name", "duration_s", "dt_s", "origin", "aircraft", "description"}
 _AIRCRAFT_KEYS = {
     "id", "start", "target", "avoidance", "adsb_out", "sensors", "v_opt_mps", "sysid",
-    "v_min_mps", "v_max_mps", "bank_max_deg", "climb_max_mps",
+    "v_min_mps", "v_max_mps", "bank_max_deg", "climb_max_mps", "aircraft_profile", "track",
 }  # fmt: skip
 _START_KEYS = {"north_m", "east_m", "alt_m", "airspeed_mps", "heading_deg"}
 _TARGET_KEYS = {"north_m", "east_m", "alt_m"}
@@ -38,6 +41,15 @@ class Origin:
     lat_deg: float
     lon_deg: float
     alt_m: float  # above mean sea level [m]
+
+
+@dataclass(frozen=True, eq=False)
+class Track:
+    """A recorded track: times [s] (K,) rising strictly, NED positions [m] (K, 3)."""
+
+    t_s: np.ndarray
+    ned: np.ndarray
+    source: str = ""
 
 
 @dataclass(frozen=True)
@@ -58,6 +70,19 @@ class AircraftSpec:
     v_max_mps: float = Limits.v_max_mps
     bank_max_rad: float = Limits.bank_max_rad
     climb_max_mps: float = Limits.climb_max_mps
+    gamma_max_rad: float = Limits.gamma_max_rad
+    accel_max_mps2: float = Limits.accel_max_mps2
+    decel_max_mps2: float = Limits.decel_max_mps2
+    gains: Gains = Gains()
+    profile: str = ""  # the aircraft profile its limits and gains came from, if any
+    # A recorded track it flies exactly (never avoiding); start and target are then
+    # the track's position at t = 0 and its last point.
+    track: Track | None = field(default=None, compare=False)
+
+    def with_profile(self, profile: AircraftProfile) -> AircraftSpec:
+        """This aircraft with the limits and gains of ``profile``."""
+        lim = {f.name: float(getattr(profile.limits, f.name)) for f in fields(Limits)}
+        return replace(self, **lim, gains=profile.gains, profile=profile.name)
 
 
 @dataclass(frozen=True)
@@ -90,14 +115,19 @@ class Scenario:
 
     def limits(self) -> Limits:
         """Per-aircraft limits, arrays of shape (n_aircraft,)."""
-        ac = self.aircraft
-        return Limits(
-            v_min_mps=np.array([a.v_min_mps for a in ac]),
-            v_max_mps=np.array([a.v_max_mps for a in ac]),
-            bank_max_rad=np.array([a.bank_max_rad for a in ac]),
-            gamma_max_rad=np.full(len(ac), Limits.gamma_max_rad),
-            climb_max_mps=np.array([a.climb_max_mps for a in ac]),
-        )
+        return Limits(**{f.name: np.array([getattr(a, f.name) for a in self.aircraft])
+                         for f in fields(Limits)})  # fmt: skip
+
+    def gains(self) -> Gains:
+        """Per-aircraft inner-loop gains, arrays of shape (n_aircraft,)."""
+        return Gains(**{f.name: np.array([getattr(a.gains, f.name) for a in self.aircraft])
+                        for f in fields(Gains)})  # fmt: skip
+
+    def with_aircraft(self, profile: AircraftProfile) -> Scenario:
+        """Every aircraft that avoids, and names no profile of its own, flies
+        ``profile`` (``--aircraft``): the UAV, not the traffic."""
+        return replace(self, aircraft=tuple(
+            a.with_profile(profile) if a.avoidance and not a.profile else a for a in self.aircraft))  # fmt: skip
 
     def targets_ned(self) -> np.ndarray:
         """Targets, shape (n_aircraft, 3) [m]."""
@@ -116,9 +146,35 @@ def _position(node: Node, keys: set[str]) -> tuple[float, float, float]:
     return (node["north_m"].number(), node["east_m"].number(), -node["alt_m"].number())
 
 
-def _aircraft(node: Node) -> AircraftSpec:
+def _track(node: Node, origin: Origin | None, duration_s: float) -> Track:
+    node.mapping({"file"})
+    name = node["file"].string()
+    path = Path(name)
+    if not path.is_absolute() and node.source:
+        path = Path(node.source).parent / path
+    try:
+        t, ned = read_track(path, origin, duration_s)
+    except OSError as exc:
+        raise node["file"].error(f"{path}: {exc.strerror or exc}") from None
+    except ValueError as exc:
+        raise node["file"].error(f"{path}: {exc}") from None
+    return Track(t, ned, str(path))
+
+
+def _aircraft(node: Node, origin: Origin | None = None, duration_s: float = 0.0) -> AircraftSpec:
     node.mapping(_AIRCRAFT_KEYS)
+    if node.has("track"):
+        return _tracked(node, origin, duration_s)
     start = node["start"].mapping(_START_KEYS)
+    # A profile gives the defaults; the aircraft's own limit keys still win.
+    base = AircraftSpec("", (0, 0, 0), 1.0, 0.0, (0, 0, 0))
+    if node.has("aircraft_profile"):
+        where = Path(node.source).parent if node.source else None
+        try:
+            profile = load_aircraft(node["aircraft_profile"].string(), relative_to=where)
+        except (FileFormatError, OSError) as exc:
+            raise node["aircraft_profile"].error(str(exc)) from None
+        base = base.with_profile(profile)
     sensors_node = node.get("sensors", ["radar"])
     sensors = tuple(s.string(list(SENSORS)) for s in sensors_node.list())
     spec = AircraftSpec(
@@ -132,10 +188,17 @@ def _aircraft(node: Node) -> AircraftSpec:
         sensors=sensors,
         v_opt_mps=node["v_opt_mps"].number(positive=True) if node.has("v_opt_mps") else None,
         sysid=node["sysid"].integer(minimum=1) if node.has("sysid") else None,
-        v_min_mps=node.get("v_min_mps", AircraftSpec.v_min_mps).number(positive=True),
-        v_max_mps=node.get("v_max_mps", AircraftSpec.v_max_mps).number(positive=True),
-        bank_max_rad=node.get("bank_max_deg", 45.0).number(positive=True) * DEG,
-        climb_max_mps=node.get("climb_max_mps", AircraftSpec.climb_max_mps).number(positive=True),
+        v_min_mps=node.get("v_min_mps", base.v_min_mps).number(positive=True),
+        v_max_mps=node.get("v_max_mps", base.v_max_mps).number(positive=True),
+        bank_max_rad=node["bank_max_deg"].number(positive=True) * DEG
+        if node.has("bank_max_deg")
+        else base.bank_max_rad,
+        climb_max_mps=node.get("climb_max_mps", base.climb_max_mps).number(positive=True),
+        gamma_max_rad=base.gamma_max_rad,
+        accel_max_mps2=base.accel_max_mps2,
+        decel_max_mps2=base.decel_max_mps2,
+        gains=base.gains,
+        profile=base.profile,
     )
     if spec.v_min_mps >= spec.v_max_mps:
         raise node.get("v_max_mps").error(f"expected more than v_min_mps ({spec.v_min_mps})")
@@ -149,42 +212,80 @@ def _aircraft(node: Node) -> AircraftSpec:
     return spec
 
 
+def _tracked(node: Node, origin: Origin | None, duration_s: float) -> AircraftSpec:
+    """An aircraft that flies a recorded track: it never avoids, and its limits do
+    not apply (it is exactly on the track)."""
+    for key in ("start", "target"):
+        if node.has(key):
+            raise node[key].error("expected no start or target beside track")
+    if node.get("avoidance", True).boolean():
+        raise node["track"].error("expected avoidance: false on an aircraft that flies a track")
+    for key in ("v_opt_mps", "v_min_mps", "v_max_mps", "bank_max_deg", "climb_max_mps",
+                "aircraft_profile"):  # fmt: skip
+        if node.has(key):
+            raise node[key].error("expected no performance keys beside track (it flies the track)")
+    track = _track(node["track"], origin, duration_s)
+    pos, vel = tracks.sample(np.array([0.0]), track.t_s, track.ned)
+    speed, psi, _ = tracks.attitude(vel)
+    sensors = tuple(s.string(list(SENSORS)) for s in node.get("sensors", ["radar"]).list())
+    return AircraftSpec(
+        id=node["id"].string(),
+        start_ned=tuple(float(x) for x in pos[0]),
+        start_airspeed_mps=float(speed[0]),
+        start_heading_rad=float(psi[0]),
+        target_ned=tuple(float(x) for x in track.ned[-1]),
+        avoidance=False,
+        adsb_out=node.get("adsb_out", True).boolean(),
+        sensors=sensors,
+        sysid=node["sysid"].integer(minimum=1) if node.has("sysid") else None,
+        # Wide enough that the model's clipping never binds: the track sets the state.
+        v_min_mps=tracks.MIN_SPEED_MPS,
+        v_max_mps=1e6,
+        track=track,
+    )
+
+
 def parse_scenario(root: Node) -> Scenario:
     """Validate a parsed document and build the ``Scenario``."""
     root.mapping(_TOP_KEYS)
     fmt = root["format"]
     if fmt.value != FORMAT:
         raise fmt.error(f"expected {FORMAT!r}, got {fmt.value!r}")
+    origin = _origin(root)
+    duration_s = root["duration_s"].number(positive=True)
     aircraft_nodes = root["aircraft"].list()
     if not aircraft_nodes:
         raise root["aircraft"].error("expected at least one aircraft")
-    aircraft = tuple(_aircraft(n) for n in aircraft_nodes)
+    aircraft = tuple(_aircraft(n, origin, duration_s) for n in aircraft_nodes)
     seen: set[str] = set()
     for node, spec in zip(aircraft_nodes, aircraft, strict=True):
         if spec.id in seen:
             raise node["id"].error(f"duplicate aircraft id {spec.id!r}")
         seen.add(spec.id)
-    origin = None
-    if root.has("origin"):
-        o = root["origin"].mapping(_ORIGIN_KEYS)
-        lat, lon = o["lat_deg"].number(), o["lon_deg"].number()
-        if not -90 <= lat <= 90:
-            raise o["lat_deg"].error(f"expected a latitude in [-90, 90], got {lat}")
-        if not -180 <= lon <= 180:
-            raise o["lon_deg"].error(f"expected a longitude in [-180, 180], got {lon}")
-        origin = Origin(lat, lon, o.get("alt_m", 0.0).number())
     dt_s = root.get("dt_s", DEFAULT_DT_S).number(positive=True)
     if dt_s > 0.1:
         raise root["dt_s"].error(f"expected a step of at most 0.1 s (10 Hz output), got {dt_s}")
     return Scenario(
         name=root["name"].string(),
-        duration_s=root["duration_s"].number(positive=True),
+        duration_s=duration_s,
         aircraft=aircraft,
         dt_s=dt_s,
         origin=origin,
         source=root.source,
         description=root["description"].string() if root.has("description") else "",
     )
+
+
+def _origin(root: Node) -> Origin | None:
+    if not root.has("origin"):
+        return None
+    o = root["origin"].mapping(_ORIGIN_KEYS)
+    lat, lon = o["lat_deg"].number(), o["lon_deg"].number()
+    if not -90 <= lat <= 90:
+        raise o["lat_deg"].error(f"expected a latitude in [-90, 90], got {lat}")
+    if not -180 <= lon <= 180:
+        raise o["lon_deg"].error(f"expected a longitude in [-180, 180], got {lon}")
+    return Origin(lat, lon, o.get("alt_m", 0.0).number())
 
 
 def load_scenario(path: str | Path) -> Scenario:

@@ -20,8 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.core.sensing import RadarConfig, radar_sees
+from fisra_companion.core.sensing import RadarConfig, in_view, radar_polar
 from fisra_companion.core.units import DEG
+from fisra_companion.errors import UsageError
 from fisra_companion.fasttime import simulate
 from fisra_companion.fasttime.evaluate import Logic, finish, plan_chunks, run_scenarios
 from fisra_companion.formats.scenario import Scenario
@@ -34,6 +35,9 @@ RADAR_NEEDED = SENSING[2]
 # Encounters per lock-step batch: larger than ``fisra eval``'s, since a sweep flies each
 # many times and per-step Python overhead is shared by more encounters.
 CHUNK = 1000
+# Encounters per task: every cell of a chunk is flown in one task, so that what the
+# cells share is done once; small enough that two workers stay busy on 5,000.
+TASK = 500
 # The result keys that ``report.summarise`` reads: what a cell keeps of each encounter.
 _KEEP = ("scenario", "description", "nmac", "nmac_equipped", "collision", "collision_equipped",
          "alerted", "time_avoiding_s", "extra_path_pct", "baseline", "avoidable", "lowc_equipped")  # fmt: skip
@@ -71,91 +75,124 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
     """One chunk flown without avoidance once, then with each logic in each cell:
     the slim results per (logic label, cell).
 
-    Each logic first flies the chunk with a radar that sees nothing. An encounter
-    in which no radar of an aircraft that avoids would have had an intruder in its
-    view along that flight, in a cell, flies exactly that flight in the cell: the
-    radar is the only input a cell changes, and it would have shown nothing. Only
-    the others are flown again (with sensor noise, from other draws than
-    ``fisra eval``'s, which flies whole chunks)."""
+    The radar is the only input a cell changes. So each logic first flies the chunk
+    with a radar that sees nothing, and then the cells from the smallest radar up:
+    an encounter with an earlier flight that would have shown this cell's radar
+    exactly what it showed the radar it was flown with, at every decision time,
+    would fly that flight again, and is not flown. Only the others are (with sensor
+    noise, from other draws than ``fisra eval``'s, which flies whole chunks). An
+    encounter in which no aircraft that avoids has a radar flies once."""
     baseline, base_runs = run_scenarios(scenarios, chunk=CHUNK)
     out = {}
     for logic in logics:
-        blind_logic = replace(logic, radar=replace(logic.radar, range_m=0.0))
-        blind, blind_runs = run_scenarios(scenarios, blind_logic.factory(seed), chunk=CHUNK)
-        for cell in cells:
+        blind = replace(logic, radar=replace(logic.radar, range_m=0.0))
+        flights = {name: [f] for name, f in _fly(scenarios, blind, seed).items()}
+        for cell in sorted(cells, key=lambda c: (c.range_m, c.azimuth_deg, c.elevation_deg)):
             lg = replace(logic, radar=cell.radar(logic.radar))
-            cfg = lg.config
-            sees = {}
-            for run in blind_runs:
-                seen = would_see(run, cfg.radar, cfg.decision_period_s)
-                sees |= dict(zip((sc.name for sc in run.batch.scenarios), seen, strict=True))
-            fly = [sc for sc in scenarios if sees[sc.name]]
-            flown = run_scenarios(fly, lg.factory(seed), record_fields=simulate.POSITIONS,
-                                  chunk=CHUNK)[0] if fly else []  # fmt: skip
-            again = dict(zip((sc.name for sc in fly), flown, strict=True))
-            results = [
-                dict(again.get(sc.name) or b) for sc, b in zip(scenarios, blind, strict=True)
-            ]
-            finish(results, scenarios, baseline, base_runs, cfg)
+            differs: dict[int, np.ndarray] = {}  # per Views, and so per radar flown with
+            for f in (f for fs in flights.values() for f in fs):
+                if id(f.views) not in differs:
+                    differs[id(f.views)] = f.views.differs(f.radar, lg.radar)
+            same = {name: next((f for f in fs if not differs[id(f.views)][f.index]), None)
+                    for name, fs in flights.items()}  # fmt: skip
+            flown = _fly([sc for sc in scenarios if same[sc.name] is None], lg, seed)
+            for name, f in flown.items():
+                flights[name].append(f)
+            results = [dict((same[sc.name] or flown[sc.name]).results) for sc in scenarios]
+            finish(results, scenarios, baseline, base_runs, lg.config)
             out[(logic.label, cell)] = [{k: r[k] for k in _KEEP} for r in results]
     return out
 
 
-def would_see(run: simulate.Run, radar: RadarConfig, period_s: float) -> np.ndarray:
-    """(E,) whether, along a recorded flight, any aircraft that avoids and has a
-    radar would have had another aircraft in its view at a decision time."""
-    b, s = run.batch, run.states
-    every = max(1, round(period_s / b.dt_s))
-    pos = np.stack([s.p_n[::every], s.p_e[::every], s.p_d[::every]], -1)  # (T', E, A, 3)
-    looks = b.has_radar & b.avoidance & b.active  # (E, A)
-    out = np.zeros(b.shape[0], bool)
-    for i in range(b.shape[1]):  # each possible ownship: (T', E, A) at a time
-        if not looks[:, i].any():
-            continue
-        att = (getattr(s, f)[::every][:, :, i, None] for f in ("psi", "gamma", "phi"))
-        view = radar_sees(pos - pos[:, :, i, None], *att, radar) & b.active[None]
-        view[:, :, i] = False
-        out |= looks[:, i] & view.any(axis=(0, 2))
-    return out
+@dataclass(frozen=True)
+class _Flight:
+    """An encounter flown with a radar: its results, and where it is in the Views
+    of its batch."""
+
+    results: dict
+    views: Views
+    index: int
+    radar: RadarConfig
+
+
+def _fly(scenarios: list[Scenario], logic: Logic, seed) -> dict[str, _Flight]:
+    if not scenarios:
+        return {}
+    results, runs = run_scenarios(scenarios, logic.factory(seed), record_fields=VIEW_FIELDS,
+                                  chunk=CHUNK)  # fmt: skip
+    where = {}
+    for run in runs:
+        v = Views.of(run, logic.config.decision_period_s)
+        where |= {sc.name: (v, e) for e, sc in enumerate(run.batch.scenarios)}
+    return {sc.name: _Flight(r, *where[sc.name], logic.radar)
+            for sc, r in zip(scenarios, results, strict=True)}  # fmt: skip
+
+
+# What ``Views.of`` reads of a flight besides what the metrics need.
+VIEW_FIELDS = (*simulate.POSITIONS, "psi", "gamma", "phi")
+
+
+@dataclass(frozen=True)
+class Views:
+    """Along a recorded flight, at each decision time, where each other aircraft
+    was about the nose of each aircraft that avoids and has a radar: range [m],
+    azimuth and elevation [rad], each (T', E, A looking, A seen); NaN where no
+    radar looks or nothing is there to see."""
+
+    rng: np.ndarray
+    az: np.ndarray
+    el: np.ndarray
+
+    @classmethod
+    def of(cls, run: simulate.Run, period_s: float) -> Views:
+        b, s = run.batch, run.states
+        every = max(1, round(period_s / b.dt_s))
+        pos = np.stack([s.p_n[::every], s.p_e[::every], s.p_d[::every]], -1)  # (T', E, A, 3)
+        rel = pos[:, :, None] - pos[:, :, :, None]  # (T', E, looking, seen, 3)
+        att = (getattr(s, f)[::every][..., None] for f in ("psi", "gamma", "phi"))
+        polar = radar_polar(rel, *att)
+        n = b.shape[1]
+        looks = (b.has_radar & b.avoidance & b.active)[None, :, :, None]
+        there = b.active[None, :, None, :] & ~np.eye(n, dtype=bool)
+        return cls(*(np.where(looks & there, x, np.nan).astype(np.float32) for x in polar))
+
+    def sees(self, radar: RadarConfig) -> np.ndarray:
+        return in_view(self.rng, self.az, self.el, radar)  # NaN compares False: unseen
+
+    def differs(self, a: RadarConfig, b: RadarConfig) -> np.ndarray:
+        """(E,) whether radars ``a`` and ``b`` would have seen differently at some
+        decision time of the flight."""
+        return (self.sees(a) != self.sees(b)).any(axis=(0, 2, 3))
 
 
 def sweep(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell], seed: int = 0,
           client=None) -> dict[tuple[str, Cell], list[dict]]:  # fmt: skip
     """Results per (logic label, cell), each in the input order of ``scenarios``.
-    One task per chunk and field of view (its ranges together), on Dask when
-    ``client`` is given; the encounters the radar cannot change fly in one cell."""
-    matters = [radar_matters(sc) for sc in scenarios]
-    tasks = []  # (scenario indices, cells flown, cells they stand for)
-    fovs = sorted({(c.azimuth_deg, c.elevation_deg) for c in cells})
+    One task per chunk of encounters, for all cells, on Dask when ``client`` is
+    given."""
+    names = [sc.name for sc in scenarios]
+    if len(set(names)) != len(names):
+        dup = sorted({n for n in names if names.count(n) > 1})[:5]
+        raise UsageError(f"scenario names must be unique, {dup} repeat")
     # A batch flies as long as its longest encounter: chunks of like durations waste least.
     order = sorted(range(len(scenarios)), key=lambda i: scenarios[i].duration_s)
-    for k, planned in enumerate(plan_chunks([scenarios[i] for i in order], CHUNK)):
-        members = [order[i] for i in planned]
-        sens = [i for i in members if matters[i]]
-        rest = [i for i in members if not matters[i]]
-        for fov in fovs:
-            group = [c for c in cells if (c.azimuth_deg, c.elevation_deg) == fov]
-            if sens:
-                tasks.append((sens, group, group, k))
-        if rest:
-            tasks.append((rest, cells[:1], cells, k))
-    parts = [[scenarios[i] for i in t[0]] for t in tasks]
-    seeds = [np.random.SeedSequence([seed, t[3]]) for t in tasks]
-    flown = [t[1] for t in tasks]
+    tasks = [[order[i] for i in planned]
+             for planned in plan_chunks([scenarios[i] for i in order], TASK)]  # fmt: skip
+    parts = [[scenarios[i] for i in t] for t in tasks]
+    seeds = [np.random.SeedSequence([seed, k]) for k in range(len(tasks))]
     if client is None:
-        done = [sweep_chunk(p, logics, c, s) for p, c, s in zip(parts, flown, seeds, strict=True)]
+        done = [sweep_chunk(p, logics, cells, s) for p, s in zip(parts, seeds, strict=True)]
     else:
         n = len(parts)
-        done = client.gather(client.map(sweep_chunk, parts, [logics] * n, flown, seeds, pure=False))
+        done = client.gather(client.map(sweep_chunk, parts, [logics] * n, [cells] * n, seeds,
+                                        pure=False))  # fmt: skip
     out: dict[tuple[str, Cell], list] = {
         (lg.label, c): [None] * len(scenarios) for lg in logics for c in cells
     }
-    for (members, cells_flown, stands_for, _), res in zip(tasks, done, strict=True):
-        for lg in logics:
-            for cell in stands_for:
-                got = res[(lg.label, cell if cell in cells_flown else cells_flown[0])]
-                for i, r in zip(members, got, strict=True):
-                    out[(lg.label, cell)][i] = r
+    for members, res in zip(tasks, done, strict=True):
+        for key, got in res.items():
+            for i, r in zip(members, got, strict=True):
+                out[key][i] = r
     return out
 
 

@@ -5,7 +5,13 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from fisra_companion.cli.common import Parser, read_signing_key, run_cli
+from fisra_companion.cli.common import (
+    Parser,
+    add_aircraft_option,
+    aircraft_profile,
+    read_signing_key,
+    run_cli,
+)
 from fisra_companion.errors import UsageError
 from fisra_companion.service.config import load_config
 
@@ -36,6 +42,7 @@ def build_parser() -> Parser:
     p.add_argument("--out", metavar="URL", help="a custom pymavlink endpoint for aircraft 0")
     p.add_argument("--config", metavar="FILE",
                    help="a fisra-companion config whose radar_* keys describe the radar (docs/config.md)")  # fmt: skip
+    add_aircraft_option(p)
     p.add_argument("--truth", metavar="FILE", help="write the truth trajectory CSV here")
     p.add_argument(
         "--duration", type=float, metavar="S", help="simulated seconds (default: the scenario's)"
@@ -84,6 +91,8 @@ def _run(args) -> int:
     if not 0.0 <= args.gps_delay < 1e6:
         raise UsageError(f"--gps-delay: expected vehicle seconds >= 0, got {args.gps_delay}")
     scenario = load_scenario(args.scenario)
+    if (profile := aircraft_profile(args.aircraft)) is not None:
+        scenario = scenario.with_aircraft(profile)
     faults = Faults(args.loss, args.latency / 1000.0, args.adsb_dropout, args.gps_noise)
     key = read_signing_key(args.signing_key, private=False) if args.signing_key else None
     sitl = Sitl(scenario, speedup=args.speedup, base_port=args.port, truth=args.truth and Path(args.truth),

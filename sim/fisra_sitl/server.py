@@ -28,7 +28,7 @@ from pymavlink.dialects.v20 import ardupilotmega as mav
 
 from fisra_companion.core import dynamics, follower
 from fisra_companion.core.angles import wrap_2pi, wrap_pi
-from fisra_companion.core.dynamics import Command, Gains
+from fisra_companion.core.dynamics import Command
 from fisra_companion.core.geo import DEFAULT_ORIGIN, Origin, geodetic_to_ned, ned_to_geodetic
 from fisra_companion.core.sensing import RadarConfig, ned_to_frd, radar_measure
 from fisra_companion.fasttime import simulate
@@ -141,8 +141,7 @@ class Sitl:
         o = scenario.origin
         self.origin = Origin(o.lat_deg, o.lon_deg, o.alt_m) if o else DEFAULT_ORIGIN
         self.batch = simulate.pack([scenario])
-        self.state = self.batch.state0
-        self.gains = Gains()
+        self.state = simulate.on_tracks(self.batch.state0, self.batch, 0)
         self.radar = radar
         self.vehicles: dict[int, tuple[Vehicle, Link]] = {}
         for k, a in enumerate(scenario.aircraft):
@@ -233,10 +232,9 @@ class Sitl:
     def step(self) -> None:
         b = self.batch
         desired = follower.desired(self.state, b.targets_ned, b.k_vad, b.limits)
-        self.state = dynamics.step(
-            self.state, self._commands(desired), b.limits, self.gains, b.dt_s
-        )
+        self.state = dynamics.step(self.state, self._commands(desired), b.limits, b.gains, b.dt_s)
         self.t_s += b.dt_s
+        self.state = simulate.on_tracks(self.state, b, round(self.t_s / b.dt_s))
         for k, (veh, _) in self.vehicles.items():
             if veh.autopilot == "px4":
                 veh.px4_watch_offboard(self.t_s, self._here(k))
