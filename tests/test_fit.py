@@ -117,7 +117,10 @@ def test_the_profile_flies_the_uav_not_the_traffic():
     sc = sc.__class__(**{**vars(sc), "aircraft": (sc.aircraft[0], traffic)})
     flown = sc.with_aircraft(aircraft.load_aircraft("arduplane"))
     assert flown.aircraft[0].profile == "arduplane" and flown.aircraft[1].profile == ""
-    assert flown.aircraft[1].gains == Gains() and flown.aircraft[1].climb_max_mps == Limits.climb_max_mps
+    assert (
+        flown.aircraft[1].gains == Gains()
+        and flown.aircraft[1].climb_max_mps == Limits.climb_max_mps
+    )
 
 
 # --- the SITL with a profile, replaying the recorded commands over MAVLink ---------------
@@ -129,7 +132,9 @@ def test_the_profile_flies_the_uav_not_the_traffic():
 TRACE_BOUNDS = {"heading_deg": 20.0, "height_m": 7.0, "airspeed_mps": 1.6}
 
 
-def fly_recorded_commands(rec: fit.Recording, tlog, profile: str, speedup: float = 10) -> fit.Recording:
+def fly_recorded_commands(
+    rec: fit.Recording, tlog, profile: str, speedup: float = 10
+) -> fit.Recording:
     """Fly the recorded command sequence in the bundled SITL (GUIDED, at the
     recorded vehicle-time offsets) and read the link's tlog as the recording was read."""
     port = free_base_port()
@@ -211,7 +216,9 @@ def judge_flight(rec: fit.Recording, flown: fit.Recording) -> tuple[float, dict[
 
 
 def test_the_sitl_with_the_arduplane_profile_flies_like_the_recording(rec, tmp_path):
-    worst, diffs = judge_flight(rec, fly_recorded_commands(rec, tmp_path / "sitl.tlog", "arduplane"))
+    worst, diffs = judge_flight(
+        rec, fly_recorded_commands(rec, tmp_path / "sitl.tlog", "arduplane")
+    )
     assert worst <= 0.2, worst
     assert all(diffs[k] <= TRACE_BOUNDS[k] for k in TRACE_BOUNDS), diffs
 

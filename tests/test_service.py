@@ -212,6 +212,20 @@ def test_hard_encounters_no_nmac(tmp_path, scenario):
     assert all(any(e["event"] == "ra" for e in ev) for ev in events.values()) and events
 
 
+def test_a_manoeuvring_recorded_glider_on_the_arduplane_profile_ends_clear(tmp_path):
+    """A real glider's circling track (configs/scenarios/recorded), flown over
+    MAVLink in the SITL with the UAV answering as the fitted ArduPlane does."""
+    scenario = SCENARIOS / "recorded" / "recorded-00003.yaml"
+    assert "manoeuvring gliders" in scenario.read_text().splitlines()[0]
+    truth, events = fly(scenario, tmp_path, speedup=10, sitl_args=("--aircraft", "arduplane"))
+    sep, nmac = min_separation(truth)
+    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
+    assert any(e["event"] == "ra" for e in events["uav"])
+    without, _ = fly(scenario, tmp_path / "without", speedup=10, companions=False,
+                     sitl_args=("--aircraft", "arduplane"))  # fmt: skip
+    assert min_separation(without)[1]  # it is a conflict
+
+
 @pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])
 def test_faulted_link_still_no_nmac(tmp_path, scenario):
     """20 % loss each way, 300 ms latency, 30 % ADS-B dropout."""

@@ -30,7 +30,9 @@ def circling_track(path, t_end=130.0, dt=2.0, alt=200.0):
     w, meet = 35.0 / 250.0, 70.0  # on the UAV (25 m/s north) at t = 70 s
     cn = 25.0 * meet - 250 * np.cos(w * meet) + 12.0 * (meet - t)
     ce = -250 * np.sin(w * meet)
-    rows = np.stack([t, cn + 250 * np.cos(w * t), ce + 250 * np.sin(w * t), np.full_like(t, alt)], -1)
+    rows = np.stack(
+        [t, cn + 250 * np.cos(w * t), ce + 250 * np.sin(w * t), np.full_like(t, alt)], -1
+    )
     with open(path, "w") as f:
         f.write("t_s,north_m,east_m,alt_m\n")
         f.writelines(",".join(f"{x:.3f}" for x in r) + "\n" for r in rows)
@@ -54,7 +56,9 @@ def test_a_tracked_aircraft_flies_exactly_its_track(tmp_path):
     rows = circling_track(tmp_path / "glider.csv")
     p = scenario(tmp_path)
     out = tmp_path / "traj"
-    r = run_cli("fisra", "eval", p, "--no-avoidance", "--trajectories", out, "--json", tmp_path / "r.json")
+    r = run_cli(
+        "fisra", "eval", p, "--no-avoidance", "--trajectories", out, "--json", tmp_path / "r.json"
+    )
     assert r.returncode == 0, r.stderr
     glider = trajectory.read(out / "tracked.csv")["glider"]
     t = glider["t_s"]
@@ -79,13 +83,19 @@ def test_the_uav_sees_and_avoids_a_circling_intruder(tmp_path):
 
 def test_a_lat_lon_track_is_placed_by_the_origin(tmp_path):
     rows = circling_track(tmp_path / "ne.csv")
-    lat = -35.0 + np.degrees(rows[:, 1] / 6356752.0)  # a rough sphere: compared to the loader's frame
+    lat = -35.0 + np.degrees(
+        rows[:, 1] / 6356752.0
+    )  # a rough sphere: compared to the loader's frame
     with open(tmp_path / "glider.csv", "w") as f:
         f.write("t_s,lat_deg,lon_deg,alt_m,id\n")
         f.writelines(f"{r[0]},{la:.9f},150.0,{r[3]},g\n" for r, la in zip(rows, lat, strict=True))
-    sc = load_scenario(scenario(tmp_path, origin="origin: {lat_deg: -35.0, lon_deg: 150.0, alt_m: 500}\n"))
+    sc = load_scenario(
+        scenario(tmp_path, origin="origin: {lat_deg: -35.0, lon_deg: 150.0, alt_m: 500}\n")
+    )
     track = sc.aircraft[1].track
-    assert np.allclose(track.ned[:, 0], rows[:, 1], rtol=0.01) and np.allclose(track.ned[:, 1], 0, atol=1e-6)
+    assert np.allclose(track.ned[:, 0], rows[:, 1], rtol=0.01) and np.allclose(
+        track.ned[:, 1], 0, atol=1e-6
+    )
     assert np.allclose(-track.ned[:, 2], rows[:, 3])
 
 
@@ -107,7 +117,11 @@ def test_a_lat_lon_track_is_placed_by_the_origin(tmp_path):
 def test_a_bad_track_is_a_one_line_error(tmp_path, csv, keys, extra, message):
     if csv is not None:
         (tmp_path / "glider.csv").write_text(csv)
-    p = scenario(tmp_path, track_keys=keys or ("track: {file: nosuch.csv}" if csv is None else "track: {file: glider.csv}"))
+    p = scenario(
+        tmp_path,
+        track_keys=keys
+        or ("track: {file: nosuch.csv}" if csv is None else "track: {file: glider.csv}"),
+    )
     with pytest.raises(FileFormatError, match=message):
         load_scenario(p)
     r = run_cli("fisra", "eval", p)
@@ -124,7 +138,11 @@ def test_a_track_on_an_aircraft_that_avoids_is_refused(tmp_path):
 
 def test_the_sitl_flies_the_track_and_reports_it_by_adsb(tmp_path):
     rows = circling_track(tmp_path / "glider.csv")
-    p = scenario(tmp_path, duration=40, origin="origin: {lat_deg: -35.363262, lon_deg: 149.165237, alt_m: 584}\n")
+    p = scenario(
+        tmp_path,
+        duration=40,
+        origin="origin: {lat_deg: -35.363262, lon_deg: 149.165237, alt_m: 584}\n",
+    )
     port = free_base_port()
     gcs = Gcs(port)
     truth = tmp_path / "truth.csv"

@@ -257,7 +257,9 @@ def build_parser() -> Parser:
                         help="fit the aircraft response model to a tlog of GUIDED steps")  # fmt: skip
     fa.add_argument("tlog", metavar="TLOG",
                     help="the companion link's tlog: GUIDED heading/altitude/speed targets and the response")  # fmt: skip
-    fa.add_argument("--out", required=True, metavar="FILE", help="the fisra-aircraft/1 profile to write")
+    fa.add_argument(
+        "--out", required=True, metavar="FILE", help="the fisra-aircraft/1 profile to write"
+    )
     fa.add_argument("--name", default="fitted", help="the profile's name (default fitted)")
     fa.add_argument("--seed", type=int, default=0, help="seed of the optimiser (default 0)")
     fa.set_defaults(func=_cmd_fit_aircraft)

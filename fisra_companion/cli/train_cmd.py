@@ -136,7 +136,26 @@ def _generate(args: argparse.Namespace) -> int:
         )
     if args.stratified and args.traffic != "mixed":
         raise UsageError("--stratified: only with --traffic mixed")
+    if args.from_recordings:
+        return _from_recordings(args)
     paths = generate(args.count, args.seed, Path(args.out), args.prefix, mix, args.stratified)
+    print(f"{len(paths)} scenarios in {args.out}")
+    return 0
+
+
+def _from_recordings(args: argparse.Namespace) -> int:
+    from fisra_companion.studies import recorded
+
+    if not 0.0 <= args.adsb_out <= 1.0:
+        raise UsageError(f"--adsb-out: expected a fraction in [0, 1], got {args.adsb_out}")
+    files = expand_folders(args.from_recordings, "**/*.json*")
+    if not files:
+        raise UsageError("--from-recordings: no recording files (*.json, *.json.gz) found")
+    try:
+        paths = recorded.generate(files, args.count, args.seed, Path(args.out), args.prefix,
+                                  adsb_out=args.adsb_out)  # fmt: skip
+    except ValueError as exc:
+        raise UsageError(f"--from-recordings: {exc}") from None
     print(f"{len(paths)} scenarios in {args.out}")
     return 0
 
@@ -196,6 +215,11 @@ def add_parsers(sub) -> None:
                           "instead of drawing them: a training set that covers every cell")  # fmt: skip
     gen.add_argument("--symmetric", type=float, default=0.0, metavar="FRACTION",
                      help="fraction of the conflicts drawn exactly symmetric (no miss, equal speeds)")  # fmt: skip
+    gen.add_argument("--from-recordings", nargs="+", metavar="PATH",
+                     help="build encounters from recorded ADS-B traffic (JSON records, readsb "
+                          "traces; files or folders): the intruder flies a cut of a real track")  # fmt: skip
+    gen.add_argument("--adsb-out", type=float, default=0.5, metavar="FRACTION",
+                     help="with --from-recordings: fraction of intruders that broadcast ADS-B (default 0.5)")  # fmt: skip
     gen.set_defaults(func=_generate)
 
 

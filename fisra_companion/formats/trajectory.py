@@ -74,7 +74,9 @@ def read_track(path: str | Path, origin=None, duration_s: float = 0.0):
             try:
                 v = [float(row[c]) for c in ("t_s", *horizontal, "alt_m")]
             except (TypeError, ValueError):
-                raise ValueError(f"line {k}: expected numbers in t_s, {', '.join(horizontal)}, alt_m") from None
+                raise ValueError(
+                    f"line {k}: expected numbers in t_s, {', '.join(horizontal)}, alt_m"
+                ) from None
             if not np.all(np.isfinite(v)):
                 raise ValueError(f"line {k}: expected finite numbers, got {v}")
             values.append(v)

@@ -388,7 +388,11 @@ def markdown(rep: dict) -> str:
             m = row.get(k)
             err = "" if not m or m.get("err") is None else f" ({100 * m['err']:+.0f} %)"
             cells.append("" if not m else f"{m['recorded']} / {m['model']}{err}")
-        lines.append(f"| {row['step']} | {row['t_s']} | {', '.join(row['channels'])} | " + " | ".join(cells) + " |")
+        lines.append(
+            f"| {row['step']} | {row['t_s']} | {', '.join(row['channels'])} | "
+            + " | ".join(cells)
+            + " |"
+        )
     res = rep["max_residual"]
     lines += ["", f"Worst judged error {100 * rep['worst_judged_error']:.1f} %; largest trace "
               f"differences: heading {res['heading_deg']}°, height {res['height_m']} m, "

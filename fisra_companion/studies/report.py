@@ -75,11 +75,12 @@ def classify(result: dict) -> tuple[str, str, bool]:
     """(class, equipage, non-conflict) from the generator's description, else
     ("other", "other", unmitigated slant >= 1000 ft)."""
     desc = result.get("description") or ""
-    if desc.startswith("generated: "):
-        parts = [p.strip() for p in desc.removeprefix("generated: ").split(",")]
-        known = parts[1:2] and (parts[1] in EQUIPAGE or parse_equipage(parts[1]))
-        if len(parts) == 3 and parts[0] in CLASSES and known:
-            return parts[0], parts[1], parts[2] == "no conflict"
+    for prefix in ("generated: ", "recorded: "):  # recorded: the class is the traffic's kind
+        if desc.startswith(prefix):
+            parts = [p.strip() for p in desc.removeprefix(prefix).split(",")]
+            known = parts[1:2] and (parts[1] in EQUIPAGE or parse_equipage(parts[1]))
+            if len(parts) == 3 and (parts[0] in CLASSES or prefix == "recorded: ") and known:
+                return parts[0], parts[1], parts[2] == "no conflict"
     slant = scoped(result["baseline"], "min_slant_m")
     return "other", "other", slant is not None and slant >= NON_CONFLICT_SLANT_M
 
