@@ -221,9 +221,7 @@ def test_a_manoeuvring_recorded_glider_on_the_arduplane_profile_ends_clear(tmp_p
     sep, nmac = min_separation(truth)
     assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
     assert any(e["event"] == "ra" for e in events["uav"])
-    without, _ = fly(scenario, tmp_path / "without", speedup=10, companions=False,
-                     sitl_args=("--aircraft", "arduplane"))  # fmt: skip
-    assert min_separation(without)[1]  # it is a conflict
+    # Without avoidance it is an NMAC: test_recorded.test_the_recorded_library_ends_without_an_nmac.
 
 
 @pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])

@@ -23,7 +23,8 @@ def encounters(tmp_path_factory):
 def test_a_cell_is_fisra_eval_with_that_radar(encounters):
     scenarios = [load_scenario(p) for p in encounters]
     logic = evaluate.resolve_logic("vertical", None)
-    cells = sweep.grid(ranges=(300.0, 741.0), azimuths=(60.0,), elevations=(30.0,))
+    # Two fields of view at each range: they fly together, each encounter with its own.
+    cells = sweep.grid(ranges=(300.0, 741.0), azimuths=(60.0, 110.0), elevations=(30.0,))
     results = sweep.sweep(scenarios, [logic], cells)
     assert any(not sweep.radar_matters(s) for s in scenarios)  # some fly once for all cells
     for cell in cells:
@@ -32,7 +33,8 @@ def test_a_cell_is_fisra_eval_with_that_radar(encounters):
         got = results[("vertical", cell)]
         for a, b in zip(alone, got, strict=True):
             assert {k: a[k] for k in b} == b
-    short, spec = (sweep.rows(results)[k].radar_needed for k in (0, 1))
+    table = {r.cell: r.radar_needed for r in sweep.rows(results)}
+    short, spec = table[cells[0]], table[cells[1]]
     assert short.conflicts == spec.conflicts > 0
     assert short.nmac > spec.nmac  # a 300 m radar loses more than the SPEC's 741 m
 

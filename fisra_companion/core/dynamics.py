@@ -49,7 +49,7 @@ class Gains:
     # it (the turn rate independent of speed).
     heading_speed_ref_mps: float = 0.0
     # The share of the coordinated turn rate g tan(phi) / V that the heading shows
-    # (eq. 10). A real ArduPlane turns at about 0.75 of it for its bank; the bank the
+    # (eq. 10). A real ArduPlane turns at about 0.7 of it for its bank; the bank the
     # heading loop demands grows to match. 1: the paper's coordinated turn.
     turn_efficiency: float = 1.0
 
@@ -123,7 +123,10 @@ def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) 
 
     The command is first saturated to the aircraft's limits: airspeed to
     [v_min, v_max], the climb demand of eq. 11 to +-min(V, climb_max),
-    gamma to +-gamma_max and the bank demand of eq. 14 to +-bank_max.
+    gamma to +-gamma_max, the bank demand of eq. 14 to +-bank_max and the speed
+    loop's acceleration to [-decel_max, accel_max]. The terms a profile adds
+    (``Gains.energy_share``, ``heading_speed_ref_mps``, ``turn_efficiency``) are
+    off at their defaults, which give the paper's equations exactly.
     """
     v = state.v_a
     va_c = _clip(cmd.va_c, limits.v_min_mps, limits.v_max_mps)
@@ -167,7 +170,7 @@ def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) 
         capped = np.copysign(np.broadcast_to(limits.climb_max_mps, over.shape)[over], gamma[over])
         sin_gamma[over] = capped / v_a[over]
         gamma[over] = np.arcsin(sin_gamma[over])
-    # eq. 10: coordinated turn.
+    # eq. 10: coordinated turn (at the profile's turn efficiency).
     psi = wrap_pi(state.psi + dt_s * turn_g * np.tan(phi) / v_a)
     # eq. 7-9 with the new speed and angles (semi-implicit Euler).
     # |gamma| <= 15 deg, so cos(gamma) > 0: sqrt is exact to rounding and 5x cheaper.

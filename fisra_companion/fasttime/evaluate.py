@@ -38,11 +38,12 @@ LOGICS = ("none", "fis", "vertical", "perpendicular", "geometric")
 
 
 def fis_controller(
-    fis: FIS | None, cfg: AvoidanceConfig = AvoidanceConfig(), seed=0
+    fis: FIS | None, cfg: AvoidanceConfig | Callable = AvoidanceConfig(), seed=0
 ) -> ControllerFactory:
     """A controller factory for ``run_scenarios``; ``fis`` may be None for the baselines.
-    ``seed`` is anything ``numpy.random.default_rng`` takes."""
-    return lambda batch: EncounterController(batch, fis, cfg, seed)
+    ``cfg`` may be a function of the batch (``fisra sweep``: each encounter its own
+    radar). ``seed`` is anything ``numpy.random.default_rng`` takes."""
+    return lambda batch: EncounterController(batch, fis, cfg(batch) if callable(cfg) else cfg, seed)
 
 
 def plan_chunks(scenarios: list[Scenario], size: int = CHUNK) -> list[list[int]]:
@@ -93,11 +94,12 @@ class Logic:
             return AvoidanceConfig(escape=self.escape, radar=self.radar)
         return AvoidanceConfig(logic=self.name if self.name != "none" else "fis", radar=self.radar)
 
-    def factory(self, seed) -> ControllerFactory | None:
+    def factory(self, seed, config: Callable | None = None) -> ControllerFactory | None:
+        """Its controllers; ``config`` (batch -> AvoidanceConfig) in place of ``config``."""
         if self.name == "none":
             return None
         fis = FIS(self.fis) if self.name == "fis" else None
-        return fis_controller(fis, self.config, seed=seed)
+        return fis_controller(fis, config or self.config, seed=seed)
 
 
 def evaluate_chunk(

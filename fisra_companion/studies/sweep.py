@@ -76,32 +76,43 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
     the slim results per (logic label, cell).
 
     The radar is the only input a cell changes. So each logic first flies the chunk
-    with a radar that sees nothing, and then the cells from the smallest radar up:
-    an encounter with an earlier flight that would have shown this cell's radar
-    exactly what it showed the radar it was flown with, at every decision time,
-    would fly that flight again, and is not flown. Only the others are (with sensor
-    noise, from other draws than ``fisra eval``'s, which flies whole chunks). An
-    encounter in which no aircraft that avoids has a radar flies once."""
+    with a radar that sees nothing, then the cells range by range: an encounter
+    with a flight at a smaller range (or blind) that would have shown this cell's
+    radar exactly what it showed the radar it was flown with, at every decision
+    time, would fly that flight again, and is not flown. The others of every field
+    of view at one range fly together, in one lock-step batch (each encounter with
+    its cell's radar), since the per-step cost is the decision's, shared by all.
+    Sensor noise is drawn otherwise than in ``fisra eval``. An encounter in which no
+    aircraft that avoids has a radar flies once."""
     baseline, base_runs = run_scenarios(scenarios, chunk=CHUNK)
     out = {}
     for logic in logics:
-        blind = replace(logic, radar=replace(logic.radar, range_m=0.0))
-        flights = {name: [f] for name, f in _fly(scenarios, blind, seed).items()}
-        for cell in sorted(cells, key=lambda c: (c.range_m, c.azimuth_deg, c.elevation_deg)):
-            lg = replace(logic, radar=cell.radar(logic.radar))
-            differs: dict[int, np.ndarray] = {}  # per Views, and so per radar flown with
-            for f in (f for fs in flights.values() for f in fs):
-                if id(f.views) not in differs:
-                    differs[id(f.views)] = f.views.differs(f.radar, lg.radar)
-            same = {name: next((f for f in fs if not differs[id(f.views)][f.index]), None)
-                    for name, fs in flights.items()}  # fmt: skip
-            flown = _fly([sc for sc in scenarios if same[sc.name] is None], lg, seed)
-            for name, f in flown.items():
-                flights[name].append(f)
-            results = [dict((same[sc.name] or flown[sc.name]).results) for sc in scenarios]
-            finish(results, scenarios, baseline, base_runs, lg.config)
-            out[(logic.label, cell)] = [{k: r[k] for k in _KEEP} for r in results]
+        blind = replace(logic.radar, range_m=0.0)
+        flights = {name: [f] for name, f in _fly([(blind, scenarios)], logic, seed)[0].items()}
+        for rng_m in sorted({c.range_m for c in cells}):
+            here = sorted((c for c in cells if c.range_m == rng_m), key=lambda c: c.fov)
+            radars = [c.radar(logic.radar) for c in here]
+            same = [_reuse(flights, radar) for radar in radars]
+            again = [[sc for sc in scenarios if s[sc.name] is None] for s in same]
+            flown = _fly(list(zip(radars, again, strict=True)), logic, seed)
+            for cell, radar, s, f in zip(here, radars, same, flown, strict=True):
+                results = [dict((s[sc.name] or f[sc.name]).results) for sc in scenarios]
+                finish(results, scenarios, baseline, base_runs, replace(logic, radar=radar).config)
+                out[(logic.label, cell)] = [{k: r[k] for k in _KEEP} for r in results]
+            for f in flown:
+                for name, flight in f.items():
+                    flights[name].append(flight)
     return out
+
+
+def _reuse(flights: dict[str, list[_Flight]], radar: RadarConfig) -> dict[str, _Flight | None]:
+    """Per encounter, an earlier flight that ``radar`` would have seen alike, or None."""
+    differs: dict[int, np.ndarray] = {}  # per Views, and so per radar flown with
+    for f in (f for fs in flights.values() for f in fs):
+        if id(f.views) not in differs:
+            differs[id(f.views)] = f.views.differs(f.radar, radar)
+    return {name: next((f for f in fs if not differs[id(f.views)][f.index]), None)
+            for name, fs in flights.items()}  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -115,17 +126,42 @@ class _Flight:
     radar: RadarConfig
 
 
-def _fly(scenarios: list[Scenario], logic: Logic, seed) -> dict[str, _Flight]:
-    if not scenarios:
-        return {}
-    results, runs = run_scenarios(scenarios, logic.factory(seed), record_fields=VIEW_FIELDS,
+_GEOMETRY = ("range_m", "azimuth_max_rad", "elevation_max_rad")
+
+
+def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
+         seed) -> list[dict[str, _Flight]]:  # fmt: skip
+    """Each group's encounters flown with its radar, all groups in one lock-step
+    batch: per group, its flights by scenario name. The radars may differ only in
+    range and field of view (their other fields are ``logic.radar``'s)."""
+    tagged, radar_of = [], {}
+    for k, (radar, scs) in enumerate(groups):
+        for sc in scs:  # one encounter may fly in several groups: a name per group
+            tag = f"{sc.name}\x00{k}"
+            tagged.append(replace(sc, name=tag))
+            radar_of[tag] = radar
+    out: list[dict[str, _Flight]] = [{} for _ in groups]
+    if not tagged:
+        return out
+    base = logic.config
+
+    def config(batch):  # each encounter's radar geometry, (E, 1, 1) against (E, A, A)
+        names = [sc.name for sc in batch.scenarios]
+        geo = {
+            f: np.array([getattr(radar_of[n], f) for n in names])[:, None, None] for f in _GEOMETRY
+        }
+        return replace(base, radar=replace(base.radar, **geo))
+
+    results, runs = run_scenarios(tagged, logic.factory(seed, config), record_fields=VIEW_FIELDS,
                                   chunk=CHUNK)  # fmt: skip
     where = {}
     for run in runs:
-        v = Views.of(run, logic.config.decision_period_s)
+        v = Views.of(run, base.decision_period_s)
         where |= {sc.name: (v, e) for e, sc in enumerate(run.batch.scenarios)}
-    return {sc.name: _Flight(r, *where[sc.name], logic.radar)
-            for sc, r in zip(scenarios, results, strict=True)}  # fmt: skip
+    for sc, r in zip(tagged, results, strict=True):
+        name, k = sc.name.split("\x00")
+        out[int(k)][name] = _Flight(r | {"scenario": name}, *where[sc.name], radar_of[sc.name])
+    return out
 
 
 # What ``Views.of`` reads of a flight besides what the metrics need.
