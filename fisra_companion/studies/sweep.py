@@ -3,10 +3,10 @@ radar range and field of view, for each logic (docs/sensors.md).
 
 Each cell is ``fisra eval`` with that radar: risk ratio, what was lost although
 some manoeuvre from the first detection would have avoided it, and the loss of
-well clear. Work that every cell shares is done once: each chunk of encounters
-is flown without avoidance once for all its cells, and an encounter in which no
-aircraft that avoids has a radar flies alike in every cell, so it is flown once
-per logic and its results stand in every cell.
+well clear. Work that every cell shares is done once (``sweep_chunk``): each
+chunk of encounters is flown without avoidance, and blind, once for all its
+cells; a cell reuses any earlier flight its radar would have seen alike
+(``Views``); and what is left to fly at one range flies in one batch.
 
 Pure but for ``write`` (the table, the JSON and the figures).
 """
