@@ -90,3 +90,23 @@ class Gcs:
 
     def close(self):
         self.conn.close()
+
+
+def wait_bound(*ports: int, timeout: float = 15.0) -> None:
+    """Until a process listens on each UDP port (a companion has started): what a
+    peer sends before that is lost. A fixed sleep raced a slow start (1.2 s here)."""
+    import socket
+
+    end = time.monotonic() + timeout
+    for port in ports:
+        while True:
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                break  # taken: it listens
+            finally:
+                s.close()
+            if time.monotonic() > end:
+                raise AssertionError(f"nothing listens on UDP port {port} after {timeout} s")
+            time.sleep(0.05)

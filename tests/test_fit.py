@@ -3,6 +3,7 @@ the measures, the fit, the profile file, and the SITL replaying the recording.""
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -57,6 +58,8 @@ def test_the_generic_model_is_not_like_the_arduplane(rec):
     assert rep["worst_judged_error"] > 0.5
 
 
+@pytest.mark.skipif(not os.environ.get("FISRA_LONG_TESTS"),
+                    reason="a full fit, about a minute: FISRA_LONG_TESTS=1 runs it")  # fmt: skip
 def test_fit_aircraft_reproduces_the_shipped_profile(tmp_path):
     """``fisra fit-aircraft`` on the recording gives the shipped file's limits and
     gains exactly: the fit is deterministic, and what ships is what it gives."""

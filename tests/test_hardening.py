@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 from conftest import SCENARIOS
-from mav import free_base_port, mav, mavutil, start
+from mav import free_base_port, mav, mavutil, start, wait_bound
 
 from fisra_companion.fasttime.metrics import NMAC, track_separation
 
@@ -60,7 +60,7 @@ def listening(tmp_path, *extra):
     port = free_base_port(1)
     log = tmp_path / "c.jsonl"
     p = companion(port, log, "--quiet", *extra)
-    time.sleep(1.0)
+    wait_bound(port)
     return p, Autopilot(port), log, port
 
 
@@ -201,7 +201,7 @@ def test_sigterm_mid_resolution_restores_the_mode_and_exits_within_2_s(tmp_path)
     base = free_base_port(2)
     logs = [tmp_path / f"c{k}.jsonl" for k in range(2)]
     procs = [companion(base + k, logs[k], "--quiet") for k in range(2)]
-    time.sleep(1.5)
+    wait_bound(base, base + 1)
     truth = tmp_path / "truth.csv"
     sitl = start(
         "fisra-sitl",
@@ -247,7 +247,7 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
     base = free_base_port(2)
     logs = [tmp_path / f"c{k}.jsonl" for k in range(2)]
     procs = [companion(base + k, logs[k], "--quiet", "--signing-key", key) for k in range(2)]
-    time.sleep(1.5)
+    wait_bound(base, base + 1)
     truth = tmp_path / "truth.csv"
     sitl = start("fisra-sitl", SCENARIOS / "paper-head-on.yaml", "--port", base, "--speedup", 10, "--truth", truth,
                  "--signing-key", key)  # fmt: skip
@@ -264,7 +264,7 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
     port = free_base_port(1)
     log = tmp_path / "u.jsonl"
     p = start("fisra-companion", "--udp", port, "--signing-key", key, "--log", log)
-    time.sleep(1.0)
+    wait_bound(port)
     ap = Autopilot(port)
     ap.heartbeat()
     ap.heartbeat()

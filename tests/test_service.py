@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 from conftest import DATA, SCENARIOS
-from mav import free_base_port, mav, mavutil, start
+from mav import free_base_port, mav, mavutil, start, wait_bound
 
 from fisra_companion.fasttime import metrics
 from fisra_companion.formats import trajectory
@@ -53,7 +53,8 @@ def _fly_once(scenario, tmp_path, speedup, companions, extra, proxy_for, sitl_ar
                 port = base + sc.n_aircraft + k
             logs[a.id] = tmp_path / f"{a.id}.jsonl"
             procs.append(start("fisra-companion", "--udp", port, "--log", logs[a.id], *extra))
-    time.sleep(1.5)
+    wait_bound(*(base + k if proxy_for != k else base + sc.n_aircraft + k
+                 for k, a in enumerate(sc.aircraft) if companions and a.avoidance))  # fmt: skip
     truth = tmp_path / "truth.csv"
     sitl = start(
         "fisra-sitl", scenario, "--port", base, "--speedup", speedup, "--truth", truth, *sitl_args
@@ -257,7 +258,7 @@ def test_the_pace_check_sees_a_companion_that_falls_behind():
     base = free_base_port(2)
     companions = [start("fisra-companion", "--udp", base + k) for k in range(2)]
     try:
-        time.sleep(1.5)
+        wait_bound(base, base + 1)
         sitl = start("fisra-sitl", SHORT, "--port", base, "--speedup", 10)
         time.sleep(3.0)
         companions[0].send_signal(signal.SIGSTOP)
