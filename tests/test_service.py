@@ -167,7 +167,7 @@ def test_both_equipped_head_on_no_collision_and_without_it_collides(tmp_path):
 
 
 def test_restore_auto_and_reach_target(tmp_path):
-    truth, events = fly(DATA / "scenarios" / "reach-target.yaml", tmp_path, speedup=20)
+    truth, events = fly(DATA / "scenarios" / "reach-target.yaml", tmp_path, speedup=10)
     assert not min_separation(truth)[1]
     sc = load_scenario(DATA / "scenarios" / "reach-target.yaml")
     for a in sc.aircraft:
