@@ -136,7 +136,7 @@ TRACE_BOUNDS = {"heading_deg": 20.0, "height_m": 7.0, "airspeed_mps": 1.6}
 
 
 def fly_recorded_commands(
-    rec: fit.Recording, tlog, profile: str, speedup: float = 10
+    rec: fit.Recording, tlog, profile: str, speedup: float = 20
 ) -> fit.Recording:
     """Fly the recorded command sequence in the bundled SITL (GUIDED, at the
     recorded vehicle-time offsets) and read the link's tlog as the recording was read."""
