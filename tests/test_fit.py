@@ -210,11 +210,9 @@ def judge_flight(rec: fit.Recording, flown: fit.Recording) -> tuple[float, dict[
     t = rec.t_s - rec.cmd_t_s[0]
     tf = flown.t_s - flown.cmd_t_s[0]
     on = lambda x: np.interp(t, tf, x)  # noqa: E731
-    diffs = {
-        "heading_deg": float(np.abs(on(flown.heading) - rec.heading).max() / DEG),
-        "height_m": float(np.abs(on(flown.height) - rec.height).max()),
-        "airspeed_mps": float(np.abs(on(flown.airspeed) - rec.airspeed).max()),
-    }
+    diffs = fit.residuals(
+        rec, fit.Trace(on(flown.heading), on(flown.roll), on(flown.height), on(flown.airspeed))
+    )
     return worst, diffs
 
 

@@ -146,6 +146,10 @@ def _position(node: Node, keys: set[str]) -> tuple[float, float, float]:
     return (node["north_m"].number(), node["east_m"].number(), -node["alt_m"].number())
 
 
+def _sensors(node: Node) -> tuple[str, ...]:
+    return tuple(s.string(list(SENSORS)) for s in node.get("sensors", ["radar"]).list())
+
+
 def _track(node: Node, origin: Origin | None, duration_s: float) -> Track:
     node.mapping({"file"})
     name = node["file"].string()
@@ -175,8 +179,6 @@ def _aircraft(node: Node, origin: Origin | None = None, duration_s: float = 0.0)
         except (FileFormatError, OSError) as exc:
             raise node["aircraft_profile"].error(str(exc)) from None
         base = base.with_profile(profile)
-    sensors_node = node.get("sensors", ["radar"])
-    sensors = tuple(s.string(list(SENSORS)) for s in sensors_node.list())
     spec = AircraftSpec(
         id=node["id"].string(),
         start_ned=_position(start, _START_KEYS),
@@ -185,7 +187,7 @@ def _aircraft(node: Node, origin: Origin | None = None, duration_s: float = 0.0)
         target_ned=_position(node["target"], _TARGET_KEYS),
         avoidance=node.get("avoidance", True).boolean(),
         adsb_out=node.get("adsb_out", True).boolean(),
-        sensors=sensors,
+        sensors=_sensors(node),
         v_opt_mps=node["v_opt_mps"].number(positive=True) if node.has("v_opt_mps") else None,
         sysid=node["sysid"].integer(minimum=1) if node.has("sysid") else None,
         v_min_mps=node.get("v_min_mps", base.v_min_mps).number(positive=True),
@@ -227,7 +229,6 @@ def _tracked(node: Node, origin: Origin | None, duration_s: float) -> AircraftSp
     track = _track(node["track"], origin, duration_s)
     pos, vel = tracks.sample(np.array([0.0]), track.t_s, track.ned)
     speed, psi, _ = tracks.attitude(vel)
-    sensors = tuple(s.string(list(SENSORS)) for s in node.get("sensors", ["radar"]).list())
     return AircraftSpec(
         id=node["id"].string(),
         start_ned=tuple(float(x) for x in pos[0]),
@@ -236,7 +237,7 @@ def _tracked(node: Node, origin: Origin | None, duration_s: float) -> AircraftSp
         target_ned=tuple(float(x) for x in track.ned[-1]),
         avoidance=False,
         adsb_out=node.get("adsb_out", True).boolean(),
-        sensors=sensors,
+        sensors=_sensors(node),
         sysid=node["sysid"].integer(minimum=1) if node.has("sysid") else None,
         # Wide enough that the model's clipping never binds: the track sets the state.
         v_min_mps=tracks.MIN_SPEED_MPS,
