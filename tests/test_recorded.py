@@ -31,6 +31,28 @@ def test_the_readers_read_records_and_readsb_traces():
     assert len(jet.t_s) == len(feet) and jet.alt_m.max() == pytest.approx(max(feet) * 0.3048)
 
 
+def test_the_readers_read_beast_captures_and_tlogs(tmp_path):
+    """The dump1090 sample (pyModeS decodes it; the 4th position has no velocity
+    within 5 s) and the ADS-B intruder ArduPlane forwarded in a real SITL flight."""
+    (airliner,) = recordings.read(RECORDED / "dump1090" / "sample_dump1090.bin")
+    assert airliner.icao24 == "48520a" and airliner.kind == "dump1090" and len(airliner.t_s) == 3
+    assert airliner.gs_mps == pytest.approx(395 * 0.514444, rel=1e-5)
+    assert airliner.alt_m == pytest.approx((38000 + 250) * 0.3048)
+    assert np.all((43.6 < airliner.lat_deg) & (airliner.lat_deg < 43.7))
+    tlog = DATA / "reference" / "arduplane" / "arduplane-gps.tlog"
+    (intruder,) = recordings.read(tlog)
+    assert intruder.icao24 == "c0ffee" and intruder.callsign == "INTRUDR1"
+    assert np.all(intruder.gs_mps == 25.0) and np.all(intruder.track_rad == pytest.approx(np.pi))
+    # Vehicle time, not the SITL's slow wall time: the positions move at the reported 25 m/s.
+    step = np.flatnonzero(np.diff(intruder.lat_deg))  # fixes that moved (repeats are stale)
+    a, b = step[0] + 1, step[-1] + 1
+    metres = (intruder.lat_deg[a] - intruder.lat_deg[b]) * 110_950
+    assert metres / (intruder.t_s[b] - intruder.t_s[a]) == pytest.approx(25.0, rel=0.05)
+    (tmp_path / "noise.bin").write_bytes(b"not beast")
+    with pytest.raises(FileFormatError, match=r"noise\.bin: expected a Beast capture"):
+        recordings.read(tmp_path / "noise.bin")
+
+
 def test_a_file_that_is_not_a_recording_is_a_one_line_error(tmp_path):
     p = tmp_path / "x.json"
     p.write_text('{"a": 1}')

@@ -25,6 +25,11 @@ def build_parser() -> Parser:
     )
     p.add_argument("--fis", metavar="FILE", help="FIS file (default: the shipped trained FIS)")
     p.add_argument("--config", metavar="FILE", help="YAML service configuration (docs/config.md)")
+    p.add_argument(
+        "--receiver", action="append", default=[], metavar="URL",
+        help="also read traffic from a local receiver: beast://HOST[:30005], sbs://HOST[:30003] "
+        "or gdl90://[ADDR][:4000] (repeatable; docs/receivers.md)",
+    )  # fmt: skip
     p.add_argument("--advisory", action="store_true", help="alert, but send no commands")
     p.add_argument("--log", metavar="FILE", help="append events as JSON lines")
     p.add_argument(
@@ -42,10 +47,15 @@ def _serve(args) -> int:
     from fisra_companion.formats.resources import config_path, shipped_fis
     from fisra_companion.service.app import Service
     from fisra_companion.service.config import load_config
+    from fisra_companion.service.receivers import parse_source
 
     logging.basicConfig(level=logging.WARNING if args.quiet else logging.INFO, stream=sys.stderr,
                         format="%(asctime)s fisra-companion %(levelname)s %(message)s")  # fmt: skip
     cfg = load_config(args.config)
+    try:
+        sources = tuple(parse_source(u) for u in (*cfg.receivers, *args.receiver))
+    except ValueError as exc:
+        raise UsageError(f"--receiver: {exc}") from None
     fis_path = Path(args.fis) if args.fis else shipped_fis()
     if not args.fis and fis_path == config_path("fis/manual.yaml"):
         logging.getLogger("fisra_companion.service").warning(
@@ -59,7 +69,8 @@ def _serve(args) -> int:
             raise UsageError(f"{opt}: {path}: the folder does not exist")
     try:
         service = Service(url, fis, cfg, advisory=args.advisory, log_path=args.log and Path(args.log),
-                          tlog_path=args.tlog and Path(args.tlog), signing_key=key, fis_name=fis_path.name)  # fmt: skip
+                          tlog_path=args.tlog and Path(args.tlog), signing_key=key, fis_name=fis_path.name,
+                          receivers=sources)  # fmt: skip
     except OSError as exc:
         raise UsageError(f"cannot open {url}: {exc.strerror or exc}") from None
 

@@ -144,13 +144,12 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _from_recordings(args: argparse.Namespace) -> int:
+    from fisra_companion.formats.recordings import PATTERNS
     from fisra_companion.studies import recorded
 
     if not 0.0 <= args.adsb_out <= 1.0:
         raise UsageError(f"--adsb-out: expected a fraction in [0, 1], got {args.adsb_out}")
-    files = expand_folders(args.from_recordings, "**/*.json*")
-    if not files:
-        raise UsageError("--from-recordings: no recording files (*.json, *.json.gz) found")
+    files = expand_folders(args.from_recordings, PATTERNS, "--from-recordings")
     try:
         paths = recorded.generate(files, args.count, args.seed, Path(args.out), args.prefix,
                                   adsb_out=args.adsb_out)  # fmt: skip
@@ -217,7 +216,8 @@ def add_parsers(sub) -> None:
                      help="fraction of the conflicts drawn exactly symmetric (no miss, equal speeds)")  # fmt: skip
     gen.add_argument("--from-recordings", nargs="+", metavar="PATH",
                      help="build encounters from recorded ADS-B traffic (JSON records, readsb "
-                          "traces; files or folders): the intruder flies a cut of a real track")  # fmt: skip
+                          "traces, Beast captures, tlogs; files or folders): the intruder flies "
+                          "a cut of a real track")  # fmt: skip
     gen.add_argument("--adsb-out", type=float, default=0.5, metavar="FRACTION",
                      help="with --from-recordings: fraction of intruders that broadcast ADS-B (default 0.5)")  # fmt: skip
     gen.set_defaults(func=_generate)

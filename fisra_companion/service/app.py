@@ -26,6 +26,7 @@ from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.decision.avoidance import Avoidance
 from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.fis import FIS
+from fisra_companion.formats.adsb import Report
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.events import Counters, Reporter, ThreatReports, threat_id, track_name
 from fisra_companion.service.link import Link
@@ -36,6 +37,7 @@ from fisra_companion.service.ownship import (
     PositionStatus,
 )
 from fisra_companion.service.profiles import Profile, Resolution
+from fisra_companion.service.receivers import Receiver, Source
 from fisra_companion.service.streams import Streams
 from fisra_companion.service.tlog import Tlog
 from fisra_companion.service.traffic import TrafficTable
@@ -48,9 +50,10 @@ _AUTOPILOT_TYPES = {mav.MAV_TYPE_FIXED_WING, mav.MAV_TYPE_GENERIC, mav.MAV_TYPE_
 class Service:
     def __init__(self, url: str, fis: FIS, cfg: ServiceConfig = ServiceConfig(), advisory: bool = False,
                  log_path: Path | None = None, tlog_path: Path | None = None, signing_key: bytes | None = None,
-                 fis_name: str = "", conn=None):  # fmt: skip
+                 fis_name: str = "", conn=None, receivers: tuple[Source, ...] = ()):  # fmt: skip
         """``url``: a pymavlink connection string; or ``conn``, a connection made
-        elsewhere (``fisra replay`` passes one that only sinks what is sent)."""
+        elsewhere (``fisra replay`` passes one that only sinks what is sent).
+        ``receivers``: local traffic sources besides ADSB_VEHICLE (``service.receivers``)."""
         self.cfg = cfg
         self.advisory = advisory
         self.fis_name = fis_name
@@ -95,6 +98,8 @@ class Service:
         self.threat_reports = ThreatReports(self.report, lambda msg: self.send(msg))
         self.stats_written_s = time.monotonic()
         self.candidates: dict = {}
+        self.receivers = [Receiver(src, self.on_report, self.counters.reject, self.own.lat_lon)
+                          for src in receivers]  # fmt: skip
 
     # --- output ---------------------------------------------------------------------------
 
@@ -278,11 +283,22 @@ class Service:
             self.send(mav.MAVLink_timesync_message(time.monotonic_ns(), m.ts1))
 
     def _on_adsb_vehicle(self, m, now: float) -> None:
-        why = self.traffic.adsb(m, self.own, self.home_amsl_m)
+        self._tally("ADSB_VEHICLE", self.traffic.adsb(m, self.own, self.home_amsl_m))
+
+    def on_report(self, rep: Report) -> None:
+        """A report from a local receiver: validated as ADSB_VEHICLE is."""
+        try:
+            why = self.traffic.report(rep, self.own, self.home_amsl_m)
+        except (ValueError, OverflowError) as exc:  # absurd values: count, never crash
+            why = type(exc).__name__
+        self._tally(rep.source, why)
+
+    def _tally(self, source: str, why: str | None) -> None:
+        """Count a rejected traffic report and the table's field-level notes."""
         if why:
-            self.counters.reject(f"ADSB_VEHICLE: {why}")
+            self.counters.reject(f"{source}: {why}")
         for note in self.traffic.notes:
-            self.counters.reject(f"ADSB_VEHICLE: {note}")
+            self.counters.reject(f"{source}: {note}")
         self.traffic.notes.clear()
 
     def _on_obstacle_distance_3d(self, m, now: float) -> None:
@@ -372,6 +388,7 @@ class Service:
         log.warning("fisra-companion running (FIS %s, %s profile%s)", self.fis_name, self.cfg.profile,
                     ", advisory only" if self.advisory else "")  # fmt: skip
         next_tick = 0.0
+        tasks = [asyncio.ensure_future(r.run()) for r in self.receivers]
         try:
             while not stop.is_set():
                 now = time.monotonic()
@@ -392,6 +409,8 @@ class Service:
                                    return_when=asyncio.FIRST_COMPLETED)  # fmt: skip
                 stopper.cancel()
         finally:
+            for task in tasks:
+                task.cancel()
             if fd is not None:
                 loop.remove_reader(fd)
             self.profile.release()

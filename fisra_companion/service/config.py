@@ -61,6 +61,9 @@ class ServiceConfig:
     retake_after_override: bool = (
         False  # re-take control in the same conflict after the pilot took it
     )
+    # Local traffic receivers besides ADSB_VEHICLE: beast://HOST[:30005], sbs://HOST[:30003],
+    # gdl90://[ADDR][:4000] (docs/receivers.md).
+    receivers: tuple[str, ...] = ()
     guided_mode: int = 15  # ArduPlane GUIDED
     px4_offboard_mode: int = 6 << 16  # PX4 custom mode (HEARTBEAT encoding): main mode OFFBOARD
 
@@ -98,6 +101,16 @@ def load_config(path: str | Path | None) -> ServiceConfig:
 
 
 def _value(node: Node, key: str, default):
+    if key == "receivers":
+        from fisra_companion.service.receivers import parse_source
+
+        out = []
+        for item in node.list():
+            try:
+                out.append(str(parse_source(item.string())))
+            except ValueError as exc:
+                raise item.error(str(exc)) from None
+        return tuple(out)
     if key in _CHOICES:
         return node.string(_CHOICES[key])
     if isinstance(default, bool):

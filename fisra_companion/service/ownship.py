@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fisra_companion.core.dynamics import State
-from fisra_companion.core.geo import Origin, geodetic_to_ned
+from fisra_companion.core.geo import Origin, geodetic_to_ned, ned_to_geodetic
 
 # EKF_STATUS_REPORT (ArduPilot) and ESTIMATOR_STATUS (PX4) share these bits.
 POS_HORIZ_ABS = 16  # EKF_POS_HORIZ_ABS / ESTIMATOR_POS_HORIZ_ABS
@@ -150,6 +150,13 @@ class Ownship:
 
     def position_ned(self) -> np.ndarray:
         return np.array([self.north_m, self.east_m, -self.alt_m])
+
+    def lat_lon(self) -> tuple[float, float] | None:
+        """Where the ownship is [deg], once it has a fix."""
+        if self.origin is None:
+            return None
+        lat, lon, _ = ned_to_geodetic(self.origin, self.north_m, self.east_m, 0.0)
+        return float(lat), float(lon)
 
 
 def _jump_limit(v_max_mps: float, dt_s: float) -> float:

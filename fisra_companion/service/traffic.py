@@ -20,6 +20,7 @@ from pymavlink.dialects.v20 import ardupilotmega as mav
 
 from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.core.sensing import alpha_beta, frd_to_ned, radar_track_kept
+from fisra_companion.formats.adsb import Report
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
 
@@ -99,31 +100,47 @@ class TrafficTable:
         flags = m.flags
         if not flags & mav.ADSB_FLAGS_VALID_COORDS:
             return "coordinates flagged invalid"
-        lat, lon = m.lat / 1e7, m.lon / 1e7
-        if not (-90 <= lat <= 90 and -180 <= lon <= 180) or (lat == 0 and lon == 0):
-            return "lat/lon out of range"
         if m.tslc > self.cfg.adsb_max_age_s:
             return "report too old (tslc)"
-        if own.origin is None:
-            return "no ownship fix yet"
-        if m.ICAO_address == self.cfg.own_icao:
-            return "the ownship's own ICAO address"
-        n, e, _ = geodetic_to_ned(own.origin, lat, lon, 0.0)
-        alt_ok = bool(flags & mav.ADSB_FLAGS_VALID_ALTITUDE) and home_amsl_m is not None
-        alt = (m.altitude / 1000.0 - home_amsl_m) if alt_ok else own.alt_m
-        if alt_ok and (abs(m.altitude) >= 2**31 - 1 or abs(alt) > 20000):
-            self.notes.append("altitude not plausible: taken as co-altitude")
-            alt = own.alt_m  # unknown height: the conservative assumption
+        alt = m.altitude / 1000.0 if flags & mav.ADSB_FLAGS_VALID_ALTITUDE else None
         vel = None
         if flags & mav.ADSB_FLAGS_VALID_VELOCITY and flags & mav.ADSB_FLAGS_VALID_HEADING:
             spd, hdg = m.hor_velocity / 100.0, math.radians(m.heading / 100.0)
-            if spd <= _MAX_SPEED_MPS and abs(m.ver_velocity) < 32767 and m.heading < 36000:
-                vel = np.array([spd * math.cos(hdg), spd * math.sin(hdg), -m.ver_velocity / 100.0])
+            if abs(m.ver_velocity) < 32767 and m.heading < 36000:
+                vel = (spd * math.cos(hdg), spd * math.sin(hdg), -m.ver_velocity / 100.0)
             else:
                 self.notes.append("velocity not plausible: estimated from positions")
+        rep = Report(int(m.ICAO_address), m.lat / 1e7, m.lon / 1e7, alt, vel, 0.0, "mavlink")
+        return self.report(rep, own, home_amsl_m, age_s=float(m.tslc))
+
+    def report(self, rep: Report, own: Ownship, home_amsl_m: float | None,
+               age_s: float = 0.0) -> str | None:  # fmt: skip
+        """One ADS-B position, from ADSB_VEHICLE or a local receiver, ``age_s`` old;
+        returns why it was rejected, or None. One address is one track whatever
+        source reports it (``_adsb_key``)."""
+        lat, lon = rep.lat_deg, rep.lon_deg
+        if not (-90 <= lat <= 90 and -180 <= lon <= 180) or (lat == 0 and lon == 0):
+            return "lat/lon out of range"  # (NaN fails every comparison)
+        if own.origin is None:
+            return "no ownship fix yet"
+        if rep.icao == self.cfg.own_icao:
+            return "the ownship's own ICAO address"
+        n, e, _ = geodetic_to_ned(own.origin, lat, lon, 0.0)
+        alt = own.alt_m  # unknown height: the conservative assumption
+        if rep.alt_amsl_m is not None and home_amsl_m is not None:
+            alt = rep.alt_amsl_m - home_amsl_m
+            if not abs(alt) <= 20000:
+                self.notes.append("altitude not plausible: taken as co-altitude")
+                alt = own.alt_m
+        vel = None
+        if rep.vel_ned is not None:
+            vel = np.array(rep.vel_ned, dtype=float)
+            if not (math.hypot(vel[0], vel[1]) <= _MAX_SPEED_MPS and abs(vel[2]) < 327.67):
+                self.notes.append("velocity not plausible: estimated from positions")
+                vel = None
         pos = np.array([float(n), float(e), -alt])
         if vel is not None:
-            pos = pos + vel * m.tslc  # the report is tslc seconds old
+            pos = pos + vel * age_s  # the report is age_s seconds old
         rel = pos - own.position_ned()
         if (
             math.hypot(rel[0], rel[1]) < 20
@@ -132,7 +149,7 @@ class TrafficTable:
         ):
             return "a report of the ownship itself"
         t = own.vehicle_time_s
-        self._filter(self._adsb_key(int(m.ICAO_address), pos, t), pos, t, vel)
+        self._filter(self._adsb_key(rep.icao, pos, t), pos, t, vel)
         self._bound(own)
         return None
 
