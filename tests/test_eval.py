@@ -57,7 +57,7 @@ def test_intruder_outside_radar_fov_is_seen_only_by_adsb():
     for radar, adsb, expect in [(True, False, False), (False, True, True), (True, True, True)]:
         sensors = SimulatedSensors(np.full((1, 2), radar), np.full((1, 2), adsb), active, active,
                                    RadarConfig(), AdsbConfig(), seed=0)  # fmt: skip
-        _, _, seen = sensors.perceive(0.0, state(400.0))
+        _, _, seen, _ = sensors.perceive(0.0, state(400.0))
         assert bool(seen[0, 0, 1]) is expect, (radar, adsb)
     # And straight ahead the radar alone sees it.
     sensors = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0)
@@ -80,7 +80,7 @@ def test_tracks_coast_for_the_timeout_then_are_dropped():
                              track_timeout_s=5.0)  # fmt: skip
     for t in (0.0, 0.1):  # dead ahead, coming south: two points give its velocity
         assert radar.perceive(t, state(400.0 - 20.0 * t, 0.0))[2][0, 0, 1]
-    pos, _, seen = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
+    pos, _, seen, _ = radar.perceive(3.0, state(340.0, 600.0))  # now 60 deg+ off the nose
     assert seen[0, 0, 1]
     assert pos[0, 0, 1, :2] == pytest.approx([340.0, 0.0])  # where it would be by now
     assert not radar.perceive(5.5, state(290.0, 600.0))[2][0, 0, 1]  # 5.5 s unseen: dropped
@@ -101,7 +101,7 @@ def test_adsb_reports_arrive_late_and_are_extrapolated():
         p_n=[[0.0, 1000.0]], p_e=0.0, p_d=-300.0, v_a=20.0, psi=0.0, gamma=0.0, phi=0.0, phi_dot=0.0
     )
     assert not sensors.perceive(0.0, s)[2][0, 0, 1]  # the t=0 report has not arrived yet
-    pos, _vel, seen = sensors.perceive(0.6, s)  # 0.6 s old: extrapolated 12 m north
+    pos, _vel, seen, _ = sensors.perceive(0.6, s)  # 0.6 s old: extrapolated 12 m north
     assert seen[0, 0, 1] and pos[0, 0, 1, 0] == pytest.approx(1012.0)
 
 

@@ -38,7 +38,7 @@ def test_the_readers_read_beast_captures_and_tlogs(tmp_path):
     assert airliner.icao24 == "48520a" and airliner.kind == "dump1090" and len(airliner.t_s) == 3
     assert airliner.gs_mps == pytest.approx(395 * 0.514444, rel=1e-5)
     assert airliner.alt_m == pytest.approx((38000 + 250) * 0.3048)
-    assert np.all((43.6 < airliner.lat_deg) & (airliner.lat_deg < 43.7))
+    assert np.all((airliner.lat_deg > 43.6) & (airliner.lat_deg < 43.7))
     tlog = DATA / "reference" / "arduplane" / "arduplane-gps.tlog"
     (intruder,) = recordings.read(tlog)
     assert intruder.icao24 == "c0ffee" and intruder.callsign == "INTRUDR1"

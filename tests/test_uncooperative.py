@@ -118,7 +118,7 @@ def test_radar_track_out_of_view_is_coasted_until_the_radar_could_see_it():
     # The ownship now heads west: the intruder (and its prediction) is off the right wing,
     # then behind. The radar cannot see it there, so the prediction is kept.
     for t in (10.0, 30.0, 59.0):
-        pos, vel, seen = radar.perceive(t, _pair_state(400.0 - 20.0 * t, 0.0, -np.pi / 2))
+        pos, vel, seen, _ = radar.perceive(t, _pair_state(400.0 - 20.0 * t, 0.0, -np.pi / 2))
         assert seen[0, 0, 1], t
         assert pos[0, 0, 1, :2] == pytest.approx([400.0 - 20.0 * t, 0.0])
         assert vel[0, 0, 1, :2] == pytest.approx([-20.0, 0.0], abs=1e-9)

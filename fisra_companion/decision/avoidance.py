@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from fisra_companion.core import turns
 from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.geometry import relative
@@ -58,12 +59,22 @@ class Avoidance:
         int_vel: np.ndarray,
         seen: np.ndarray,
         fis_lane: np.ndarray | None = None,
+        int_rate: np.ndarray | None = None,
     ) -> Decision:
         """One decision cycle. Shapes: own fields (N,), intruders (N, K, 3), seen (N, K).
         ``fis_lane`` (N,) maps each ownship to its parameter lane when the FIS has
-        per-lane parameters of shape (L,)."""
+        per-lane parameters of shape (L,). ``int_rate`` (N, K): each intruder's turn
+        rate [rad/s]; a turning one is also checked on the hypotheses that it keeps
+        turning (``core.turns``), the worst counting."""
         own_pos = np.stack([own.p_n, own.p_e, own.p_d], -1)
         own_vel = own.velocity_ned()
+        k = int_pos.shape[1]
+        ghosts = int_rate is not None and bool(
+            (seen & (np.abs(int_rate) >= turns.MIN_RATE_RAD_S)).any()
+        )
+        if ghosts:  # only then: with none, the decision is the straight-line one exactly
+            int_pos, int_vel, seen = turns.with_hypotheses(own_pos, own_vel, int_pos, int_vel,
+                                                           int_rate, seen)  # fmt: skip
         rel = relative(own_pos[:, None], own_vel[:, None], int_pos, int_vel)  # (N, K)
         level = np.where(seen, self.detector.level(rel), 0)
         desired_vel = command_velocity(
@@ -80,6 +91,8 @@ class Avoidance:
                             int_vel, fis_lane)  # fmt: skip
             raw, chosen = self._resolve(sit)
         out = self.state.step(threatened, raw, desired, limits)
+        if ghosts:  # a hypothesis speaks for its intruder
+            level, chosen = turns.fold(level, k), np.where(chosen >= 0, chosen % k, -1)
         return Decision(out, self.state.avoiding.copy(), level, chosen)
 
     def _resolve(self, sit: Situation) -> tuple[Command, np.ndarray]:

@@ -59,12 +59,13 @@ class EncounterController:
     def __call__(self, t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
         if t_s >= self.next_decision_s - 1e-9:
             self.next_decision_s += self.cfg.decision_period_s
-            int_pos, int_vel, seen = self.sensors.perceive(t_s, state)
+            int_pos, int_vel, seen, rate = self.sensors.perceive(t_s, state)
             flat = State(**{k: _flat(v) for k, v in vars(state).items()})
             dh_t = follower.height_to_target(flat, _flat(self.batch.targets_ned))
             d = self.avoidance.decide(
                 flat, Command(*(_flat(getattr(desired, f)) for f in ("psi_c", "h_c", "va_c"))), dh_t,
                 self.limits, self.equipped, _flat(int_pos), _flat(int_vel), _flat(seen), self.fis_lane,
+                _flat(rate),
             )  # fmt: skip
             shape = self.batch.shape
             self.held = Command(

@@ -7,7 +7,9 @@ noise, tracked as the service tracks it: the velocity is estimated from the
 successive positions by the same alpha-beta filter (``sensing.alpha_beta``).
 ADS-B (``adsb`` receivers, ``adsb_out`` targets): one report per ``period_s``,
 ``latency_s`` late, with position noise and dropout, extrapolated with its
-reported velocity. Radar wins where both see.
+reported velocity. Radar wins where both see. Each track's turn rate is
+filtered from its successive velocities (``turns.turn_rate``), as the service's
+traffic table does.
 
 As in the service's traffic table, a track is extrapolated from its last
 update until ``track_timeout_s`` has passed without one, and an ADS-B target
@@ -30,6 +32,7 @@ from fisra_companion.core.sensing import (
     radar_measure,
     radar_track_kept,
 )
+from fisra_companion.core.turns import turn_rate
 
 
 class SimulatedSensors:
@@ -49,15 +52,18 @@ class SimulatedSensors:
         self.last_pos = np.zeros((*shape, 3))
         self.last_vel = np.zeros((*shape, 3))
         self.last_t = np.full(shape, -np.inf)
+        self.last_rate = np.zeros(shape)  # turn rate shown by the ADS-B reports [rad/s]
         pairs = (*shape, shape[1])  # [e, i, j]: what i's radar last measured of j
         self.radar_pos = np.zeros((*pairs, 3))
         self.radar_vel = np.zeros((*pairs, 3))
         self.radar_t = np.full(pairs, -np.inf)
         self.radar_updates = np.zeros(pairs, int)
+        self.radar_rate = np.zeros(pairs)
 
     def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, ...]:
-        """Perceived intruder positions and velocities (E, A, A, 3) and ``seen``
-        (E, A, A): entry [e, i, j] is what aircraft i perceives of aircraft j."""
+        """Perceived intruder positions and velocities (E, A, A, 3), ``seen`` and
+        turn rates [rad/s] (E, A, A): entry [e, i, j] is what aircraft i perceives
+        of aircraft j."""
         pos = np.stack([s.p_n, s.p_e, s.p_d], -1)
         vel = s.velocity_ned()
         a = self.adsb
@@ -70,6 +76,8 @@ class SimulatedSensors:
             self.next_report_s += a.period_s
         while self.queue and self.queue[0][0] + a.latency_s <= t_s + 1e-9:  # ... and arrived
             t_rep, p, v, valid = self.queue.popleft()
+            rate = turn_rate(self.last_vel, v, t_rep - self.last_t, self.last_rate)
+            self.last_rate = np.where(valid, rate, self.last_rate)
             self.last_pos = np.where(valid[..., None], p, self.last_pos)
             self.last_vel = np.where(valid[..., None], v, self.last_vel)
             self.last_t = np.where(valid, t_rep, self.last_t)
@@ -107,6 +115,9 @@ class SimulatedSensors:
         self.radar_vel = np.where(
             restart[..., None], 0.0, np.where(update, new_vel, self.radar_vel)
         )
+        rate = turn_rate(self.radar_vel, new_vel, radar_age, self.radar_rate)
+        tracked = update[..., 0] & (self.radar_updates > 1)  # a velocity to turn from
+        self.radar_rate = np.where(tracked, rate, np.where(update[..., 0], self.radar_rate, 0.0))
         self.radar_updates = np.where(restart, 1, self.radar_updates + update[..., 0])
         self.radar_t = np.where(radar_seen, t_s, self.radar_t)
         radar_age = t_s - self.radar_t
@@ -120,4 +131,5 @@ class SimulatedSensors:
         by_adsb = (adsb_seen & ~radar_seen)[..., None]
         int_pos = np.where(by_adsb, adsb_pos[:, None], coasted)
         int_vel = np.where(by_adsb, self.last_vel[:, None], self.radar_vel)
-        return int_pos, int_vel, seen
+        int_rate = np.where(by_adsb[..., 0], self.last_rate[:, None], self.radar_rate)
+        return int_pos, int_vel, seen, int_rate

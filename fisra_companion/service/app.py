@@ -312,7 +312,7 @@ class Service:
         own, t = self.own, self.own.vehicle_time_s
         self.counters.decisions += 1
         self.traffic.expire(t, own)
-        keys, pos, vel = self.traffic.arrays(t)
+        keys, pos, vel, rate = self.traffic.arrays(t)
         state = own.state()
         h = own.alt_m
         if own.target_ne is not None:
@@ -325,6 +325,7 @@ class Service:
         seen = np.ones((1, len(keys)), bool)
         d = self.avoidance.decide(
             state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen,
+            int_rate=rate,
         )  # fmt: skip
         self.last_decision = (keys, pos, d)
         avoiding = bool(d.avoiding[0])

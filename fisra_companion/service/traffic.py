@@ -20,6 +20,7 @@ from pymavlink.dialects.v20 import ardupilotmega as mav
 
 from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.core.sensing import alpha_beta, frd_to_ned, radar_track_kept
+from fisra_companion.core.turns import turn_rate
 from fisra_companion.formats.adsb import Report
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
@@ -39,6 +40,7 @@ class Track:
     t_s: float  # vehicle time of the position
     updates: int = 1
     velocity_reported: bool = False
+    turn_rate: float = 0.0  # [rad/s], right positive (``core.turns``)
 
     def at(self, t_s: float) -> np.ndarray:
         return self.pos + self.vel * (t_s - self.t_s)
@@ -64,6 +66,7 @@ class TrafficTable:
         if dt <= 1e-3:  # the same instant again: take the newer position
             tr.pos = z
             return tr
+        prev_vel = tr.vel
         if reported_vel is not None:
             tr.pos, tr.vel, tr.velocity_reported = z, reported_vel, True
         else:
@@ -76,6 +79,9 @@ class TrafficTable:
                 tr.vel = np.zeros(3)
                 tr.pos, tr.updates = z, 0
                 self.jumps += 1
+        # From the third point on, a radar track's velocity is its filter's, not a first guess.
+        if reported_vel is not None or tr.updates >= 2:
+            tr.turn_rate = float(turn_rate(prev_vel, tr.vel, dt, tr.turn_rate))
         tr.t_s = t_s
         tr.updates += 1
         return tr
@@ -208,13 +214,13 @@ class TrafficTable:
         for key in stale:
             del self.tracks[key]
 
-    def arrays(self, t_s: float) -> tuple[list, np.ndarray, np.ndarray]:
-        """(keys, positions (1, K, 3) at t_s, velocities (1, K, 3))."""
+    def arrays(self, t_s: float) -> tuple[list, np.ndarray, np.ndarray, np.ndarray]:
+        """(keys, positions (1, K, 3) at t_s, velocities (1, K, 3), turn rates (1, K))."""
         keys = list(self.tracks)
         if not keys:
-            return keys, np.zeros((1, 0, 3)), np.zeros((1, 0, 3))
+            return keys, np.zeros((1, 0, 3)), np.zeros((1, 0, 3)), np.zeros((1, 0))
         tracks = list(self.tracks.values())
         vel = np.array([tr.vel for tr in tracks])
         age = t_s - np.array([tr.t_s for tr in tracks])
         pos = np.array([tr.pos for tr in tracks]) + vel * age[:, None]  # Track.at, for all
-        return keys, pos[None], vel[None]
+        return keys, pos[None], vel[None], np.array([[tr.turn_rate for tr in tracks]])
