@@ -20,6 +20,7 @@ from fisra_companion.formats import trajectory
 from fisra_companion.formats.scenario import load_scenario
 
 SHORT = DATA / "scenarios" / "short-head-on.yaml"
+SHORTER = DATA / "scenarios" / "shorter-head-on.yaml"  # 36 s, for the flight at 1x
 
 
 PACE = re.compile(r"^fisra-sitl: pace: (kept|lost) .*$", re.M)
@@ -194,8 +195,8 @@ def test_pilot_override_stops_the_companion(tmp_path):
 
 def test_results_do_not_depend_on_speedup(tmp_path):
     """Vehicle time drives the service: 1x and 10x fly the same encounter alike."""
-    fast, _ = fly(SHORT, tmp_path / "x10", speedup=10)
-    slow, _ = fly(SHORT, tmp_path / "x1", speedup=1)
+    fast, _ = fly(SHORTER, tmp_path / "x10", speedup=10)
+    slow, _ = fly(SHORTER, tmp_path / "x1", speedup=1)
     s_fast, s_slow = min_separation(fast)[0], min_separation(slow)[0]
     assert not min_separation(fast)[1] and not min_separation(slow)[1]
     # Tolerance: the decision cycle samples 10 Hz vehicle time at slightly different

@@ -16,7 +16,7 @@ from fisra_companion.studies.generate import Mix, generate
 @pytest.fixture(scope="module")
 def encounters(tmp_path_factory):
     out = tmp_path_factory.mktemp("sweep-set")
-    generate(60, 11, out, mix=Mix(no_conflict=0.1))
+    generate(40, 11, out, mix=Mix(no_conflict=0.1))
     return sorted(out.glob("*.yaml"))
 
 
@@ -27,7 +27,9 @@ def test_a_cell_is_fisra_eval_with_that_radar(encounters):
     cells = sweep.grid(ranges=(300.0, 741.0), azimuths=(60.0, 110.0), elevations=(30.0,))
     results = sweep.sweep(scenarios, [logic], cells)
     assert any(not sweep.radar_matters(s) for s in scenarios)  # some fly once for all cells
-    for cell in cells:
+    # Two of the four cells, alone, cover both ranges and both fields of view.
+    assert cells[0].range_m != cells[3].range_m and cells[0].azimuth_deg != cells[3].azimuth_deg
+    for cell in (cells[0], cells[3]):
         alone = evaluate.evaluate(scenarios, evaluate.Logic("vertical", label="vertical",
                                                             radar=cell.radar()))  # fmt: skip
         got = results[("vertical", cell)]

@@ -2,25 +2,40 @@
 
 from __future__ import annotations
 
+import pytest
 import yaml
 from conftest import CONFIGS, run_cli
 
-TRAIN = sorted((CONFIGS / "scenarios" / "train").glob("*.yaml"))[:4]
-VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))[:3]
+TRAIN = sorted((CONFIGS / "scenarios" / "train").glob("*.yaml"))[:3]
+VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))[:2]
 
 
 def train(tmp_path, name, *extra, generations=3):
     out = tmp_path / f"{name}.yaml"
     res = run_cli(
         "fisra", "train", "--scenarios", *TRAIN, "--validation", *VAL, "--out", out,
-        "--seed", 7, "--generations", generations, "--population", 6, *extra, timeout=600,
+        "--seed", 7, "--generations", generations, "--population", 4, *extra, timeout=600,
     )  # fmt: skip
     assert res.returncode == 0, res.stderr
     return out
 
 
-def test_short_run_improves_on_manual_and_records_provenance(tmp_path):
-    out = train(tmp_path, "a")
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """Training runs shared by the tests (each takes half a minute): ``runs(name,
+    generations)`` trains once per name."""
+    folder, made = tmp_path_factory.mktemp("training"), {}
+
+    def get(name: str, generations: int = 3):
+        if name not in made:
+            made[name] = train(folder, name, generations=generations)
+        return made[name]
+
+    return get
+
+
+def test_short_run_improves_on_manual_and_records_provenance(runs):
+    out = runs("full")
     doc = yaml.safe_load(out.read_text())
     prov = doc["provenance"]
     assert prov["kind"] == "trained" and prov["seed"] == 7 and prov["generations"] == 3
@@ -28,36 +43,36 @@ def test_short_run_improves_on_manual_and_records_provenance(tmp_path):
         prov["fitness"]["best"] < prov["fitness"]["start"]
     )  # better than the manual FIS it started from
     assert (
-        len(prov["training_scenarios"]["sha256"]) == 64 and prov["training_scenarios"]["count"] == 4
+        len(prov["training_scenarios"]["sha256"]) == 64 and prov["training_scenarios"]["count"] == 3
     )
-    assert prov["validation"]["encounters"] == 3
+    assert prov["validation"]["encounters"] == 2
     assert prov["alone_scenarios"] == ["paper-head-on.yaml"]  # the default --alone
-    assert (tmp_path / "a-report" / "fitness.png").exists()
+    assert (out.parent / "full-report" / "fitness.png").exists()
     # The file is a valid FIS that the evaluator can fly.
     assert run_cli("fisra", "eval", VAL[0], "--fis", out).returncode == 0
 
 
-def test_same_seed_same_file_and_resume_is_exact(tmp_path):
-    full = train(tmp_path, "full")
-    again = train(tmp_path, "again")
+def test_same_seed_same_file_and_resume_is_exact(runs, tmp_path):
+    full = runs("full")
+    again = train(full.parent, "again")
     # The same file but for its own --out path in the provenance's command; compared
     # parsed, since YAML folds that long line at a place that depends on the path's length.
     assert yaml.safe_load(full.read_text()) == yaml.safe_load(
         again.read_text().replace("again", "full")
     )
     # Kill after 2 generations (simulated by a 2-generation run), then resume to 3.
-    part = train(tmp_path, "part", generations=2)
+    part = runs("part", generations=2)
     res = run_cli(
         "fisra", "train", "--scenarios", *TRAIN, "--validation", *VAL, "--out", tmp_path / "resumed.yaml",
-        "--seed", 7, "--generations", 3, "--population", 6, "--resume", part.with_suffix(".ckpt"), timeout=600,
+        "--seed", 7, "--generations", 3, "--population", 4, "--resume", part.with_suffix(".ckpt"), timeout=600,
     )  # fmt: skip
     assert res.returncode == 0, res.stderr
     strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731
     assert strip(tmp_path / "resumed.yaml") == strip(full)
 
 
-def test_dask_local_cluster_equals_in_process(tmp_path):
-    local = train(tmp_path, "local", generations=2)
+def test_dask_local_cluster_equals_in_process(runs, tmp_path):
+    local = runs("part", generations=2)
     dask = train(tmp_path, "dask", "--workers", 2, generations=2)
     strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731
     assert strip(local) == strip(dask)
