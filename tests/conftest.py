@@ -34,3 +34,16 @@ def run_cli(name: str, *args, input: str | None = None, timeout: float = 120, cw
         timeout=timeout,
         cwd=cwd,
     )
+
+
+# Tests that fly real processes (the SITL, companions, MAVSDK) keep their pace only
+# with a core to themselves: under ``pytest -n 2`` (pyproject's addopts) they all run
+# on one worker, one at a time, while the other runs the in-process tests.
+_LIVE = {"test_cli", "test_fit", "test_hardening", "test_px4", "test_receivers", "test_replay",
+         "test_service", "test_sitl", "test_tracks"}  # fmt: skip
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if item.module.__name__ in _LIVE:
+            item.add_marker(pytest.mark.xdist_group("live"))
