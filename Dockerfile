@@ -1,6 +1,8 @@
 # The companion service image: runtime dependencies only, non-root.
 #   docker build -t fisra-companion .
 #   docker run --rm -p 14550:14550/udp fisra-companion
+# With a GDL90 receiver on the network, or readsb on the host (docs/receivers.md):
+#   docker run --rm --network host fisra-companion --udp 14550 --receiver gdl90:// --receiver beast://127.0.0.1
 FROM python:3.11-slim
 
 ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1
@@ -20,6 +22,6 @@ RUN pip install . \
 RUN useradd --system --uid 10001 --home-dir /nonexistent --shell /usr/sbin/nologin fisra
 USER fisra
 
-EXPOSE 14550/udp
+EXPOSE 14550/udp 4000/udp
 ENTRYPOINT ["fisra-companion"]
 CMD ["--udp", "14550"]
