@@ -37,13 +37,31 @@ def run_cli(name: str, *args, input: str | None = None, timeout: float = 120, cw
 
 
 # Tests that fly real processes (the SITL, companions, MAVSDK) keep their pace only
-# with a core to themselves: under ``pytest -n 2`` (pyproject's addopts) they all run
-# on one worker, one at a time, while the other runs the in-process tests.
+# with the CPU they need. Under ``pytest -n auto`` (pyproject's addopts) they run one
+# at a time on one worker, and the in-process tests on another, whose priority is
+# lowered so that it takes only what the live ones leave (measured: at equal priority
+# the companions lost pace at 10x and at 5x).
 _LIVE = {"test_cli", "test_fit", "test_hardening", "test_px4", "test_receivers", "test_replay",
          "test_service", "test_sitl", "test_tracks"}  # fmt: skip
 
 
+def _live(item) -> bool:
+    return item.module.__name__ in _LIVE
+
+
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        if item.module.__name__ in _LIVE:
-            item.add_marker(pytest.mark.xdist_group("live"))
+        item.add_marker(pytest.mark.xdist_group("live" if _live(item) else "in-process"))
+
+
+_niced = []
+
+
+@pytest.fixture(autouse=True)
+def _in_process_tests_yield_the_cpu(request):
+    import os
+
+    if "PYTEST_XDIST_WORKER" in os.environ and not _live(request.node) and not _niced:
+        os.nice(19)  # for good: this worker runs only the in-process group
+        _niced.append(True)
+    yield
