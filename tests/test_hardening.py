@@ -350,11 +350,12 @@ def adsb(ap, icao, north_m=0.0, east_m=0.0, vn=-25.0, alt_m=300.0):
                                   heading, int(abs(vn) * 100), 0, b"T", 14, 0, _ADSB_OK, 0)  # fmt: skip
 
 
-def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[dict, float | None]:
-    """A companion fed an ownship fix (flying north at 25 m/s) and ``traffic(ap, t_s)``
-    every 0.1 s; returns its rejection counters and when its first RA came [s of traffic]."""
+def feed(tmp_path, seconds: float, traffic, *extra) -> tuple[list, dict, str]:
+    """A companion fed an ownship fix (flying north at 25 m/s, 300 m above a 584 m
+    home) and ``traffic(ap, t_s)`` every 0.1 s; returns its events, its last stats
+    event and its stderr."""
     p, ap, log, _ = listening(tmp_path, *extra)
-    t_ms, t0 = 1000, time.time()
+    t_ms = 1000
     for k in range(round(seconds * 10)):
         if k % 10 == 0:
             ap.heartbeat()
@@ -364,8 +365,15 @@ def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[dict, float 
         ap.messages(0.1)
     assert p.poll() is None
     assert stop(p)[0] == 0
-    ras = [e["t_wall"] - t0 for e in events(log) if e["event"] == "ra"]
-    return stats(log)["counters"]["rejected"], (ras[0] if ras else None)
+    return events(log), stats(log), p.stderr.read()
+
+
+def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[dict, float | None]:
+    """``feed``'s rejection counters, and when its first RA came [s of traffic]."""
+    t0 = time.time()
+    evs, st, _ = feed(tmp_path, seconds, traffic, *extra)
+    ras = [e["t_wall"] - t0 for e in evs if e["event"] == "ra"]
+    return st["counters"]["rejected"], (ras[0] if ras else None)
 
 
 def test_own_adsb_reports_are_not_traffic(tmp_path):

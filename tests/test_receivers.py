@@ -14,7 +14,8 @@ import time
 
 import pytest
 from conftest import REFERENCE
-from test_hardening import _LAT0, _LON0, adsb, events, listening, stats, stop
+from mav import free_base_port
+from test_hardening import _LAT0, _LON0, adsb, feed, listening, stats, stop
 
 from fisra_companion.formats import gdl90
 from fisra_companion.formats.adsb import ModeS, beast_frames
@@ -180,28 +181,10 @@ def _head_on(t: float) -> tuple[float, float]:
     return _LAT0 + (700.0 - 30.0 * t) / 111_320, _LON0
 
 
-def _feed(tmp_path, seconds, each, *extra):
-    """A companion given an ownship fix (flying north at 25 m/s, 300 m above a 584 m
-    home) every 0.1 s over MAVLink, and ``each(ap, t)`` traffic; its events."""
-    p, ap, log, _ = listening(tmp_path, *extra)
-    t_ms = 1000
-    for k in range(round(seconds * 10)):
-        if k % 10 == 0:
-            ap.heartbeat()
-        t_ms += 100
-        ap.position(t_ms)
-        each(ap, k / 10)
-        ap.messages(0.1)
-    assert p.poll() is None
-    out = p.stderr
-    assert stop(p)[0] == 0
-    return events(log), stats(log), out.read()
-
-
 def test_one_aircraft_heard_on_sbs_gdl90_and_adsb_vehicle_is_one_track_and_is_avoided(tmp_path):
     sbs, icao = TcpFeed(), 0x3C6444
     udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    gdl_port = free_udp_port()
+    gdl_port = free_base_port(1)
     alt_ft = (584 + 300) / 0.3048
 
     def each(ap, t):
@@ -218,7 +201,7 @@ def test_one_aircraft_heard_on_sbs_gdl90_and_adsb_vehicle_is_one_track_and_is_av
         adsb(ap, icao, north_m=700.0 - 30.0 * t, vn=-30.0)  # the autopilot's copy
 
     try:
-        evs, st, _ = _feed(tmp_path, 6.0, each, "--receiver", f"sbs://127.0.0.1:{sbs.port}",
+        evs, st, _ = feed(tmp_path, 6.0, each, "--receiver", f"sbs://127.0.0.1:{sbs.port}",
                            "--receiver", f"gdl90://127.0.0.1:{gdl_port}")  # fmt: skip
     finally:
         sbs.close()
@@ -232,7 +215,7 @@ def test_one_aircraft_heard_on_sbs_gdl90_and_adsb_vehicle_is_one_track_and_is_av
 def test_each_receiver_alone_brings_the_ra(tmp_path, kind):
     icao, alt_ft = 0x3C6445, (584 + 300) / 0.3048
     feed = TcpFeed() if kind == "sbs" else None
-    udp, port = socket.socket(socket.AF_INET, socket.SOCK_DGRAM), free_udp_port()
+    udp, port = socket.socket(socket.AF_INET, socket.SOCK_DGRAM), free_base_port(1)
 
     def each(ap, t):
         lat, lon = _head_on(t)
@@ -247,7 +230,7 @@ def test_each_receiver_alone_brings_the_ra(tmp_path, kind):
 
     url = f"sbs://127.0.0.1:{feed.port}" if feed else f"gdl90://127.0.0.1:{port}"
     try:
-        evs, st, _ = _feed(tmp_path, 5.0, each, "--receiver", url)
+        evs, st, _ = feed(tmp_path, 5.0, each, "--receiver", url)
     finally:
         if feed:
             feed.close()
@@ -290,14 +273,14 @@ def test_the_beast_sample_over_tcp_is_one_track_validated_like_adsb_vehicle(tmp_
 
 def test_a_dead_and_a_garbled_receiver_are_logged_once_and_the_service_keeps_avoiding(tmp_path):
     garbage = TcpFeed()
-    dead = free_udp_port()  # nobody listens on this TCP port either
+    dead = free_base_port(1)  # nobody listens on this TCP port either
 
     def each(ap, t):
         garbage.send(b"\x00\xffnot a receiver\r\n")
         adsb(ap, 0x3C6446, north_m=700.0 - 30.0 * t, vn=-30.0)
 
     try:
-        evs, st, err = _feed(tmp_path, 6.0, each, "--receiver", f"beast://127.0.0.1:{dead}",
+        evs, st, err = feed(tmp_path, 6.0, each, "--receiver", f"beast://127.0.0.1:{dead}",
                              "--receiver", f"sbs://127.0.0.1:{garbage.port}")  # fmt: skip
     finally:
         garbage.close()
@@ -306,11 +289,3 @@ def test_a_dead_and_a_garbled_receiver_are_logged_once_and_the_service_keeps_avo
     assert st["counters"]["rejected"].get(key, 0) >= 20, st
     assert err.count(key) == 1, err
     assert [e for e in evs if e["event"] == "ra"], "no RA while the receivers failed"
-
-
-def free_udp_port() -> int:
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
