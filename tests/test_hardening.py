@@ -350,12 +350,12 @@ def adsb(ap, icao, north_m=0.0, east_m=0.0, vn=-25.0, alt_m=300.0):
                                   heading, int(abs(vn) * 100), 0, b"T", 14, 0, _ADSB_OK, 0)  # fmt: skip
 
 
-def feed(tmp_path, seconds: float, traffic, *extra) -> tuple[list, dict, str]:
+def feed(tmp_path, seconds: float, traffic, *extra) -> tuple[list, dict, str, float]:
     """A companion fed an ownship fix (flying north at 25 m/s, 300 m above a 584 m
     home) and ``traffic(ap, t_s)`` every 0.1 s; returns its events, its last stats
-    event and its stderr."""
+    event, its stderr and the wall time the feed began."""
     p, ap, log, _ = listening(tmp_path, *extra)
-    t_ms = 1000
+    t_ms, t0 = 1000, time.time()
     for k in range(round(seconds * 10)):
         if k % 10 == 0:
             ap.heartbeat()
@@ -365,13 +365,12 @@ def feed(tmp_path, seconds: float, traffic, *extra) -> tuple[list, dict, str]:
         ap.messages(0.1)
     assert p.poll() is None
     assert stop(p)[0] == 0
-    return events(log), stats(log), p.stderr.read()
+    return events(log), stats(log), p.stderr.read(), t0
 
 
 def fly_traffic(tmp_path, seconds: float, traffic, *extra) -> tuple[dict, float | None]:
     """``feed``'s rejection counters, and when its first RA came [s of traffic]."""
-    t0 = time.time()
-    evs, st, _ = feed(tmp_path, seconds, traffic, *extra)
+    evs, st, _, t0 = feed(tmp_path, seconds, traffic, *extra)
     ras = [e["t_wall"] - t0 for e in evs if e["event"] == "ra"]
     return st["counters"]["rejected"], (ras[0] if ras else None)
 

@@ -201,7 +201,7 @@ def test_one_aircraft_heard_on_sbs_gdl90_and_adsb_vehicle_is_one_track_and_is_av
         adsb(ap, icao, north_m=700.0 - 30.0 * t, vn=-30.0)  # the autopilot's copy
 
     try:
-        evs, st, _ = feed(tmp_path, 6.0, each, "--receiver", f"sbs://127.0.0.1:{sbs.port}",
+        evs, st, _, _ = feed(tmp_path, 6.0, each, "--receiver", f"sbs://127.0.0.1:{sbs.port}",
                            "--receiver", f"gdl90://127.0.0.1:{gdl_port}")  # fmt: skip
     finally:
         sbs.close()
@@ -214,13 +214,13 @@ def test_one_aircraft_heard_on_sbs_gdl90_and_adsb_vehicle_is_one_track_and_is_av
 @pytest.mark.parametrize("kind", ["sbs", "gdl90"])
 def test_each_receiver_alone_brings_the_ra(tmp_path, kind):
     icao, alt_ft = 0x3C6445, (584 + 300) / 0.3048
-    feed = TcpFeed() if kind == "sbs" else None
+    tcp = TcpFeed() if kind == "sbs" else None
     udp, port = socket.socket(socket.AF_INET, socket.SOCK_DGRAM), free_base_port(1)
 
     def each(ap, t):
         lat, lon = _head_on(t)
-        if feed:
-            feed.send(
+        if tcp:
+            tcp.send(
                 (sbs_velocity(icao, 58.3, 180, 0) + sbs_position(icao, lat, lon, alt_ft)).encode()
             )
         else:
@@ -228,12 +228,12 @@ def test_each_receiver_alone_brings_the_ra(tmp_path, kind):
                 gdl90.traffic_frame(icao, lat, lon, alt_ft, 58.3, 180, 0), ("127.0.0.1", port)
             )
 
-    url = f"sbs://127.0.0.1:{feed.port}" if feed else f"gdl90://127.0.0.1:{port}"
+    url = f"sbs://127.0.0.1:{tcp.port}" if tcp else f"gdl90://127.0.0.1:{port}"
     try:
-        evs, st, _ = feed(tmp_path, 5.0, each, "--receiver", url)
+        evs, st, _, _ = feed(tmp_path, 5.0, each, "--receiver", url)
     finally:
-        if feed:
-            feed.close()
+        if tcp:
+            tcp.close()
     assert st["tracks"] == 1, st
     assert set(st["counters"]["rejected"]) <= {f"{kind}: no ownship fix yet"}, st
     ra = [e for e in evs if e["event"] == "ra"]
@@ -245,25 +245,25 @@ def test_the_beast_sample_over_tcp_is_one_track_validated_like_adsb_vehicle(tmp_
     Toulouse under the airliner: tracked once. Its 203 m/s is beyond small-UAS
     traffic, so its velocity is estimated from positions, as an ADSB_VEHICLE
     report's would be."""
-    feed, data = TcpFeed(), BEAST.read_bytes()
+    tcp, data = TcpFeed(), BEAST.read_bytes()
     pieces = [data[k * len(data) // 10 : (k + 1) * len(data) // 10] for k in range(10)]
     try:
-        p, ap, log, _ = listening(tmp_path, "--receiver", f"beast://127.0.0.1:{feed.port}")
+        p, ap, log, _ = listening(tmp_path, "--receiver", f"beast://127.0.0.1:{tcp.port}")
         end = time.monotonic() + 10
-        while not feed.clients and time.monotonic() < end:
+        while not tcp.clients and time.monotonic() < end:
             time.sleep(0.05)
-        assert feed.clients, "the companion did not connect to the Beast port"
+        assert tcp.clients, "the companion did not connect to the Beast port"
         for k in range(80):
             if k % 10 == 0:
                 ap.heartbeat()
             ap.position(1000 + 100 * k, lat=43.65, lon=1.23)
             if k % 6 == 5 and pieces:
-                feed.send(pieces.pop(0))
+                tcp.send(pieces.pop(0))
             ap.messages(0.1)
         assert p.poll() is None
         assert stop(p)[0] == 0
     finally:
-        feed.close()
+        tcp.close()
     st = stats(log)
     assert st["tracks"] == 1, st
     assert st["counters"]["rejected"].get(
@@ -280,7 +280,7 @@ def test_a_dead_and_a_garbled_receiver_are_logged_once_and_the_service_keeps_avo
         adsb(ap, 0x3C6446, north_m=700.0 - 30.0 * t, vn=-30.0)
 
     try:
-        evs, st, err = feed(tmp_path, 6.0, each, "--receiver", f"beast://127.0.0.1:{dead}",
+        evs, st, err, _ = feed(tmp_path, 6.0, each, "--receiver", f"beast://127.0.0.1:{dead}",
                              "--receiver", f"sbs://127.0.0.1:{garbage.port}")  # fmt: skip
     finally:
         garbage.close()
