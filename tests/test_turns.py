@@ -92,3 +92,25 @@ def test_a_turn_onto_the_uav_alerts_where_the_straight_line_misses():
     # later, to pass 350 m abeam, inside the paper's 593 m DMOD: an RA then is due).
     away = first_ra(pos, vel, -rate, use_rate=True)
     assert away is None or away >= 20.0, away
+
+
+def test_fast_time_radar_and_adsb_tracks_show_the_turn_flown():
+    """An intruder circling 500 m ahead at 6 deg/s, seen by the ownship's radar (and
+    by ADS-B in the second run): the perceived turn rate is the one flown."""
+    from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+    from fisra_companion.fasttime.perception import SimulatedSensors
+
+    rate, speed, centre = math.radians(6.0), 25.0, np.array([500.0, 0.0])
+    radius = speed / rate
+    active = np.ones((1, 2), bool)
+    for radar in (True, False):
+        sensors = SimulatedSensors(active & radar, active & (not radar), active, active,
+                                   RadarConfig(), AdsbConfig(), seed=0)  # fmt: skip
+        for t in np.arange(0.0, 30.0, 0.1):
+            psi = rate * t  # flying north at t = 0, on the circle's west side
+            n, e = centre + radius * np.array([math.sin(psi), -math.cos(psi)])
+            s = State.from_arrays(p_n=[[0.0, n]], p_e=[[0.0, e]], p_d=-300.0, v_a=[[22.0, speed]],
+                                  psi=[[0.0, psi]], gamma=0.0, phi=0.0, phi_dot=0.0)  # fmt: skip
+            _, _, seen, perceived = sensors.perceive(float(t), s)
+        assert seen[0, 0, 1]
+        assert math.degrees(perceived[0, 0, 1]) == pytest.approx(6.0, abs=0.3), radar

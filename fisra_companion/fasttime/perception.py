@@ -111,13 +111,15 @@ class SimulatedSensors:
         r = self.radar
         new_pos, new_vel = alpha_beta(self.radar_pos, self.radar_vel, z, np.where(update, radar_age[..., None], 1.0),
                                       (self.radar_updates == 1)[..., None], r.alpha, r.beta)  # fmt: skip
+        # The turn from the filter's previous velocity, from the third point on (the second's
+        # velocity is a first guess); a restarted track has none.
+        rate = turn_rate(self.radar_vel, new_vel, radar_age, self.radar_rate)
+        tracked = update[..., 0] & (self.radar_updates > 1)
+        self.radar_rate = np.where(restart, 0.0, np.where(tracked, rate, self.radar_rate))
         self.radar_pos = np.where(restart[..., None], z, np.where(update, new_pos, self.radar_pos))
         self.radar_vel = np.where(
             restart[..., None], 0.0, np.where(update, new_vel, self.radar_vel)
         )
-        rate = turn_rate(self.radar_vel, new_vel, radar_age, self.radar_rate)
-        tracked = update[..., 0] & (self.radar_updates > 1)  # a velocity to turn from
-        self.radar_rate = np.where(tracked, rate, np.where(update[..., 0], self.radar_rate, 0.0))
         self.radar_updates = np.where(restart, 1, self.radar_updates + update[..., 0])
         self.radar_t = np.where(radar_seen, t_s, self.radar_t)
         radar_age = t_s - self.radar_t
