@@ -12,6 +12,7 @@ from fisra_companion.core.sensing import RadarConfig
 from fisra_companion.core.units import DEG
 from fisra_companion.decision.config import ESCAPES
 from fisra_companion.formats.schema import Node, load_yaml
+from fisra_companion.service.receivers import parse_source
 
 
 @dataclass(frozen=True)
@@ -102,8 +103,6 @@ def load_config(path: str | Path | None) -> ServiceConfig:
 
 def _value(node: Node, key: str, default):
     if key == "receivers":
-        from fisra_companion.service.receivers import parse_source
-
         out = []
         for item in node.list():
             try:

@@ -72,7 +72,6 @@ class Receiver:
         self.garbled = garbled
         self.modes = ModeS(here)
         self.failing = False
-        self.reports = 0
 
     def _fail(self, why: str) -> None:
         if not self.failing:
@@ -86,7 +85,6 @@ class Receiver:
 
     def _hand_on(self, report: Report | None) -> None:
         if report is not None:
-            self.reports += 1
             self._ok()
             self.deliver(report)
 
