@@ -37,11 +37,10 @@ def run_cli(name: str, *args, input: str | None = None, timeout: float = 120, cw
 
 
 # Tests that fly real processes (the SITL, companions, MAVSDK) keep their pace only
-# with the CPU they need. Under ``pytest -n 2 --dist loadgroup`` (opt-in, pyproject)
-# they run one at a time on one worker, and the in-process tests on another, whose
-# priority is lowered so that it takes only what the live ones leave (measured: at
-# equal priority the companions lost pace at 10x and at 5x; at nice 19, once in three
-# clean-clone runs, converging-3's three companions still did).
+# with the CPU they need. Under ``pytest -n 2 --dist loadgroup`` (the default,
+# pyproject) they run one at a time on one worker, and the in-process tests on
+# another, whose priority is lowered so that it takes only what the live ones leave
+# (measured: at equal priority the companions lost pace at 10x and at 5x).
 _LIVE = {"test_cli", "test_fit", "test_hardening", "test_px4", "test_receivers", "test_replay",
          "test_service", "test_sitl", "test_tracks"}  # fmt: skip
 

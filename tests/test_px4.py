@@ -112,19 +112,21 @@ def test_px4_profile_takes_offboard_and_restores_the_mission(tmp_path):
     """The paper's head-on in the PX4 personality with ``profile: px4``."""
     cfg = tmp_path / "px4.yaml"
     cfg.write_text("profile: px4\n")
-    truth, ev = fly(SCENARIOS / "paper-head-on.yaml", tmp_path, speedup=10,
-                    extra=("--config", cfg), sitl_args=("--autopilot", "px4"))  # fmt: skip
-    sep, nmac = min_separation(truth)
-    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
-    for ident, events in ev.items():
-        kinds = [e["event"] for e in events if "text" in e]
-        seq = [k for k in kinds if k in ("take", "control", "clear", "restored")]
-        assert seq[:4] == ["take", "control", "clear", "restored"], (ident, kinds)
-        assert "RA: AUTO.MISSION -> OFFBOARD" in texts(events)
-        assert "clear: AUTO.MISSION restored" in texts(events)
-        assert truth[ident]["avoiding"].max() == 1  # the SITL flew OFFBOARD
-        assert all(len("FISRA: " + t) <= 50 for t in texts(events))
-    print({i: min_separation(truth)[0] for i in ev})
+
+    def check(truth, ev):
+        sep, nmac = min_separation(truth)
+        assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
+        for ident, events in ev.items():
+            kinds = [e["event"] for e in events if "text" in e]
+            seq = [k for k in kinds if k in ("take", "control", "clear", "restored")]
+            assert seq[:4] == ["take", "control", "clear", "restored"], (ident, kinds)
+            assert "RA: AUTO.MISSION -> OFFBOARD" in texts(events)
+            assert "clear: AUTO.MISSION restored" in texts(events)
+            assert truth[ident]["avoiding"].max() == 1  # the SITL flew OFFBOARD
+            assert all(len("FISRA: " + t) <= 50 for t in texts(events))
+
+    fly(SCENARIOS / "paper-head-on.yaml", tmp_path, speedup=10,
+        extra=("--config", cfg), sitl_args=("--autopilot", "px4"), check=check)  # fmt: skip
 
 
 def test_a_mode_that_never_comes_is_reported_and_no_restore_is_claimed(tmp_path):

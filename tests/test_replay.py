@@ -215,18 +215,21 @@ def test_companions_started_before_the_fix_fly_the_paper_head_on(tmp_path):
     """The normal order on an aircraft: the companion is up long before the GPS fix.
     The paper's head-on with ``--gps-delay 20``: no NMAC, and the tlog of both
     directions reads back with pymavlink and mavlogdump.py."""
-    truth, ev = fly(SCENARIOS / "paper-head-on.yaml", tmp_path, speedup=10,
-                    extra=("--tlog", tmp_path / "c.tlog"), sitl_args=("--gps-delay", "20"))  # fmt: skip
-    sep, nmac = min_separation(truth)
-    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
-    for all_events in ev.values():
-        events_ = [e for e in all_events if "text" in e]  # not the periodic stats
-        texts = [e["text"] for e in events_]
-        first_valid = texts.index("position valid")
-        assert texts[0].startswith("no position yet") and first_valid > 0
-        assert events_[first_valid]["t_vehicle"] >= 19.9
-        assert "ra" in [e["event"] for e in events_[first_valid:]]
-    tlog = tmp_path / "c.tlog"  # both companions appended to one file: fine for a tlog
+
+    def check(truth, ev):
+        sep, nmac = min_separation(truth)
+        assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
+        for all_events in ev.values():
+            events_ = [e for e in all_events if "text" in e]  # not the periodic stats
+            texts = [e["text"] for e in events_]
+            first_valid = texts.index("position valid")
+            assert texts[0].startswith("no position yet") and first_valid > 0
+            assert events_[first_valid]["t_vehicle"] >= 19.9
+            assert "ra" in [e["event"] for e in events_[first_valid:]]
+
+    fly(SCENARIOS / "paper-head-on.yaml", tmp_path, speedup=10, check=check,
+        extra=("--tlog", tmp_path / "c.tlog"), sitl_args=("--gps-delay", "20"))  # fmt: skip
+    tlog = tmp_path / "c.tlog"  # every companion of every run appended to it: fine for a tlog
     log = mavutil.mavlink_connection(str(tlog), dialect="ardupilotmega")
     sources = set()
     while (m := log.recv_match()) is not None:

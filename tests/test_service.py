@@ -26,18 +26,36 @@ SHORTER = DATA / "scenarios" / "shorter-head-on.yaml"  # 36 s, for the flight at
 PACE = re.compile(r"^fisra-sitl: pace: (kept|lost) .*$", re.M)
 
 
-def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=None, sitl_args=()):
+def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=None, sitl_args=(),
+        check=None):  # fmt: skip
     """Run the SITL with one companion per equipped aircraft; returns (truth, events per
-    aircraft). A run that did not keep pace (the SITL's ``pace`` line: a loaded machine,
-    not the logic) is flown again at half the speed-up; if that one falls behind too,
-    the test fails as such, never with the NMAC the machine caused."""
-    for attempt, s in enumerate((speedup, max(speedup / 2, 1))):
+    aircraft), after ``check(truth, events)`` if given.
+
+    A run that did not keep pace (the SITL's ``pace`` line: a loaded machine, not the
+    logic) is flown again at half, then a quarter, of the speed-up. With a ``check``, a
+    run that lost pace but passes it stands: the companion answered later than it would
+    in flight and still did what the test asks, so the machine cannot have caused the
+    pass. A check that fails on such a run is the machine's doing as much as the
+    logic's, so it is flown again. The test fails as such, with the pace line and the
+    check's last failure, when no run kept pace."""
+    speeds = dict.fromkeys(max(speedup / d, 1) for d in (1, 2, 4))
+    failure = None
+    for attempt, s in enumerate(speeds):
         truth, events, pace = _fly_once(scenario, tmp_path / f"run{attempt}", s, companions,
                                         extra, proxy_for, sitl_args)  # fmt: skip
-        if pace.group(1) == "kept":
+        if pace.group(1) == "kept" or not companions:  # alone, the SITL is exact at any pace
+            if check:
+                check(truth, events)
             return truth, events
         print(f"{pace.group(0)} at {s}x")
-    pytest.fail(f"the SITL could not keep pace, at {speedup}x and at {s}x: {pace.group(0)}")
+        if check:
+            try:
+                check(truth, events)
+                return truth, events
+            except AssertionError as e:
+                failure = e
+    pytest.fail(f"the SITL could not keep pace at {', '.join(f'{s}x' for s in speeds)}: "
+                f"{pace.group(0)}" + (f"; the check's last failure: {failure}" if failure else ""))  # fmt: skip
 
 
 def _fly_once(scenario, tmp_path, speedup, companions, extra, proxy_for, sitl_args):
@@ -155,30 +173,40 @@ class Proxy(threading.Thread):
         self.down.close()
 
 
-def test_both_equipped_head_on_no_collision_and_without_it_collides(tmp_path):
-    truth, events = fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "with")
+def no_nmac_and_every_companion_resolved(truth, events, min_sep_m=0.0):
+    """The check of a flight that had to be avoided: no NMAC, at least ``min_sep_m``
+    apart, and an RA from every companion."""
     sep, nmac = min_separation(truth)
+    assert not nmac and sep > min_sep_m, f"NMAC or too close: minimum separation {sep:.1f} m"
+    assert events and all(any(e["event"] == "ra" for e in ev) for ev in events.values())
+
+
+def test_both_equipped_head_on_no_collision_and_without_it_collides(tmp_path):
     # Radar only: the FIS's vertical escape takes them about 150 m apart in height (the
     # FIS alone, 250 m abeam). Either is far outside the NMAC cylinder (100 ft high).
-    assert not nmac and sep > 100.0, sep
-    assert all(any(e["event"] == "ra" for e in ev) for ev in events.values())
-    bare, _ = fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "without", companions=False)
+    fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "with",
+        check=lambda t, e: no_nmac_and_every_companion_resolved(t, e, 100.0))  # fmt: skip
+    bare, _ = fly(SCENARIOS / "paper-head-on.yaml", tmp_path / "without", speedup=40,
+                  companions=False)  # fmt: skip
     sep0, nmac0 = min_separation(bare)
     assert nmac0 and sep0 < 0.3 * 593
 
 
 def test_restore_auto_and_reach_target(tmp_path):
-    truth, events = fly(DATA / "scenarios" / "reach-target.yaml", tmp_path, speedup=10)
-    assert not min_separation(truth)[1]
     sc = load_scenario(DATA / "scenarios" / "reach-target.yaml")
-    for a in sc.aircraft:
-        tr = truth[a.id]
-        assert tr["avoiding"].max() == 1  # it did avoid ...
-        assert tr["avoiding"][-200:].max() == 0  # ... and was back in AUTO for the last 20 s
-        d = np.hypot(tr["north_m"] - a.target_ned[0], tr["east_m"] - a.target_ned[1])
-        assert d.min() < 50.0, f"{a.id} never reached its target ({d.min():.0f} m)"
-        kinds = [e["event"] for e in events[a.id]]
-        assert "ra" in kinds and "clear" in kinds and "restored" in kinds
+
+    def check(truth, events):
+        assert not min_separation(truth)[1]
+        for a in sc.aircraft:
+            tr = truth[a.id]
+            assert tr["avoiding"].max() == 1  # it did avoid ...
+            assert tr["avoiding"][-200:].max() == 0  # ... and was back in AUTO for the last 20 s
+            d = np.hypot(tr["north_m"] - a.target_ned[0], tr["east_m"] - a.target_ned[1])
+            assert d.min() < 50.0, f"{a.id} never reached its target ({d.min():.0f} m)"
+            kinds = [e["event"] for e in events[a.id]]
+            assert "ra" in kinds and "clear" in kinds and "restored" in kinds
+
+    fly(DATA / "scenarios" / "reach-target.yaml", tmp_path, speedup=10, check=check)
 
 
 def test_pilot_override_stops_the_companion(tmp_path):
@@ -204,14 +232,15 @@ def test_results_do_not_depend_on_speedup(tmp_path):
     assert abs(s_fast - s_slow) <= max(40.0, 0.2 * s_slow), (s_fast, s_slow)
 
 
-@pytest.mark.parametrize("scenario", ["noncoop-radar", "converging-3", "adsb-head-on"])
-def test_hard_encounters_no_nmac(tmp_path, scenario):
+# converging-3 at 5x: three companions at 10x would need 1.4 cores for their
+# decisions alone (about 4.7 ms each with turning traffic, 100 a second at 10x).
+@pytest.mark.parametrize("scenario,speedup", [("noncoop-radar", 10), ("converging-3", 5),
+                                              ("adsb-head-on", 10)])  # fmt: skip
+def test_hard_encounters_no_nmac(tmp_path, scenario, speedup):
     """``adsb-head-on``: one companion, against an intruder that broadcasts ADS-B and
     never avoids (the geometry a real ArduPlane flew into an NMAC at 106 m)."""
-    truth, events = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=10)
-    sep, nmac = min_separation(truth)
-    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
-    assert all(any(e["event"] == "ra" for e in ev) for ev in events.values()) and events
+    fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=speedup,
+        check=no_nmac_and_every_companion_resolved)  # fmt: skip
 
 
 def test_a_manoeuvring_recorded_glider_on_the_arduplane_profile_ends_clear(tmp_path):
@@ -219,21 +248,17 @@ def test_a_manoeuvring_recorded_glider_on_the_arduplane_profile_ends_clear(tmp_p
     MAVLink in the SITL with the UAV answering as the fitted ArduPlane does."""
     scenario = SCENARIOS / "recorded" / "recorded-00003.yaml"
     assert "manoeuvring gliders" in scenario.read_text().splitlines()[0]
-    truth, events = fly(scenario, tmp_path, speedup=10, sitl_args=("--aircraft", "arduplane"))
-    sep, nmac = min_separation(truth)
-    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
-    assert any(e["event"] == "ra" for e in events["uav"])
+    fly(scenario, tmp_path, speedup=10, sitl_args=("--aircraft", "arduplane"),
+        check=no_nmac_and_every_companion_resolved)  # fmt: skip
     # Without avoidance it is an NMAC: test_recorded.test_the_recorded_library_ends_without_an_nmac.
 
 
 @pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])
 def test_faulted_link_still_no_nmac(tmp_path, scenario):
     """20 % loss each way, 300 ms latency, 30 % ADS-B dropout."""
-    truth, events = fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=5,
-                        sitl_args=("--loss", "0.2", "--latency", "300", "--adsb-dropout", "0.3"))  # fmt: skip
-    sep, nmac = min_separation(truth)
-    assert not nmac, f"NMAC, minimum separation {sep:.1f} m"
-    assert all(any(e["event"] == "ra" for e in ev) for ev in events.values())
+    fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=5,
+        sitl_args=("--loss", "0.2", "--latency", "300", "--adsb-dropout", "0.3"),
+        check=no_nmac_and_every_companion_resolved)  # fmt: skip
 
 
 def test_refused_commands_are_retried_boundedly_and_reported(tmp_path):
