@@ -114,3 +114,36 @@ def test_fast_time_radar_and_adsb_tracks_show_the_turn_flown():
             _, _, seen, perceived = sensors.perceive(float(t), s)
         assert seen[0, 0, 1]
         assert math.degrees(perceived[0, 0, 1]) == pytest.approx(6.0, abs=0.3), radar
+
+
+def test_a_circling_intruder_out_of_view_is_coasted_on_its_circle():
+    """The recorded gliders' NMACs: the UAV passes a glider circling in its thermal,
+    the glider leaves the radar's view, and a straight-line coast puts it hundreds of
+    metres away from where it circles. Coasted on its arc, the track stays where the
+    glider is."""
+    from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+    from fisra_companion.fasttime.perception import SimulatedSensors
+
+    rate, speed, centre = math.radians(6.0), 25.0, np.array([500.0, 0.0])
+    radius = speed / rate
+    active = np.ones((1, 2), bool)
+    none = np.zeros((1, 2), bool)
+    sensors = SimulatedSensors(active, none, none, active, RadarConfig(), AdsbConfig(), seed=0)
+    errors = []
+    for t in np.arange(0.0, 50.0, 0.1):
+        psi = rate * t
+        n, e = centre + radius * np.array([math.sin(psi), -math.cos(psi)])
+        own_psi = 0.0 if t < 30.0 else math.pi  # then the glider is behind, out of view
+        s = State.from_arrays(p_n=[[0.0, n]], p_e=[[0.0, e]], p_d=-300.0, v_a=[[22.0, speed]],
+                              psi=[[own_psi, psi]], gamma=0.0, phi=0.0, phi_dot=0.0)  # fmt: skip
+        pos, _, seen, _ = sensors.perceive(float(t), s)
+        if t >= 30.0:
+            assert seen[0, 0, 1], t  # kept: predicted out of view
+            errors.append(math.hypot(pos[0, 0, 1, 0] - n, pos[0, 0, 1, 1] - e))
+    assert max(errors) < 40.0, max(errors)  # 20 s coasted, 120 deg of the circle
+    # The straight line from the same last update ends far from the glider.
+    age = t - sensors.radar_t[0, 0, 1]
+    line = sensors.radar_pos[0, 0, 1] + sensors.radar_vel[0, 0, 1] * age
+    assert age > 19.0 and math.hypot(line[0] - n, line[1] - e) > 300.0
+    straight = turns.coast(np.zeros(3), velocity(speed, 0.0), 0.0, 20.0)[0]
+    assert straight == pytest.approx([speed * 20.0, 0.0, 0.0])  # below the turn rate: a line

@@ -16,6 +16,10 @@ A ghost's line before t is fictitious, so a ghost counts only while its
 closest approach is still at least t ahead; then its range only shrinks until
 t, and a ghost inside a volume now means the hypothesis is inside it at t.
 
+A track that has gone without an update (a radar target the ownship's field of
+view has left) is coasted on its arc as well (``coast``), so that its prediction
+stays where a circling intruder is.
+
 Pure functions, NED arrays (..., 3) [m, m/s]; turn rates [rad/s], positive to
 the right (clockwise seen from above).
 """
@@ -65,6 +69,19 @@ def arc(pos, vel, rate, t_s):
     moved = np.stack([dn, de, vel[..., 2] * t_s], -1)
     new_vel = np.stack([speed * np.cos(psi), speed * np.sin(psi), vel[..., 2]], -1)
     return pos + moved, new_vel
+
+
+def coast(pos, vel, rate, age_s):
+    """Where a track last updated ``age_s`` ago is now, and its velocity: on its arc
+    where it turns at least ``MIN_RATE_RAD_S`` (a circling glider stays on its
+    circle), else on its straight line, exactly ``pos + vel * age``. (..., 3), (...,)."""
+    age = np.asarray(age_s, float)
+    line = pos + vel * age[..., None]
+    turning = np.abs(rate) >= MIN_RATE_RAD_S
+    if not np.any(turning):
+        return line, vel
+    p, v = arc(pos, vel, rate, age)
+    return np.where(turning[..., None], p, line), np.where(turning[..., None], v, vel)
 
 
 def with_hypotheses(own_pos, own_vel, int_pos, int_vel, rate, seen):

@@ -12,7 +12,7 @@ filtered from its successive velocities (``turns.turn_rate``), as the service's
 traffic table does.
 
 As in the service's traffic table, a track is extrapolated from its last
-update until ``track_timeout_s`` has passed without one, and an ADS-B target
+update (on its arc if it turns: ``turns.coast``) until ``track_timeout_s`` has passed without one, and an ADS-B target
 that stops reporting is then dropped. A radar target predicted outside the
 field of view (because the ownship turned away from it) is coasted for up to
 ``RadarConfig.coast_out_of_view_s`` (``sensing.radar_track_kept``).
@@ -32,7 +32,7 @@ from fisra_companion.core.sensing import (
     radar_measure,
     radar_track_kept,
 )
-from fisra_companion.core.turns import turn_rate
+from fisra_companion.core.turns import coast, turn_rate
 
 
 class SimulatedSensors:
@@ -82,7 +82,7 @@ class SimulatedSensors:
             self.last_vel = np.where(valid[..., None], v, self.last_vel)
             self.last_t = np.where(valid, t_rep, self.last_t)
         age = np.where(np.isfinite(self.last_t), t_s - self.last_t, 0.0)
-        adsb_pos = self.last_pos + self.last_vel * age[..., None]
+        adsb_pos, adsb_vel = coast(self.last_pos, self.last_vel, self.last_rate, age)
         adsb_fresh = np.isfinite(self.last_t) & (age <= self.timeout_s + 1e-9)
         adsb_seen = self.has_adsb[:, :, None] & adsb_fresh[:, None, :]
 
@@ -123,8 +123,8 @@ class SimulatedSensors:
         self.radar_updates = np.where(restart, 1, self.radar_updates + update[..., 0])
         self.radar_t = np.where(radar_seen, t_s, self.radar_t)
         radar_age = t_s - self.radar_t
-        since = np.where(np.isfinite(radar_age), radar_age, 0.0)[..., None]
-        coasted = self.radar_pos + self.radar_vel * since
+        since = np.where(np.isfinite(radar_age), radar_age, 0.0)
+        coasted, coasted_vel = coast(self.radar_pos, self.radar_vel, self.radar_rate, since)
         kept = radar_track_kept(radar_age, coasted - pos[:, :, None], own(s.psi), own(s.gamma),
                                 own(s.phi), r, self.timeout_s, self.radar_updates > 1)  # fmt: skip
         seen = (kept | adsb_seen) & self.not_self
@@ -132,6 +132,6 @@ class SimulatedSensors:
         # coasted radar track.
         by_adsb = (adsb_seen & ~radar_seen)[..., None]
         int_pos = np.where(by_adsb, adsb_pos[:, None], coasted)
-        int_vel = np.where(by_adsb, self.last_vel[:, None], self.radar_vel)
+        int_vel = np.where(by_adsb, adsb_vel[:, None], coasted_vel)
         int_rate = np.where(by_adsb[..., 0], self.last_rate[:, None], self.radar_rate)
         return int_pos, int_vel, seen, int_rate

@@ -20,7 +20,7 @@ from pymavlink.dialects.v20 import ardupilotmega as mav
 
 from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.core.sensing import alpha_beta, frd_to_ned, radar_track_kept
-from fisra_companion.core.turns import turn_rate
+from fisra_companion.core.turns import coast, turn_rate
 from fisra_companion.formats.adsb import Report
 from fisra_companion.service.config import ServiceConfig
 from fisra_companion.service.ownship import Ownship
@@ -43,7 +43,8 @@ class Track:
     turn_rate: float = 0.0  # [rad/s], right positive (``core.turns``)
 
     def at(self, t_s: float) -> np.ndarray:
-        return self.pos + self.vel * (t_s - self.t_s)
+        """The predicted position (NED [m]) at ``t_s`` (``turns.coast``)."""
+        return coast(self.pos, self.vel, np.asarray(self.turn_rate), t_s - self.t_s)[0]
 
 
 @dataclass
@@ -220,7 +221,8 @@ class TrafficTable:
         if not keys:
             return keys, np.zeros((1, 0, 3)), np.zeros((1, 0, 3)), np.zeros((1, 0))
         tracks = list(self.tracks.values())
-        vel = np.array([tr.vel for tr in tracks])
+        rate = np.array([tr.turn_rate for tr in tracks])
         age = t_s - np.array([tr.t_s for tr in tracks])
-        pos = np.array([tr.pos for tr in tracks]) + vel * age[:, None]  # Track.at, for all
-        return keys, pos[None], vel[None], np.array([[tr.turn_rate for tr in tracks]])
+        pos0, vel0 = np.array([tr.pos for tr in tracks]), np.array([tr.vel for tr in tracks])
+        pos, vel = coast(pos0, vel0, rate, age)  # Track.at, for all
+        return keys, pos[None], vel[None], rate[None]
