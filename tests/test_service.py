@@ -34,9 +34,8 @@ def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=Non
     A run that did not keep pace (the SITL's ``pace`` line: a loaded machine, not the
     logic) is flown again at half, then a quarter, of the speed-up. With a ``check``, a
     run that lost pace but passes it stands: the companion answered later than it would
-    in flight and still did what the test asks, so the machine cannot have caused the
-    pass. A check that fails on such a run is the machine's doing as much as the
-    logic's, so it is flown again. The test fails as such, with the pace line and the
+    in flight and still did what the test asks. A check that fails on such a run may be
+    the machine's doing as much as the logic's, so it is flown again. The test fails as such, with the pace line and the
     check's last failure, when no run kept pace."""
     speeds = dict.fromkeys(max(speedup / d, 1) for d in (1, 2, 4))
     failure = None
