@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -59,8 +60,6 @@ _niced = []
 
 @pytest.fixture(autouse=True)
 def _in_process_tests_yield_the_cpu(request):
-    import os
-
     if "PYTEST_XDIST_WORKER" in os.environ and not _live(request.node) and not _niced:
         os.nice(19)  # for good: this worker runs only the in-process group
         _niced.append(True)

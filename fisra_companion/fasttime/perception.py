@@ -13,9 +13,10 @@ traffic table does.
 
 As in the service's traffic table, a track is extrapolated from its last
 update (on its arc if it turns: ``turns.coast``) until ``track_timeout_s`` has
-passed without one, and an ADS-B target that stops reporting is then dropped. A radar target predicted outside the
-field of view (because the ownship turned away from it) is coasted for up to
-``RadarConfig.coast_out_of_view_s`` (``sensing.radar_track_kept``).
+passed without one, and an ADS-B target that stops reporting is then dropped.
+A radar target predicted outside the field of view (because the ownship turned
+away from it) is coasted for up to ``RadarConfig.coast_out_of_view_s``
+(``sensing.radar_track_kept``).
 """
 
 from __future__ import annotations
