@@ -61,11 +61,9 @@ def vertical_sense(
     Where neither sense predicts a clearly larger miss (a symmetric encounter), the
     senses are coordinated as TCAS does, without a data link here
     (``coordinated_sense``, with ``tie_m``)."""
-    misses = [
-        command_miss(own_pos, own_h, vertical_command(desired, own_h, sense, floor_m), int_pos,
-                     int_vel, k_h, climb_max, dmod, zthr)
-        for sense in (1.0, -1.0)
-    ]  # fmt: skip
+    both = np.reshape([1.0, -1.0], (2, *[1] * np.ndim(own_h)))  # both senses in one pass
+    misses = command_miss(own_pos, own_h, vertical_command(desired, own_h, both, floor_m), int_pos,
+                          int_vel, k_h, climb_max, dmod, zthr)  # fmt: skip
     tie = np.abs(misses[0] - misses[1]) < TIE_MISS
     coordinated = coordinated_sense(own_pos, int_pos, tie_m)
     return np.where(tie, coordinated, np.where(misses[0] >= misses[1], 1.0, -1.0))

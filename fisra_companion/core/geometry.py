@@ -48,6 +48,19 @@ def _tau(distance, closure):
     return np.where(closing, distance / np.where(closing, closure, 1.0), np.inf)
 
 
+def _tcpa(d, rel_v_h):
+    """Horizontal CPA time [s] of the straight-line relative motion: ``d`` ownship ->
+    intruder, ``rel_v_h`` the intruder's horizontal velocity relative to the ownship."""
+    speed2 = (rel_v_h**2).sum(-1)
+    moving = speed2 > _EPS
+    return np.where(moving, -(d[..., :2] * rel_v_h).sum(-1) / np.where(moving, speed2, 1.0), 0.0)
+
+
+def tcpa(own_pos, own_vel, int_pos, int_vel) -> np.ndarray:
+    """``relative(...).tcpa_s`` alone, for where nothing else of it is needed."""
+    return _tcpa(int_pos - own_pos, -(own_vel - int_vel)[..., :2])
+
+
 def relative(own_pos, own_vel, int_pos, int_vel) -> Relative:
     """Geometry of the intruder relative to the ownship (NED, SI)."""
     d = int_pos - own_pos  # ownship -> intruder
@@ -59,11 +72,8 @@ def relative(own_pos, own_vel, int_pos, int_vel) -> Relative:
     v_y = -s * v[..., 0] + c * v[..., 1]
     d_v = d[..., 2]
     v_zc = np.sign(d_v) * v[..., 2]
-    # Horizontal CPA of the straight-line relative motion (intruder relative to ownship).
     rel_v_h = -v[..., :2]
-    speed2 = (rel_v_h**2).sum(-1)
-    moving = speed2 > _EPS
-    tcpa = np.where(moving, -(d[..., :2] * rel_v_h).sum(-1) / np.where(moving, speed2, 1.0), 0.0)
+    tcpa = _tcpa(d, rel_v_h)
     at_cpa = d[..., :2] + rel_v_h * tcpa[..., None]
     dcpa = np.hypot(at_cpa[..., 0], at_cpa[..., 1])
     ahead = np.maximum(tcpa, 0.0)[..., None]

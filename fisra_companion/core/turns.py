@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
-from fisra_companion.core.geometry import relative
+from fisra_companion.core.geometry import tcpa
 
 MIN_RATE_RAD_S = math.radians(1.5)  # slower turns are flown as straight lines
 MIN_SPEED_MPS = 5.0  # below this a velocity has no direction to measure
@@ -58,7 +58,8 @@ def turn_rate(prev_vel, vel, dt_s, prev_rate):
 
 def arc(pos, vel, rate, t_s):
     """Where an intruder turning at ``rate`` (its speed and climb held) is after
-    ``t_s``, and its velocity then. (..., 3) and (...,)."""
+    ``t_s``, and its velocity then. (..., 3) and (...,); ``t_s`` broadcasts against
+    ``rate`` and may add leading axes (several times at once)."""
     psi0 = np.arctan2(vel[..., 1], vel[..., 0])
     speed = np.hypot(vel[..., 0], vel[..., 1])
     psi = psi0 + rate * t_s
@@ -66,8 +67,9 @@ def arc(pos, vel, rate, t_s):
     r = np.where(turning, speed / np.where(turning, rate, 1.0), 0.0)
     dn = np.where(turning, r * (np.sin(psi) - np.sin(psi0)), speed * np.cos(psi0) * t_s)
     de = np.where(turning, r * (np.cos(psi0) - np.cos(psi)), speed * np.sin(psi0) * t_s)
-    moved = np.stack([dn, de, vel[..., 2] * t_s], -1)
-    new_vel = np.stack([speed * np.cos(psi), speed * np.sin(psi), vel[..., 2]], -1)
+    climb = np.broadcast_to(vel[..., 2], psi.shape)  # ``t_s`` may add leading axes
+    moved = np.stack([dn, de, climb * t_s], -1)
+    new_vel = np.stack([speed * np.cos(psi), speed * np.sin(psi), climb], -1)
     return pos + moved, new_vel
 
 
@@ -88,16 +90,24 @@ def with_hypotheses(own_pos, own_vel, int_pos, int_vel, rate, seen):
     """The intruders (N, K, ...) and their ghosts, (N, K (1 + H), ...): column
     h K + k is hypothesis h of intruder k, h = 0 the straight line itself.
     ``own_pos``, ``own_vel`` (N, 3). Returns (pos, vel, seen)."""
-    pos, vel, ok = [int_pos], [int_vel], [seen]
-    turning = seen & (np.abs(rate) >= MIN_RATE_RAD_S)
-    for t in TIMES_S:
-        p, v = arc(int_pos, int_vel, rate, t)
-        ghost = p - v * t  # on the tangent at t, where the hypothesis is at t
-        tcpa = relative(own_pos[:, None], own_vel[:, None], ghost, v).tcpa_s
-        pos.append(ghost)
-        vel.append(v)
-        ok.append(turning & (np.abs(rate) * t <= MAX_TURN_RAD) & (tcpa >= t))
-    return np.concatenate(pos, 1), np.concatenate(vel, 1), np.concatenate(ok, 1)
+    # Every hypothesis at once, (H, P), and only for the P intruders that turn: the
+    # other ghosts are never seen, and stay at the origin.
+    n, k = np.nonzero(seen & (np.abs(rate) >= MIN_RATE_RAD_S))
+    t = np.asarray(TIMES_S)[:, None]
+    p, v = arc(int_pos[n, k], int_vel[n, k], rate[n, k], t)
+    ghost = np.zeros((t.size, *int_pos.shape))
+    vel = np.zeros_like(ghost)
+    ok = np.zeros((t.size, *seen.shape), bool)
+    ghost[:, n, k] = p - v * t[..., None]  # on the tangent at t, where the hypothesis is at t
+    vel[:, n, k] = v
+    t_cpa = tcpa(own_pos[n], own_vel[n], ghost[:, n, k], v)
+    ok[:, n, k] = (np.abs(rate[n, k]) * t <= MAX_TURN_RAD) & (t_cpa >= t)
+    return _columns(int_pos, ghost), _columns(int_vel, vel), _columns(seen, ok)
+
+
+def _columns(now: np.ndarray, hyp: np.ndarray) -> np.ndarray:
+    """(N, K, ...) and (H, N, K, ...) -> (N, (1 + H) K, ...), column h K + k."""
+    return np.concatenate([now[None], hyp]).swapaxes(0, 1).reshape(now.shape[0], -1, *now.shape[2:])
 
 
 def fold(per_column: np.ndarray, k: int) -> np.ndarray:

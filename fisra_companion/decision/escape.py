@@ -18,7 +18,7 @@ from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.detection import Volume
 from fisra_companion.core.dynamics import Command
 from fisra_companion.core.units import NMAC_HORIZONTAL_M
-from fisra_companion.decision.threats import Situation, worst_miss
+from fisra_companion.decision.threats import Situation, worst_misses
 
 # The escape starts when the FIS's command is predicted to miss by less than the RA
 # volume (DMOD, ZTHR). Since the escape keeps the FIS's turn, 0.5, 1.0 and 2.0 gave
@@ -54,15 +54,12 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     held = held_sense[r]
     h = sit.own.h[r]
     fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
-    fis_miss = worst_miss(sit, r, fis, ra, k_h, floor_m)
     # The escape adds a climb or descent to the FIS's turn and speed: against an
     # intruder that avoids too, the turns the two FIS commands make compatible
     # stay, and the vertical senses are made opposite below.
     wanted = Command(fis.psi_c, sit.desired.h_c[r], fis.va_c)
-    up, down = (
-        worst_miss(sit, r, baselines.vertical_command(wanted, h, s, floor_m), ra, k_h, floor_m)
-        for s in (1.0, -1.0)
-    )
+    senses = [baselines.vertical_command(wanted, h, s, floor_m) for s in (1.0, -1.0)]
+    fis_miss, up, down = worst_misses(sit, r, [fis, *senses], ra, k_h, floor_m)
     # The sense is chosen at onset, against the threat, with the TCAS-like
     # coordination of the ``vertical`` baseline, and then held: chosen anew each
     # cycle, two aircraft that each see the other climb both reverse, in step, and
@@ -126,9 +123,9 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
     vs = np.where(sense != 0, sense, best)
     up_or_down = np.maximum(h + vs * baselines.VERTICAL_STEP_M, floor_m)
     side = [Command(own.psi[r] + s * TURN_AWAY_RAD, up_or_down, now.va_c) for s in (1.0, -1.0)]
-    right, left = (worst_miss(sit, r, cmd, ra, k_h, floor_m) for cmd in side)
+    right, left, now_miss = worst_misses(sit, r, [*side, now], ra, k_h, floor_m)
     turn = np.where(held != 0, held, np.where(right >= left, 1.0, -1.0))
-    miss, now_miss = np.where(turn > 0, right, left), worst_miss(sit, r, now, ra, k_h, floor_m)
+    miss = np.where(turn > 0, right, left)
     urgent = (held != 0) | (short & (now_miss < URGENT_BELOW) & (miss > now_miss))
     heading = np.where(held != 0, held_heading[r], wrap_pi(own.psi[r] + turn * TURN_AWAY_RAD))
     out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())

@@ -90,13 +90,32 @@ def worst_miss(
     levels off at the commanded height, never below ``floor_m``, so that neither a
     small W_v step nor a descent into the floor is credited with an endless climb."""
     lim = sit.limits
-    per = lambda x: np.broadcast_to(np.asarray(x), sit.own.p_n.shape)[r]  # noqa: E731
-    col = lambda x: np.asarray(x)[:, None]  # noqa: E731  (C,) against (C, K)
-    cmd = Command(col(cmd.psi_c), col(np.maximum(cmd.h_c, floor_m)),
-                  col(np.clip(cmd.va_c, per(lim.v_min_mps), per(lim.v_max_mps))))  # fmt: skip
-    miss = command_miss(sit.own_pos[r, None], col(sit.own.h[r]), cmd, sit.int_pos[r], sit.int_vel[r],
-                        k_h, col(per(lim.climb_max_mps)), ra.dmod_m, ra.zthr_m)  # fmt: skip
-    return np.where(sit.seen[r], miss, np.inf).min(-1)
+    r = np.asarray(r)
+    # Only the pairs perceived: most columns are not (the ownship itself, ghosts of
+    # intruders that do not turn), and the prediction is the decision's main cost.
+    c, k = np.nonzero(sit.seen[r])
+    own = r[c]
+    per = lambda x: np.broadcast_to(np.asarray(x), sit.own.p_n.shape)[own]  # noqa: E731
+    cmd = Command(np.asarray(cmd.psi_c)[c], np.maximum(cmd.h_c, floor_m)[c],
+                  np.clip(np.asarray(cmd.va_c)[c], per(lim.v_min_mps), per(lim.v_max_mps)))  # fmt: skip
+    miss = command_miss(sit.own_pos[own], sit.own.h[own], cmd, sit.int_pos[own, k], sit.int_vel[own, k],
+                        k_h, per(lim.climb_max_mps), ra.dmod_m, ra.zthr_m)  # fmt: skip
+    out = np.full(r.shape, np.inf)
+    if c.size:  # the least per candidate: pairs come row by row (np.nonzero's order)
+        first = np.flatnonzero(np.r_[True, c[1:] != c[:-1]])
+        out[c[first]] = np.minimum.reduceat(miss, first)
+    return out
+
+
+def worst_misses(sit: Situation, r, cmds: list[Command], ra: Volume, k_h: float,
+                 floor_m: float) -> list[np.ndarray]:  # fmt: skip
+    """``worst_miss`` of several candidates per ownship ``r`` (C,), ``cmds`` each (C,),
+    in one pass: the per-call cost, not the arithmetic, is what counts at these sizes."""
+    fields = ("psi_c", "h_c", "va_c")
+    both = Command(*(np.concatenate([np.broadcast_to(getattr(c, f), np.shape(r)) for c in cmds])
+                     for f in fields))  # fmt: skip
+    miss = worst_miss(sit, np.tile(r, len(cmds)), both, ra, k_h, floor_m)
+    return np.split(miss, len(cmds))
 
 
 def choose(sit: Situation, cand: Command, multi_threat: str, ra: Volume, k_h: float,
