@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
-from conftest import run_cli
+from conftest import CONFIGS, run_cli
 
-from fisra_companion.fasttime import evaluate
+from fisra_companion.core.dynamics import State
+from fisra_companion.fasttime import evaluate, simulate
 from fisra_companion.formats.scenario import load_scenario
 from fisra_companion.studies import sweep
 from fisra_companion.studies.generate import Mix, generate
@@ -39,6 +41,38 @@ def test_a_cell_is_fisra_eval_with_that_radar(encounters):
     short, spec = table[cells[0]], table[cells[1]]
     assert short.conflicts == spec.conflicts > 0
     assert short.nmac > spec.nmac  # a 300 m radar loses more than the SPEC's 741 m
+
+
+def test_a_flight_resumed_from_a_snapshot_is_the_flight_flown_on(encounters):
+    """What the sweep's flights rest on: a subset of a batch's encounters, resumed
+    from a snapshot taken mid-avoidance, flies step for step as the whole batch did.
+    The shipped FIS with its escapes (held senses and turns), over mixed traffic and
+    recorded, turning intruders (tracks with turn rates)."""
+    recorded = sorted((CONFIGS / "scenarios" / "recorded").glob("*.yaml"))
+    scenarios = [load_scenario(p) for p in [*encounters, *recorded]]
+    factory = evaluate.resolve_logic("fis", None).factory(0)
+    fields = simulate.ALL_FIELDS
+    for members in evaluate.plan_chunks(scenarios):
+        batch = simulate.pack([scenarios[k] for k in members])
+        whole = simulate.run(batch, factory(batch), snapshot_every=20)
+        enc = np.arange(len(members))[::-2]  # a subset, out of order
+        first = int(np.argmax(whole.avoiding[:, enc].any(axis=(1, 2))))
+        step = min(k for k in whole.snapshots if k > first + 20)  # mid-avoidance
+        state, then = whole.snapshots[step]
+        part = simulate.pack([batch.scenarios[e] for e in enc])
+        controller = factory(part)
+        controller.resume(then, enc)
+        at = simulate.Start(step, State(**{f: getattr(state, f)[enc] for f in fields}),
+                            {f: getattr(whole.states, f)[:step, enc] for f in fields},
+                            whole.avoiding[:step, enc])  # fmt: skip
+        resumed = simulate.run(part, controller, start=at)
+        n = resumed.t_s.size
+        assert whole.avoiding[step:n, enc].any()  # it resumed into an avoidance
+        for f in fields:
+            np.testing.assert_array_equal(
+                getattr(resumed.states, f), getattr(whole.states, f)[:n, enc]
+            )
+        np.testing.assert_array_equal(resumed.avoiding, whole.avoiding[:n, enc])
 
 
 def test_fisra_sweep_writes_table_json_and_figure(encounters, tmp_path):
