@@ -7,6 +7,8 @@ no-avoidance baseline, in chunks of 250.
 
     python benchmarks/bench_sweep.py [N_SUBSET] [--skip-full] [--out DIR]
 
+N_SUBSET 0 skips the comparison with the naive baseline (the full sweep alone).
+
 With ``--out DIR`` the full sweep's table, JSON and figure are written there
 (docs/sensors.md shows them).
 """
@@ -26,6 +28,23 @@ from fisra_companion.studies import sweep
 from fisra_companion.studies.generate import Mix, generate
 
 
+def _against_naive(part, logic, cells, client) -> None:
+    """The sweep against one ``fisra eval`` per cell, on ``part``: times and equality."""
+    subset = len(part)
+    t0 = time.perf_counter()
+    fast = sweep.sweep(part, [logic], cells, client=client)
+    t_sweep = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    naive = {c: evaluate(part, replace(logic, radar=c.radar()), client=client) for c in cells}
+    t_naive = time.perf_counter() - t0
+    same = all(
+        [{k: a[k] for k in b} for a, b in zip(naive[c], fast[(logic.label, c)], strict=True)]
+        == fast[(logic.label, c)] for c in cells
+    )  # fmt: skip
+    print(f"{subset} encounters x {len(cells)} cells: sweep {t_sweep:.1f} s, one eval per cell "
+          f"{t_naive:.1f} s: {t_naive / t_sweep:.2f}x; same results: {same}")  # fmt: skip
+
+
 def main() -> None:
     subset = int(next((a for a in sys.argv[1:] if a.isdigit()), 300))
     with tempfile.TemporaryDirectory() as tmp:
@@ -37,19 +56,8 @@ def main() -> None:
         f"{len(cells)} cells, {sum(map(sweep.radar_matters, scenarios))} of 5000 encounters radar-sensitive"
     )
     with dask_client(2, None) as client:
-        part = scenarios[:subset]
-        t0 = time.perf_counter()
-        fast = sweep.sweep(part, [logic], cells, client=client)
-        t_sweep = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        naive = {c: evaluate(part, replace(logic, radar=c.radar()), client=client) for c in cells}
-        t_naive = time.perf_counter() - t0
-        same = all(
-            [{k: a[k] for k in b} for a, b in zip(naive[c], fast[(logic.label, c)], strict=True)]
-            == fast[(logic.label, c)] for c in cells
-        )  # fmt: skip
-        print(f"{subset} encounters x {len(cells)} cells: sweep {t_sweep:.1f} s, one eval per cell "
-              f"{t_naive:.1f} s: {t_naive / t_sweep:.2f}x; same results: {same}")  # fmt: skip
+        if subset:
+            _against_naive(scenarios[:subset], logic, cells, client)
         if "--skip-full" in sys.argv:
             return
         t0 = time.perf_counter()

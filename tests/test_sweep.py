@@ -4,12 +4,10 @@ from __future__ import annotations
 
 import json
 
-import numpy as np
 import pytest
-from conftest import CONFIGS, run_cli
+from conftest import run_cli
 
-from fisra_companion.core.dynamics import State
-from fisra_companion.fasttime import evaluate, simulate
+from fisra_companion.fasttime import evaluate
 from fisra_companion.formats.scenario import load_scenario
 from fisra_companion.studies import sweep
 from fisra_companion.studies.generate import Mix, generate
@@ -29,9 +27,9 @@ def test_a_cell_is_fisra_eval_with_that_radar(encounters):
     cells = sweep.grid(ranges=(300.0, 741.0), azimuths=(60.0, 110.0), elevations=(30.0,))
     results = sweep.sweep(scenarios, [logic], cells)
     assert any(not sweep.radar_matters(s) for s in scenarios)  # some fly once for all cells
-    # Two of the four cells, alone, cover both ranges and both fields of view.
-    assert cells[0].range_m != cells[3].range_m and cells[0].azimuth_deg != cells[3].azimuth_deg
-    for cell in (cells[0], cells[3]):
+    # Every cell: the fields of view of one range fly in one batch, and a cell may
+    # reuse a flight of either radar of an earlier batch.
+    for cell in cells:
         alone = evaluate.evaluate(scenarios, evaluate.Logic("vertical", label="vertical",
                                                             radar=cell.radar()))  # fmt: skip
         got = results[("vertical", cell)]
@@ -43,36 +41,21 @@ def test_a_cell_is_fisra_eval_with_that_radar(encounters):
     assert short.nmac > spec.nmac  # a 300 m radar loses more than the SPEC's 741 m
 
 
-def test_a_flight_resumed_from_a_snapshot_is_the_flight_flown_on(encounters):
-    """What the sweep's flights rest on: a subset of a batch's encounters, resumed
-    from a snapshot taken mid-avoidance, flies step for step as the whole batch did.
-    The shipped FIS with its escapes (held senses and turns), over mixed traffic and
-    recorded, turning intruders (tracks with turn rates)."""
-    recorded = sorted((CONFIGS / "scenarios" / "recorded").glob("*.yaml"))
-    scenarios = [load_scenario(p) for p in [*encounters, *recorded]]
-    factory = evaluate.resolve_logic("fis", None).factory(0)
-    fields = simulate.ALL_FIELDS
-    for members in evaluate.plan_chunks(scenarios):
-        batch = simulate.pack([scenarios[k] for k in members])
-        whole = simulate.run(batch, factory(batch), snapshot_every=20)
-        enc = np.arange(len(members))[::-2]  # a subset, out of order
-        first = int(np.argmax(whole.avoiding[:, enc].any(axis=(1, 2))))
-        step = min(k for k in whole.snapshots if k > first + 20)  # mid-avoidance
-        state, then = whole.snapshots[step]
-        part = simulate.pack([batch.scenarios[e] for e in enc])
-        controller = factory(part)
-        controller.resume(then, enc)
-        at = simulate.Start(step, State(**{f: getattr(state, f)[enc] for f in fields}),
-                            {f: getattr(whole.states, f)[:step, enc] for f in fields},
-                            whole.avoiding[:step, enc])  # fmt: skip
-        resumed = simulate.run(part, controller, start=at)
-        n = resumed.t_s.size
-        assert whole.avoiding[step:n, enc].any()  # it resumed into an avoidance
-        for f in fields:
-            np.testing.assert_array_equal(
-                getattr(resumed.states, f), getattr(whole.states, f)[:n, enc]
-            )
-        np.testing.assert_array_equal(resumed.avoiding, whole.avoiding[:n, enc])
+def test_a_flight_is_reused_by_the_radar_it_was_flown_with(encounters):
+    """Two radars fly one batch; a third radar like the second must reuse the second's
+    flight, judged along it with the second radar, not the first (release 9 judged
+    every flight of a batch with its first flight's radar)."""
+    logic = evaluate.resolve_logic("vertical", None)
+    short, wide = sweep.Cell(300.0, 60.0, 30.0).radar(), sweep.Cell(741.0, 110.0, 30.0).radar()
+    for sc in (load_scenario(p) for p in encounters):
+        a, b = (g[sc.name] for g in sweep._fly([(short, [sc]), (wide, [sc])], logic, 0))
+        assert a.views is b.views  # one batch
+        if a.views.differs(short, wide)[a.index]:
+            break
+    else:
+        pytest.fail("no encounter in which the two radars see differently")
+    assert sweep._reuse({sc.name: [a, b]}, wide)[sc.name] is b
+    assert sweep._reuse({sc.name: [a]}, wide)[sc.name] is None
 
 
 def test_fisra_sweep_writes_table_json_and_figure(encounters, tmp_path):

@@ -4,8 +4,6 @@ first-order filter between the raw resolution and the command flown."""
 
 from __future__ import annotations
 
-import copy
-
 import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
@@ -27,16 +25,6 @@ class ResolutionState:
         self.urgent_turn = np.zeros(n)
         self.urgent_heading = np.zeros(n)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
-
-    def take(self, rows: np.ndarray) -> ResolutionState:
-        """The state of the ownships ``rows`` alone, a copy."""
-        out = copy.copy(self)
-        for name in ("avoiding", "clear_timer", "escape_sense", "urgent_turn", "urgent_heading"):
-            setattr(out, name, getattr(self, name)[rows].copy())
-        out.filtered = Command(
-            *(getattr(self.filtered, f)[rows].copy() for f in ("psi_c", "h_c", "va_c"))
-        )
-        return out
 
     def step(
         self, threatened: np.ndarray, raw: Command, desired: Command, limits: Limits

@@ -8,8 +8,6 @@ leaving the others out changes no result and halves the work in mixed traffic.""
 
 from __future__ import annotations
 
-import copy
-
 import numpy as np
 
 from fisra_companion.core import follower
@@ -73,32 +71,6 @@ class EncounterController:
         self.next_decision_s = 0.0
         self.held = None
         self.avoiding = np.zeros(shape, bool)
-
-    def snapshot(self) -> EncounterController:
-        """A copy of what the controller knows now, to ``resume`` from."""
-        out = copy.copy(self)
-        out.sensors = copy.deepcopy(self.sensors)
-        out.avoidance = copy.copy(self.avoidance)
-        out.avoidance.state = copy.deepcopy(self.avoidance.state)
-        return out
-
-    def resume(self, then: EncounterController, enc: np.ndarray) -> None:
-        """Take up where ``then`` (a ``snapshot`` of another batch's controller) was,
-        for its encounters ``enc``: this batch's encounters, in order, with as many
-        aircraft each. What follows is the flight ``then`` would have flown for them,
-        given the same sensors."""
-        self.sensors.resume(then.sensors, enc)
-        self.next_decision_s = then.next_decision_s
-        self.avoiding = then.avoiding[enc].copy()
-        if then.held is not None:
-            self.held = Command(*(getattr(then.held, f)[enc].copy() for f in _FIELDS))
-        # Each ownship's row in ``then``'s decision: rows are flat (E A) indices.
-        a = self.batch.shape[1]
-        row_of = np.full(then.batch.active.size, -1)
-        row_of[then.rows] = np.arange(then.rows.size)
-        self.avoidance.state = then.avoidance.state.take(
-            row_of[enc[self.rows // a] * a + self.rows % a]
-        )
 
     def __call__(self, t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
         if t_s >= self.next_decision_s - 1e-9 and self.rows.size:

@@ -55,29 +55,22 @@ def plan_chunks(scenarios: list[Scenario], size: int = CHUNK) -> list[list[int]]
     return [m[i : i + size] for m in groups.values() for i in range(0, len(m), size)]
 
 
-def collision_volume(thresholds: str = "paper") -> metrics.Volume:
-    """What counts as a collision: 0.3 of the RA volume (DMOD, ZTHR)."""
-    ra = detector(thresholds).ra
-    return metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m)
-
-
 def run_scenarios(
     scenarios: list[Scenario],
     controller_factory: ControllerFactory | None = None,
     thresholds: str = "paper",
     record_fields: tuple[str, ...] = simulate.ALL_FIELDS,
     chunk: int = CHUNK,
-    snapshot_every: int = 0,
 ) -> tuple[list[dict], list[simulate.Run]]:
-    """Simulate scenarios in lock-step chunks of at most ``chunk``; results keep input
-    order. ``snapshot_every`` as ``simulate.run``'s."""
+    """Simulate scenarios in lock-step chunks of at most ``chunk``; results keep input order."""
     results: list[dict | None] = [None] * len(scenarios)
     runs = []
-    volume = collision_volume(thresholds)
+    ra = detector(thresholds).ra
+    volume = metrics.Volume(0.3 * ra.dmod_m, 0.3 * ra.zthr_m)
     for members in plan_chunks(scenarios, chunk):
         batch = simulate.pack([scenarios[k] for k in members])
         controller = controller_factory(batch) if controller_factory else simulate.no_avoidance
-        run = simulate.run(batch, controller, record_fields, snapshot_every=snapshot_every)
+        run = simulate.run(batch, controller, record_fields=record_fields)
         for k, res in zip(members, metrics.encounter_metrics(run, volume), strict=True):
             results[k] = res
         runs.append(run)

@@ -61,19 +61,6 @@ class SimulatedSensors:
         self.radar_updates = np.zeros(pairs, int)
         self.radar_rate = np.zeros(pairs)
 
-    # What changes as the flight goes on: per encounter, (E, ...) arrays.
-    _TRACKED = ("last_pos", "last_vel", "last_t", "last_rate", "radar_pos", "radar_vel",
-                "radar_t", "radar_updates", "radar_rate")  # fmt: skip
-
-    def resume(self, then: SimulatedSensors, enc: np.ndarray) -> None:
-        """Take up where ``then`` (a copy of the sensors of another batch, at one
-        instant) was, for its encounters ``enc``, this batch's encounters in order.
-        The random generator stays this one's: noise is drawn anew."""
-        for name in self._TRACKED:
-            setattr(self, name, getattr(then, name)[enc].copy())
-        self.queue = deque((t, p[enc], v[enc], ok[enc]) for t, p, v, ok in then.queue)
-        self.next_report_s, self.next_scan_s = then.next_report_s, then.next_scan_s
-
     def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, ...]:
         """Perceived intruder positions and velocities (E, A, A, 3), ``seen`` and
         turn rates [rad/s] (E, A, A): entry [e, i, j] is what aircraft i perceives

@@ -7,7 +7,7 @@ metric. No I/O here: ``fisra eval`` and the trainer are the shells.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, fields
 from typing import Protocol
 
 import numpy as np
@@ -160,21 +160,6 @@ class Run:
     t_s: np.ndarray  # (T,)
     states: State  # fields (T, E, A)
     avoiding: np.ndarray  # (T, E, A) bool
-    # With ``snapshot_every``: per step, the state then and the controller's
-    # ``snapshot()``, taken before its call at that step.
-    snapshots: dict[int, tuple[State, object]] = field(default_factory=dict)
-
-
-@dataclass(frozen=True)
-class Start:
-    """Where a run resumes: at ``step``, in ``state`` (E, A), the steps before it as
-    recorded in ``prefix`` (per field (step, E, A)) and ``avoiding`` (step, E, A).
-    The controller must be in its state of that instant too."""
-
-    step: int
-    state: State
-    prefix: dict[str, np.ndarray]
-    avoiding: np.ndarray
 
 
 ALL_FIELDS = tuple(f.name for f in fields(State))
@@ -185,30 +170,16 @@ def run(
     batch: Batch,
     controller: Controller = no_avoidance,
     record_fields: tuple[str, ...] = ALL_FIELDS,
-    start: Start | None = None,
-    snapshot_every: int = 0,
 ) -> Run:
     """Simulate the batch for its longest duration, recording every step (t = 0
     included). Fields not in ``record_fields`` are left as NaN-free zeros of shape
-    (1, E, A) to save memory (the trainer records positions only). From ``start``,
-    the steps before it are not flown again. Every ``snapshot_every`` steps the
-    state and the controller's ``snapshot()`` are kept (``Run.snapshots``), so that
-    a flight that would be the same up to there can resume from it."""
+    (1, E, A) to save memory (the trainer records positions only)."""
+    state = on_tracks(batch.state0, batch, 0)
     n = batch.n_steps + 1
     record = {name: np.empty((n, *batch.shape)) for name in record_fields}
     avoiding = np.zeros((n, *batch.shape), bool)
-    first, state = (
-        (0, on_tracks(batch.state0, batch, 0)) if start is None else (start.step, start.state)
-    )
-    if start is not None:
-        for name in record:
-            record[name][:first] = start.prefix[name]
-        avoiding[:first] = start.avoiding
-    snapshots = {}
-    for i in range(first, n):
+    for i in range(n):
         t = i * batch.dt_s
-        if snapshot_every and i % snapshot_every == 0:
-            snapshots[i] = (state, controller.snapshot())  # type: ignore[attr-defined]
         desired = follower.desired(state, batch.targets_ned, batch.k_vad, batch.limits)
         cmd, avoiding[i] = controller(t, state, desired)
         for name in record:
@@ -219,4 +190,4 @@ def run(
     avoiding &= batch.active
     for name in ALL_FIELDS:
         record.setdefault(name, np.zeros((1, *batch.shape)))
-    return Run(batch, np.arange(n) * batch.dt_s, State(**record), avoiding, snapshots)
+    return Run(batch, np.arange(n) * batch.dt_s, State(**record), avoiding)

@@ -20,18 +20,11 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.core.dynamics import State
 from fisra_companion.core.sensing import RadarConfig, in_view, radar_polar
 from fisra_companion.core.units import DEG
 from fisra_companion.errors import UsageError
-from fisra_companion.fasttime import metrics, simulate
-from fisra_companion.fasttime.evaluate import (
-    Logic,
-    collision_volume,
-    finish,
-    plan_chunks,
-    run_scenarios,
-)
+from fisra_companion.fasttime import simulate
+from fisra_companion.fasttime.evaluate import Logic, finish, plan_chunks, run_scenarios
 from fisra_companion.formats.scenario import Scenario
 from fisra_companion.studies.report import SENSING, Summary, classify, sensing, summarise
 
@@ -94,14 +87,14 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
     baseline, base_runs = run_scenarios(scenarios, chunk=CHUNK)
     out = {}
     for logic in logics:
-        blind = _fly([(replace(logic.radar, range_m=0.0), scenarios)], logic, seed)[0]
-        flights = {name: [f] for name, f in blind.items()}
+        blind = replace(logic.radar, range_m=0.0)
+        flights = {name: [f] for name, f in _fly([(blind, scenarios)], logic, seed)[0].items()}
         for rng_m in sorted({c.range_m for c in cells}):
             here = sorted((c for c in cells if c.range_m == rng_m), key=lambda c: c.fov)
             radars = [c.radar(logic.radar) for c in here]
             same = [_reuse(flights, radar) for radar in radars]
             again = [[sc for sc in scenarios if s[sc.name] is None] for s in same]
-            flown = _fly(list(zip(radars, again, strict=True)), logic, seed, blind)
+            flown = _fly(list(zip(radars, again, strict=True)), logic, seed)
             for cell, radar, s, f in zip(here, radars, same, flown, strict=True):
                 results = [dict((s[sc.name] or f[sc.name]).results) for sc in scenarios]
                 finish(results, scenarios, baseline, base_runs, replace(logic, radar=radar).config)
@@ -114,40 +107,34 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
 
 def _reuse(flights: dict[str, list[_Flight]], radar: RadarConfig) -> dict[str, _Flight | None]:
     """Per encounter, an earlier flight that ``radar`` would have seen alike, or None."""
-    differs: dict[int, np.ndarray] = {}  # per Views, and so per radar flown with
+    # Per batch's Views and radar flown with: one batch flies several radars.
+    differs: dict[tuple[int, RadarConfig], np.ndarray] = {}
     for f in (f for fs in flights.values() for f in fs):
-        if id(f.views) not in differs:
-            differs[id(f.views)] = f.views.differs(f.radar, radar)
-    return {name: next((f for f in fs if not differs[id(f.views)][f.index]), None)
+        if (id(f.views), f.radar) not in differs:
+            differs[(id(f.views), f.radar)] = f.views.differs(f.radar, radar)
+    return {name: next((f for f in fs if not differs[(id(f.views), f.radar)][f.index]), None)
             for name, fs in flights.items()}  # fmt: skip
 
 
 @dataclass(frozen=True)
 class _Flight:
-    """An encounter flown with a radar: its results, its batch's run, and where it
-    is in that batch (and its Views)."""
+    """An encounter flown with a radar: its results, and where it is in the Views
+    of its batch."""
 
     results: dict
     views: Views
     index: int
     radar: RadarConfig
-    run: simulate.Run
 
 
 _GEOMETRY = ("range_m", "azimuth_max_rad", "elevation_max_rad")
-# The blind flight keeps the state of its batch this often [s]: a flight with a radar
-# that sees something resumes from the last of these before it first does.
-SNAPSHOT_S = 2.0
 
 
-def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic, seed,
-         blind: dict[str, _Flight] | None = None) -> list[dict[str, _Flight]]:  # fmt: skip
-    """Each group's encounters flown with its radar, all groups in lock-step
-    batches: per group, its flights by scenario name. The radars may differ only in
-    range and field of view (their other fields are ``logic.radar``'s). Without
-    ``blind`` the flights keep snapshots (they are the blind ones); with it, each
-    flight resumes from its blind flight where its radar first sees anything:
-    until then it is the blind flight, step for step (``_resume``)."""
+def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
+         seed) -> list[dict[str, _Flight]]:  # fmt: skip
+    """Each group's encounters flown with its radar, all groups in one lock-step
+    batch: per group, its flights by scenario name. The radars may differ only in
+    range and field of view (their other fields are ``logic.radar``'s)."""
     tagged, radar_of = [], {}
     for k, (radar, scs) in enumerate(groups):
         for sc in scs:  # one encounter may fly in several groups: a name per group
@@ -166,68 +153,16 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic, seed,
         }
         return replace(base, radar=replace(base.radar, **geo))
 
-    factory = logic.factory(seed, config)
-    if blind is None:
-        every = round(SNAPSHOT_S / tagged[0].dt_s)
-        results, runs = run_scenarios(tagged, factory, record_fields=VIEW_FIELDS, chunk=CHUNK,
-                                      snapshot_every=every)  # fmt: skip
-    else:
-        start = {sc.name: _start(blind[sc.name.split("\x00")[0]], radar_of[sc.name], base)
-                 for sc in tagged}  # fmt: skip
-        results, runs = _resume(tagged, start, factory)
+    results, runs = run_scenarios(tagged, logic.factory(seed, config), record_fields=VIEW_FIELDS,
+                                  chunk=CHUNK)  # fmt: skip
     where = {}
     for run in runs:
         v = Views.of(run, base.decision_period_s)
-        where |= {sc.name: (v, e, run) for e, sc in enumerate(run.batch.scenarios)}
+        where |= {sc.name: (v, e) for e, sc in enumerate(run.batch.scenarios)}
     for sc, r in zip(tagged, results, strict=True):
         name, k = sc.name.split("\x00")
-        v, e, run = where[sc.name]
-        out[int(k)][name] = _Flight(r | {"scenario": name}, v, e, radar_of[sc.name], run)
+        out[int(k)][name] = _Flight(r | {"scenario": name}, *where[sc.name], radar_of[sc.name])
     return out
-
-
-def _start(blind: _Flight, radar: RadarConfig, cfg) -> tuple[_Flight, int]:
-    """The blind flight, and the step of its last snapshot before ``radar`` would
-    first have seen anything along it (at a decision time)."""
-    seen = blind.views.sees(radar)[:, blind.index].any(axis=(1, 2))  # (T',)
-    first = int(np.argmax(seen)) if seen.any() else seen.size
-    every = max(1, round(cfg.decision_period_s / blind.run.batch.dt_s))
-    steps = sorted(k for k in blind.run.snapshots if k <= first * every)
-    return blind, steps[-1]
-
-
-def _resume(tagged: list[Scenario], start: dict[str, tuple[_Flight, int]],
-            factory) -> tuple[list[dict], list[simulate.Run]]:  # fmt: skip
-    """``run_scenarios`` for encounters each resuming from a snapshot of its blind
-    flight: batches of one blind batch each, of like start steps, each batch from
-    the earliest of its members' (a later one flies its blind prefix again, alike)."""
-    by_run: dict[int, list[tuple[int, int]]] = {}
-    for k, sc in enumerate(tagged):
-        flight, step = start[sc.name]
-        by_run.setdefault(id(flight.run), []).append((step, k))
-    results: list[dict | None] = [None] * len(tagged)
-    runs = []
-    volume = collision_volume()
-    for members in by_run.values():
-        members.sort()
-        for i in range(0, len(members), CHUNK):
-            part = [k for _, k in members[i : i + CHUNK]]
-            step = members[i][0]
-            flights = [start[tagged[k].name][0] for k in part]
-            then = flights[0].run
-            enc = np.array([f.index for f in flights])
-            state, controller = then.snapshots[step]
-            batch = simulate.pack([tagged[k] for k in part])
-            ctrl = factory(batch)
-            ctrl.resume(controller, enc)
-            at = simulate.Start(step, State(**{f: getattr(state, f)[enc] for f in simulate.ALL_FIELDS}),
-                                {f: getattr(then.states, f)[:step, enc] for f in VIEW_FIELDS},
-                                then.avoiding[:step, enc])  # fmt: skip
-            run = simulate.run(batch, ctrl, VIEW_FIELDS, start=at)
-            for k, res in zip(part, metrics.encounter_metrics(run, volume), strict=True):
-                results[k] = res
-            runs.append(run)
-    return results, runs  # type: ignore[return-value]
 
 
 # What ``Views.of`` reads of a flight besides what the metrics need.
