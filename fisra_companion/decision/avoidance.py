@@ -1,9 +1,9 @@
 """The avoidance decision: detection -> threats -> FIS or baseline -> vertical
 escape -> the resolution's state -> command.
 
-One class serves the fast-time simulator (N = encounters x aircraft
-ownships, K = aircraft intruders each) and the companion service (N = 1
-ownship, K = tracked intruders). Everything inside is array code; each step
+One class serves the fast-time simulator (N = the aircraft that avoid, of
+all encounters of a batch; K = aircraft intruders each) and the companion
+service (N = 1 ownship, K = tracked intruders). Everything inside is array code; each step
 lives in its own module:
 
 - ``threats``: which pairs are threats, and which candidate an ownship with
