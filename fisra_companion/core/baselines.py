@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
-from fisra_companion.core.dynamics import Command
+from fisra_companion.core.dynamics import COMMAND_FIELDS, Command
 from fisra_companion.core.resolution import command_miss
 
 LOGICS = ("fis", "vertical", "perpendicular", "geometric")
@@ -106,9 +106,7 @@ def perpendicular(
 def _better(a, b):
     """Elementwise: the candidate with the larger predicted miss (a on ties)."""
     take_b = b[0] > a[0]
-    cmd = Command(
-        *(np.where(take_b, getattr(b[1], f), getattr(a[1], f)) for f in ("psi_c", "h_c", "va_c"))
-    )
+    cmd = Command(*(np.where(take_b, getattr(b[1], f), getattr(a[1], f)) for f in COMMAND_FIELDS))
     return np.maximum(a[0], b[0]), cmd
 
 

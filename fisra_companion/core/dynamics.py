@@ -112,6 +112,9 @@ class Command:
     va_c: np.ndarray  # airspeed [m/s]
 
 
+COMMAND_FIELDS = tuple(f.name for f in fields(Command))
+
+
 def velocity_ned(v_a, psi, gamma) -> np.ndarray:
     """NED velocity [m/s] of eq. 21 as corrected by erratum 1, shape (..., 3)."""
     horizontal = v_a * np.cos(gamma)

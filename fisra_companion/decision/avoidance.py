@@ -3,8 +3,8 @@ escape -> the resolution's state -> command.
 
 One class serves the fast-time simulator (N = the aircraft that avoid, of
 all encounters of a batch; K = aircraft intruders each) and the companion
-service (N = 1 ownship, K = tracked intruders). Everything inside is array code; each step
-lives in its own module:
+service (N = 1 ownship, K = tracked intruders). Everything inside is array
+code; each step lives in its own module:
 
 - ``threats``: which pairs are threats, and which candidate an ownship with
   several flies (the multi-threat logic);

@@ -16,7 +16,7 @@ import numpy as np
 from fisra_companion.core import baselines
 from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.detection import Volume
-from fisra_companion.core.dynamics import Command
+from fisra_companion.core.dynamics import COMMAND_FIELDS, Command
 from fisra_companion.core.units import NMAC_HORIZONTAL_M
 from fisra_companion.decision.threats import Situation, worst_misses
 
@@ -79,7 +79,7 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     vert_miss = np.where(sense > 0, up, down)
     e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
     out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
-    for f in ("psi_c", "h_c", "va_c"):
+    for f in COMMAND_FIELDS:
         getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))
     return out, np.where(e, sense, 0.0)
 

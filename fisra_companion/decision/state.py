@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
-from fisra_companion.core.dynamics import Command, Limits
+from fisra_companion.core.dynamics import COMMAND_FIELDS, Command, Limits
 
 
 class ResolutionState:
@@ -42,7 +42,7 @@ class ResolutionState:
         a = np.where(urgent, 1.0, self.dt_s / (self.smoothing_s + self.dt_s))
         start = lambda f, d: np.where(onset, d, f)  # noqa: E731
         f_psi, f_h, f_v = (
-            start(getattr(self.filtered, n), getattr(desired, n)) for n in ("psi_c", "h_c", "va_c")
+            start(getattr(self.filtered, n), getattr(desired, n)) for n in COMMAND_FIELDS
         )
         active = threatened  # between threats (clearing) the last command is held
         self.filtered = Command(

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fisra_companion.core.detection import RA, TA, Volume
-from fisra_companion.core.dynamics import Command, Limits, State
+from fisra_companion.core.dynamics import COMMAND_FIELDS, Command, Limits, State
 from fisra_companion.core.geometry import Relative
 from fisra_companion.core.resolution import command_miss, predicted_miss
 from fisra_companion.core.units import NMAC_HORIZONTAL_M
@@ -111,9 +111,8 @@ def worst_misses(sit: Situation, r, cmds: list[Command], ra: Volume, k_h: float,
                  floor_m: float) -> list[np.ndarray]:  # fmt: skip
     """``worst_miss`` of several candidates per ownship ``r`` (C,), ``cmds`` each (C,),
     in one pass: the per-call cost, not the arithmetic, is what counts at these sizes."""
-    fields = ("psi_c", "h_c", "va_c")
     both = Command(*(np.concatenate([np.broadcast_to(getattr(c, f), np.shape(r)) for c in cmds])
-                     for f in fields))  # fmt: skip
+                     for f in COMMAND_FIELDS))  # fmt: skip
     miss = worst_miss(sit, np.tile(r, len(cmds)), both, ra, k_h, floor_m)
     return np.split(miss, len(cmds))
 
