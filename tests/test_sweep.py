@@ -81,3 +81,50 @@ def test_fisra_sweep_writes_table_json_and_figure(encounters, tmp_path):
 def test_bad_sweep_arguments_are_one_line_errors(encounters, tmp_path, args, message):
     p = run_cli("fisra", "sweep", encounters[0], *args, "--out", tmp_path)
     assert p.returncode == 2 and message in p.stderr and len(p.stderr.splitlines()) == 1, p.stderr
+
+
+def test_ownships_alike_decide_once_and_as_if_alone():
+    """``share_rows``: two pairs of identical ownships (a head-on threat each), one
+    of them perturbed half-way; every cycle decides as without sharing."""
+    import numpy as np
+
+    from fisra_companion.core.dynamics import Command, Limits, State
+    from fisra_companion.decision.avoidance import Avoidance, distinct_rows
+    from fisra_companion.fis import load_fis
+    from fisra_companion.formats.resources import shipped_fis
+
+    fis = load_fis(shipped_fis())
+    shared, alone = Avoidance(fis, 4, share_rows=True), Avoidance(fis, 4)
+    desired = Command(np.zeros(4), np.full(4, 150.0), np.full(4, 22.0))
+    int_vel = np.array([[[-40.0, 0.0, 0.0]]] * 4)
+    fewer = []
+    for k, t in enumerate(np.arange(0.0, 20.0, 0.5)):
+        own = State.from_arrays(p_n=22.0 * t, p_e=[0.0, 30.0, 0.0, 30.0], p_d=-150.0, v_a=22.0,
+                                psi=0.0, gamma=0.0, phi=0.0, phi_dot=0.0)  # fmt: skip
+        int_pos = np.array([[[1200.0 - 40.0 * t, 0.0, -150.0]]] * 4)
+        if k >= 20:  # row 2 no longer like row 0
+            int_pos[2, 0, 1] += 5.0
+        args = (own, desired, np.zeros(4), Limits(), np.ones(4, bool), int_pos, int_vel,
+                np.ones((4, 1), bool))  # fmt: skip
+        fewer.append(distinct_rows(4, *args, *shared.state.rows())[0].size)
+        a, b = shared.decide(*args), alone.decide(*args)
+        for f in ("psi_c", "h_c", "va_c"):
+            np.testing.assert_array_equal(getattr(a.command, f), getattr(b.command, f))
+        for x, y in zip(
+            (a.avoiding, a.level, a.threat), (b.avoiding, b.level, b.threat), strict=True
+        ):
+            np.testing.assert_array_equal(x, y)
+        for x, y in zip(shared.state.rows(), alone.state.rows(), strict=True):
+            np.testing.assert_array_equal(x, y)
+    assert alone.state.avoiding.all()  # the threats were resolved
+    assert fewer[0] == 2 and fewer[-1] == 3  # shared while alike, not after
+
+
+def test_distinct_rows_are_equal_bytes():
+    import numpy as np
+
+    from fisra_companion.decision.avoidance import distinct_rows
+
+    a = np.array([[1.0, 2.0], [1.0, 2.0], [1.0, -0.0], [1.0, 0.0]])
+    first, inverse = distinct_rows(4, a, np.array([True, True, True, True]), 3.0)
+    assert sorted(first.tolist()) == [0, 2, 3] and (first[inverse] == [0, 0, 2, 3]).all()

@@ -18,6 +18,8 @@ With one threat and ``escape: none`` this is the paper's logic exactly.
 
 from __future__ import annotations
 
+from dataclasses import fields, is_dataclass, replace
+
 import numpy as np
 
 from fisra_companion.core import turns
@@ -37,10 +39,13 @@ class Avoidance:
     """Stateful decision logic for N ownships. ``fis`` may carry per-lane
     parameters broadcasting against (N,) (the GA's population)."""
 
-    def __init__(
-        self, fis: FIS, n: int, cfg: AvoidanceConfig = AvoidanceConfig(), gains: Gains = Gains()
-    ):
+    def __init__(self, fis: FIS, n: int, cfg: AvoidanceConfig = AvoidanceConfig(),
+                 gains: Gains = Gains(), share_rows: bool = False):  # fmt: skip
+        """``share_rows``: decide once for ownships whose inputs and state are
+        identical, byte for byte (``fisra sweep`` flies one encounter with several
+        radars in one batch, and their flights are one until the views differ)."""
         self.fis = fis
+        self.share_rows = share_rows
         self.cfg = cfg
         self.gains = gains
         self.detector = detector(cfg.thresholds)
@@ -66,6 +71,21 @@ class Avoidance:
         per-lane parameters of shape (L,). ``int_rate`` (N, K): each intruder's turn
         rate [rad/s]; a turning one is also checked on the hypotheses that it keeps
         turning (``core.turns``), the worst counting."""
+        args = (own, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen, fis_lane,
+                int_rate)  # fmt: skip
+        n = own.p_n.shape[0]
+        if self.share_rows:
+            # The decision is row by row: rows alike in all it reads decide alike.
+            first, inverse = distinct_rows(n, *args, *self.state.rows())
+            if first.size < n:
+                self.state = self.state.take(first)
+                d = self._decide(*(_take(a, first, n) for a in args))
+                self.state = self.state.take(inverse)
+                return d.take(inverse)
+        return self._decide(*args)
+
+    def _decide(self, own, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen,
+                fis_lane, int_rate) -> Decision:  # fmt: skip
         own_pos = np.stack([own.p_n, own.p_e, own.p_d], -1)
         own_vel = own.velocity_ned()
         k = int_pos.shape[1]
@@ -114,3 +134,38 @@ class Avoidance:
             raw, st.urgent_turn[r], st.urgent_heading[r] = urgent_escape(
                 sit, raw, chosen, st.escape_sense, st.urgent_turn, st.urgent_heading, vol, k_h, floor)  # fmt: skip
         return raw, np.where(sit.ra.any(-1), chosen, -1)
+
+
+def _per_row(value, n: int) -> list[np.ndarray]:
+    """The (n, -1) float arrays in ``value`` (an array, a dataclass of arrays, or None)
+    that vary by row; scalars are alike for all."""
+    if value is None:
+        return []
+    if is_dataclass(value):
+        return [c for f in fields(value) for c in _per_row(getattr(value, f.name), n)]
+    a = np.asarray(value)
+    return [a.reshape(n, -1).astype(float)] if a.ndim and a.shape[0] == n else []
+
+
+def _take(value, index: np.ndarray, n: int):
+    """``value`` at rows ``index``, as ``_per_row`` reads rows."""
+    if value is None:
+        return None
+    if is_dataclass(value):
+        return replace(
+            value, **{f.name: _take(getattr(value, f.name), index, n) for f in fields(value)}
+        )
+    a = np.asarray(value)
+    return a[index] if a.ndim and a.shape[0] == n else value
+
+
+def distinct_rows(n: int, *values) -> tuple[np.ndarray, np.ndarray]:
+    """Of n rows read across ``values``: the first row of each distinct one, and
+    for every row which of those it equals. Equal means equal bytes, so -0.0 and
+    0.0 (or two NaNs) may count as two rows, never two rows as one."""
+    table = np.ascontiguousarray(
+        np.concatenate([np.zeros((n, 0)), *(c for v in values for c in _per_row(v, n))], axis=1)
+    )
+    keys = table.view(np.dtype((np.void, table.shape[1] * table.itemsize))).ravel()
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    return first, inverse.ravel()

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fisra_companion.core.dynamics import Command
+from fisra_companion.core.dynamics import COMMAND_FIELDS, Command
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 
 ESCAPES = ("vertical", "none")
@@ -39,3 +39,8 @@ class Decision:
     avoiding: np.ndarray  # (N,) bool
     level: np.ndarray  # (N, K) alert level per intruder
     threat: np.ndarray  # (N,) index of the threat whose command is flown, -1 none
+
+    def take(self, index: np.ndarray) -> Decision:
+        """The decision of the ownships at ``index``: row k is row ``index[k]``."""
+        cmd = Command(*(getattr(self.command, f)[index] for f in COMMAND_FIELDS))
+        return Decision(cmd, self.avoiding[index], self.level[index], self.threat[index])

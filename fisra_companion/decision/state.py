@@ -4,6 +4,8 @@ first-order filter between the raw resolution and the command flown."""
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
@@ -25,6 +27,24 @@ class ResolutionState:
         self.urgent_turn = np.zeros(n)
         self.urgent_heading = np.zeros(n)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
+
+    # The per-ownship arrays, (N,) each; the rest are the parameters.
+    ROWS = ("avoiding", "clear_timer", "escape_sense", "urgent_turn", "urgent_heading")
+
+    def rows(self) -> list[np.ndarray]:
+        """Every per-ownship array, the filtered command's included."""
+        return [
+            *(getattr(self, f) for f in self.ROWS),
+            *(getattr(self.filtered, f) for f in COMMAND_FIELDS),
+        ]
+
+    def take(self, index: np.ndarray) -> ResolutionState:
+        """The state of the ownships at ``index``, a copy: row k is row ``index[k]``."""
+        out = copy.copy(self)
+        for f in self.ROWS:
+            setattr(out, f, getattr(self, f)[index])
+        out.filtered = Command(*(getattr(self.filtered, f)[index] for f in COMMAND_FIELDS))
+        return out
 
     def step(
         self, threatened: np.ndarray, raw: Command, desired: Command, limits: Limits

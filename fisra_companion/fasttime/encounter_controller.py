@@ -21,7 +21,8 @@ from fisra_companion.fis import FIS
 
 class EncounterController:
     """A ``simulate.Controller``. ``fis_lane`` (E, A) selects each aircraft's
-    parameter lane when ``fis`` carries per-lane parameters (the trainer)."""
+    parameter lane when ``fis`` carries per-lane parameters (the trainer);
+    ``share_rows``: see ``Avoidance``."""
 
     def __init__(
         self,
@@ -30,6 +31,7 @@ class EncounterController:
         cfg: AvoidanceConfig = AvoidanceConfig(),
         seed: int = 0,
         fis_lane=None,
+        share_rows: bool = False,
     ):
         self.batch = batch
         self.cfg = cfg
@@ -50,7 +52,7 @@ class EncounterController:
             k_h = float(np.mean(k_h[equipped])) if equipped.any() else Gains.k_h
         self.rows = np.nonzero(equipped)  # (encounter, aircraft) of those decided for
         n = self.rows[0].size
-        self.avoidance = Avoidance(fis, n, cfg, Gains(k_h=k_h))
+        self.avoidance = Avoidance(fis, n, cfg, Gains(k_h=k_h), share_rows)
         self.limits = Limits(**{k: np.asarray(v)[self.rows] for k, v in vars(batch.limits).items()})
         self.targets = batch.targets_ned[self.rows]
         self.fis_lane = None if fis_lane is None else np.asarray(fis_lane)[self.rows]

@@ -37,13 +37,15 @@ CHUNK = 250  # encounters per lock-step batch: ~0.5 GB of recorded positions at 
 LOGICS = ("none", "fis", "vertical", "perpendicular", "geometric")
 
 
-def fis_controller(
-    fis: FIS | None, cfg: AvoidanceConfig | Callable = AvoidanceConfig(), seed=0
-) -> ControllerFactory:
+def fis_controller(fis: FIS | None, cfg: AvoidanceConfig | Callable = AvoidanceConfig(), seed=0,
+                   share_rows: bool = False) -> ControllerFactory:  # fmt: skip
     """A controller factory for ``run_scenarios``; ``fis`` may be None for the baselines.
     ``cfg`` may be a function of the batch (``fisra sweep``: each encounter its own
-    radar). ``seed`` is anything ``numpy.random.default_rng`` takes."""
-    return lambda batch: EncounterController(batch, fis, cfg(batch) if callable(cfg) else cfg, seed)
+    radar). ``seed`` is anything ``numpy.random.default_rng`` takes; ``share_rows``:
+    see ``Avoidance``."""
+    return lambda batch: EncounterController(
+        batch, fis, cfg(batch) if callable(cfg) else cfg, seed, share_rows=share_rows
+    )
 
 
 def plan_chunks(scenarios: list[Scenario], size: int = CHUNK) -> list[list[int]]:
@@ -94,12 +96,13 @@ class Logic:
             return AvoidanceConfig(escape=self.escape, radar=self.radar)
         return AvoidanceConfig(logic=self.name if self.name != "none" else "fis", radar=self.radar)
 
-    def factory(self, seed, config: Callable | None = None) -> ControllerFactory | None:
+    def factory(self, seed, config: Callable | None = None,
+                share_rows: bool = False) -> ControllerFactory | None:  # fmt: skip
         """Its controllers; ``config`` (batch -> AvoidanceConfig) in place of ``config``."""
         if self.name == "none":
             return None
         fis = FIS(self.fis) if self.name == "fis" else None
-        return fis_controller(fis, config or self.config, seed=seed)
+        return fis_controller(fis, config or self.config, seed=seed, share_rows=share_rows)
 
 
 def evaluate_chunk(

@@ -34,7 +34,7 @@ ELEVATIONS_DEG = (30.0, 45.0)
 RADAR_NEEDED = SENSING[2]
 # Encounters per lock-step batch: larger than ``fisra eval``'s, since a sweep flies each
 # many times and per-step Python overhead is shared by more encounters.
-CHUNK = 1000
+CHUNK = 3000
 # Encounters per task: every cell of a chunk is flown in one task, so that what the
 # cells share is done once; small enough that two workers stay busy on 5,000.
 TASK = 500
@@ -135,12 +135,18 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
     """Each group's encounters flown with its radar, all groups in one lock-step
     batch: per group, its flights by scenario name. The radars may differ only in
     range and field of view (their other fields are ``logic.radar``'s)."""
+    # One encounter may fly in several groups: a name per group, and its flights side
+    # by side, in one batch, so that they decide once while they are alike.
+    member = {}
+    for k, (_, scs) in enumerate(groups):
+        for sc in scs:
+            member.setdefault(sc.name, (sc, []))[1].append(k)
     tagged, radar_of = [], {}
-    for k, (radar, scs) in enumerate(groups):
-        for sc in scs:  # one encounter may fly in several groups: a name per group
+    for sc, ks in member.values():
+        for k in ks:
             tag = f"{sc.name}\x00{k}"
             tagged.append(replace(sc, name=tag))
-            radar_of[tag] = radar
+            radar_of[tag] = groups[k][0]
     out: list[dict[str, _Flight]] = [{} for _ in groups]
     if not tagged:
         return out
@@ -153,7 +159,7 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
         }
         return replace(base, radar=replace(base.radar, **geo))
 
-    results, runs = run_scenarios(tagged, logic.factory(seed, config), record_fields=VIEW_FIELDS,
+    results, runs = run_scenarios(tagged, logic.factory(seed, config, share_rows=True), record_fields=VIEW_FIELDS,
                                   chunk=CHUNK)  # fmt: skip
     where = {}
     for run in runs:
