@@ -2,7 +2,7 @@
 then the shared ``Avoidance`` decision at its own rate, for every aircraft that
 avoids in every encounter of a batch.
 
-Only those aircraft are decided for: an aircraft that does not avoid follows its
+Only those aircraft perceive and are decided for: an aircraft that does not avoid follows its
 desired command whatever the decision says, and the decision is row by row, so
 leaving the others out changes no result and halves the work in mixed traffic."""
 
@@ -35,6 +35,7 @@ class EncounterController:
     ):
         self.batch = batch
         self.cfg = cfg
+        equipped = batch.avoidance & batch.active
         self.sensors = SimulatedSensors(
             batch.has_radar,
             batch.has_adsb,
@@ -44,13 +45,15 @@ class EncounterController:
             cfg.adsb,
             seed,
             cfg.track_timeout_s,
+            observers=equipped,
         )
         # The decision predicts the ownship's climb with one altitude gain: the aircraft's
         # where they share one (one profile), else their mean.
-        k_h, equipped = batch.gains.k_h, batch.avoidance & batch.active
+        k_h = batch.gains.k_h
         if not np.isscalar(k_h):
             k_h = float(np.mean(k_h[equipped])) if equipped.any() else Gains.k_h
-        self.rows = np.nonzero(equipped)  # (encounter, aircraft) of those decided for
+        # (encounter, aircraft) of those decided for, in the order the sensors see for them
+        self.rows = np.nonzero(equipped)
         n = self.rows[0].size
         self.avoidance = Avoidance(fis, n, cfg, Gains(k_h=k_h), share_rows)
         self.limits = Limits(**{k: np.asarray(v)[self.rows] for k, v in vars(batch.limits).items()})
@@ -70,8 +73,7 @@ class EncounterController:
             want = Command(*(getattr(desired, f)[rows] for f in COMMAND_FIELDS))
             dh_t = follower.height_to_target(own, self.targets)
             d = self.avoidance.decide(own, want, dh_t, self.limits, self.all_equipped,
-                                      int_pos[rows], int_vel[rows], seen[rows], self.fis_lane,
-                                      rate[rows])  # fmt: skip
+                                      int_pos, int_vel, seen, self.fis_lane, rate)  # fmt: skip
             held = [getattr(desired, f).copy() for f in COMMAND_FIELDS]
             for h, f in zip(held, COMMAND_FIELDS, strict=True):
                 h[rows] = getattr(d.command, f)

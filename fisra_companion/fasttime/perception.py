@@ -22,6 +22,7 @@ away from it) is coasted for up to ``RadarConfig.coast_out_of_view_s``
 from __future__ import annotations
 
 from collections import deque
+from dataclasses import replace
 
 import numpy as np
 
@@ -37,24 +38,34 @@ from fisra_companion.core.turns import coast, turn_rate
 
 
 class SimulatedSensors:
+    """What the ``observers`` (E, A) perceive; by default every aircraft does. A
+    radar geometry field (range, half-angles) may be an array per encounter, (E,)
+    (``fisra sweep``: each encounter its own radar)."""
+
     def __init__(self, has_radar, has_adsb, adsb_out, active, radar: RadarConfig, adsb: AdsbConfig,
-                 seed, track_timeout_s: float = 5.0):  # fmt: skip
+                 seed, track_timeout_s: float = 5.0, observers=None):  # fmt: skip
         self.rng = np.random.default_rng(seed)
         self.timeout_s = track_timeout_s
-        self.radar, self.adsb = radar, adsb
         shape = active.shape  # (E, A)
-        self.has_radar = has_radar & active
-        self.has_adsb = has_adsb & active
+        self.all_observe = observers is None
+        self.e, self.i = np.nonzero(np.ones(shape, bool) if observers is None else observers)
+        e, i = self.e, self.i  # each observer's encounter and aircraft: what it sees is (N, A)
+        per_encounter = {f: np.asarray(getattr(radar, f))[e][:, None] for f in _GEOMETRY
+                         if np.ndim(getattr(radar, f)) == 1}  # fmt: skip
+        self.radar, self.adsb = replace(radar, **per_encounter), adsb
+        self.has_radar = (has_radar & active)[e, i]
+        self.has_adsb = (has_adsb & active)[e, i]
         self.adsb_out = adsb_out & active
-        self.not_self = ~np.eye(shape[1], dtype=bool)
+        self.not_self = np.arange(shape[1]) != i[:, None]
         self.queue: deque = deque()
         self.next_report_s = 0.0
         self.next_scan_s = 0.0
+        # ADS-B is per target, (E, A): each reports what it broadcast last.
         self.last_pos = np.zeros((*shape, 3))
         self.last_vel = np.zeros((*shape, 3))
         self.last_t = np.full(shape, -np.inf)
         self.last_rate = np.zeros(shape)  # turn rate shown by the ADS-B reports [rad/s]
-        pairs = (*shape, shape[1])  # [e, i, j]: what i's radar last measured of j
+        pairs = (e.size, shape[1])  # [n, j]: what observer n's radar last measured of j
         self.radar_pos = np.zeros((*pairs, 3))
         self.radar_vel = np.zeros((*pairs, 3))
         self.radar_t = np.full(pairs, -np.inf)
@@ -62,9 +73,9 @@ class SimulatedSensors:
         self.radar_rate = np.zeros(pairs)
 
     def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, ...]:
-        """Perceived intruder positions and velocities (E, A, A, 3), ``seen`` and
-        turn rates [rad/s] (E, A, A): entry [e, i, j] is what aircraft i perceives
-        of aircraft j."""
+        """Perceived intruder positions and velocities (N, A, 3), ``seen`` and turn
+        rates [rad/s] (N, A): entry [n, j] is what observer n perceives of aircraft j
+        of its encounter; (E, A, A, ...) when every aircraft observes."""
         pos = np.stack([s.p_n, s.p_e, s.p_d], -1)
         vel = s.velocity_ned()
         a = self.adsb
@@ -85,23 +96,21 @@ class SimulatedSensors:
         age = np.where(np.isfinite(self.last_t), t_s - self.last_t, 0.0)
         adsb_pos, adsb_vel = coast(self.last_pos, self.last_vel, self.last_rate, age)
         adsb_fresh = np.isfinite(self.last_t) & (age <= self.timeout_s + 1e-9)
-        adsb_seen = self.has_adsb[:, :, None] & adsb_fresh[:, None, :]
+        e, i = self.e, self.i
+        adsb_seen = self.has_adsb[:, None] & adsb_fresh[e]
 
-        rel = pos[:, None, :, :] - pos[:, :, None, :]  # [e, i, j] = j relative to i
-        own = lambda x: x[:, :, None]  # noqa: E731
+        own_pos = pos[e, i][:, None]  # (N, 1, 3)
+        rel = pos[e] - own_pos  # [n, j] = j relative to observer n
+        own = lambda x: x[e, i][:, None]  # noqa: E731
         scan = self.radar.update_period_s <= 0 or t_s >= self.next_scan_s - 1e-9
         if self.radar.update_period_s > 0 and scan:
             self.next_scan_s += self.radar.update_period_s
         measured, in_view = radar_measure(
             rel, own(s.psi), own(s.gamma), own(s.phi), self.radar, self.rng
         )
-        radar_seen = self.has_radar[:, :, None] & in_view & scan
+        radar_seen = self.has_radar[:, None] & in_view & scan
         # What i's radar measures of j; exactly where j is unless the radar has errors.
-        z = (
-            np.broadcast_to(pos[:, None], rel.shape)
-            if measured is rel
-            else pos[:, :, None] + measured
-        )
+        z = pos[e] if measured is rel else own_pos + measured
         if self.radar.noise_m > 0:
             z = z + self.rng.normal(0.0, self.radar.noise_m, rel.shape)
         # The service's tracker: a track starts at rest, its second point gives the
@@ -126,13 +135,19 @@ class SimulatedSensors:
         radar_age = t_s - self.radar_t
         since = np.where(np.isfinite(radar_age), radar_age, 0.0)
         coasted, coasted_vel = coast(self.radar_pos, self.radar_vel, self.radar_rate, since)
-        kept = radar_track_kept(radar_age, coasted - pos[:, :, None], own(s.psi), own(s.gamma),
+        kept = radar_track_kept(radar_age, coasted - own_pos, own(s.psi), own(s.gamma),
                                 own(s.phi), r, self.timeout_s, self.radar_updates > 1)  # fmt: skip
         seen = (kept | adsb_seen) & self.not_self
         # A radar track updated now, else ADS-B (at most a report period old), else the
         # coasted radar track.
         by_adsb = (adsb_seen & ~radar_seen)[..., None]
-        int_pos = np.where(by_adsb, adsb_pos[:, None], coasted)
-        int_vel = np.where(by_adsb, adsb_vel[:, None], coasted_vel)
-        int_rate = np.where(by_adsb[..., 0], self.last_rate[:, None], self.radar_rate)
-        return int_pos, int_vel, seen, int_rate
+        int_pos = np.where(by_adsb, adsb_pos[e], coasted)
+        int_vel = np.where(by_adsb, adsb_vel[e], coasted_vel)
+        int_rate = np.where(by_adsb[..., 0], self.last_rate[e], self.radar_rate)
+        out = int_pos, int_vel, seen, int_rate
+        if self.all_observe:
+            return tuple(x.reshape(*pos.shape[:2], *x.shape[1:]) for x in out)
+        return out
+
+
+_GEOMETRY = ("range_m", "azimuth_max_rad", "elevation_max_rad")

@@ -152,11 +152,9 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
         return out
     base = logic.config
 
-    def config(batch):  # each encounter's radar geometry, (E, 1, 1) against (E, A, A)
+    def config(batch):  # each encounter's radar geometry, (E,) (``SimulatedSensors``)
         names = [sc.name for sc in batch.scenarios]
-        geo = {
-            f: np.array([getattr(radar_of[n], f) for n in names])[:, None, None] for f in _GEOMETRY
-        }
+        geo = {f: np.array([getattr(radar_of[n], f) for n in names]) for f in _GEOMETRY}
         return replace(base, radar=replace(base.radar, **geo))
 
     results, runs = run_scenarios(tagged, logic.factory(seed, config, share_rows=True), record_fields=VIEW_FIELDS,
