@@ -224,9 +224,14 @@ def sweep(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell], see
     if client is None:
         done = [sweep_chunk(p, logics, cells, s) for p, s in zip(parts, seeds, strict=True)]
     else:
-        n = len(parts)
-        done = client.gather(client.map(sweep_chunk, parts, [logics] * n, [cells] * n, seeds,
-                                        pure=False))  # fmt: skip
+        # The dearest first, so that no worker is left alone with one at the end: a task
+        # costs about as its encounters, their steps and their pairs of aircraft.
+        cost = [
+            round(len(p) * p[0].n_aircraft ** 2 * max(sc.duration_s for sc in p)) for p in parts
+        ]
+        futures = [client.submit(sweep_chunk, p, logics, cells, s, pure=False, priority=c)
+                   for p, s, c in zip(parts, seeds, cost, strict=True)]  # fmt: skip
+        done = client.gather(futures)
     out: dict[tuple[str, Cell], list] = {
         (lg.label, c): [None] * len(scenarios) for lg in logics for c in cells
     }
