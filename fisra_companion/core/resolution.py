@@ -81,21 +81,25 @@ def predicted_miss(
     (a height command's level-off). Broadcasts (..., 3) NED arrays [m, m/s]."""
     d = int_pos - own_pos
     v = int_vel - cand_vel
-    speed2 = (v[..., :2] ** 2).sum(-1)
-    t_cpa = np.where(
-        speed2 > 1e-9, -(d[..., :2] * v[..., :2]).sum(-1) / np.maximum(speed2, 1e-9), 0.0
-    )
-    t_cpa = np.maximum(t_cpa, 0.0)
+    (dn, de, dd), (vn, ve, vd) = (np.moveaxis(x, -1, 0)[..., None] for x in (d, v))  # (..., 1)
+    speed2 = (vn * vn + ve * ve)[..., 0]
+    closing = -(dn * vn + de * ve)[..., 0]
+    t_cpa = np.maximum(np.where(speed2 > 1e-9, closing / np.maximum(speed2, 1e-9), 0.0), 0.0)
     t = np.concatenate(
         [t_cpa[..., None], np.maximum(t_cpa, PREDICTION_HORIZON_S)[..., None] * _GRID], -1
     )
-    h = np.hypot(d[..., None, 0] + v[..., None, 0] * t, d[..., None, 1] + v[..., None, 1] * t)
-    z = d[..., None, 2] + v[..., None, 2] * t
+    # In place where it can be: the prediction is the decision's main cost.
+    h = np.hypot(dn + vn * t, de + ve * t)
+    z = dd + vd * t
     if dz_max_m is not None:
         climb = cand_vel[..., None, 2] * t  # the ownship's own height change, down positive
         dz = np.asarray(dz_max_m)[..., None]
-        z = z + climb - np.clip(climb, -dz, dz)
-    return np.maximum(h / dmod_m, np.abs(z) / zthr_m).min(-1)
+        z += climb
+        z -= np.clip(climb, -dz, dz, out=climb)
+    h /= dmod_m
+    z = np.abs(z, out=z)
+    z /= zthr_m
+    return np.maximum(h, z, out=h).min(-1)
 
 
 def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps) -> np.ndarray:

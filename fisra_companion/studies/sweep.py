@@ -6,7 +6,10 @@ some manoeuvre from the first detection would have avoided it, and the loss of
 well clear. Work that every cell shares is done once (``sweep_chunk``): each
 chunk of encounters is flown without avoidance, and blind, once for all its
 cells; a cell reuses any earlier flight its radar would have seen alike
-(``Views``); and what is left to fly at one range flies in one batch.
+(``Views``); what is left to fly at one range flies in one batch, each
+encounter's flights side by side; and there, ownships alike in all the decision
+reads (one encounter's flights under several radars, until their views differ)
+are decided for once (``Avoidance(share_rows=True)``).
 
 Pure but for ``write`` (the table, the JSON and the figures).
 """
@@ -32,8 +35,9 @@ RANGES_M = (500.0, 1000.0, 2000.0, 3000.0, 4000.0)
 AZIMUTHS_DEG = (60.0, 90.0, 110.0)
 ELEVATIONS_DEG = (30.0, 45.0)
 RADAR_NEEDED = SENSING[2]
-# Encounters per lock-step batch: larger than ``fisra eval``'s, since a sweep flies each
-# many times and per-step Python overhead is shared by more encounters.
+# Flights per lock-step batch: larger than ``fisra eval``'s, since a sweep flies each
+# encounter many times and per-step Python overhead is shared by more flights; at most
+# about 1.5 GB of recorded flight for four aircraft.
 CHUNK = 3000
 # Encounters per task: every cell of a chunk is flown in one task, so that what the
 # cells share is done once; small enough that two workers stay busy on 5,000.
