@@ -141,9 +141,10 @@ def test_a_circling_intruder_out_of_view_is_coasted_on_its_circle():
             assert seen[0, 0, 1], t  # kept: predicted out of view
             errors.append(math.hypot(pos[0, 0, 1, 0] - n, pos[0, 0, 1, 1] - e))
     assert max(errors) < 40.0, max(errors)  # 20 s coasted, 120 deg of the circle
-    # The straight line from the same last update ends far from the glider.
-    age = t - sensors.radar_t[0, 0, 1]
-    line = sensors.radar_pos[0, 0, 1] + sensors.radar_vel[0, 0, 1] * age
+    # The straight line from the same last update ends far from the glider (the tracks
+    # are per observer, here aircraft 0 of encounter 0, and target).
+    age = t - sensors.radar_t[0, 1]
+    line = sensors.radar_pos[0, 1] + sensors.radar_vel[0, 1] * age
     assert age > 19.0 and math.hypot(line[0] - n, line[1] - e) > 300.0
     straight = turns.coast(np.zeros(3), velocity(speed, 0.0), 0.0, 20.0)[0]
     assert straight == pytest.approx([speed * 20.0, 0.0, 0.0])  # below the turn rate: a line

@@ -2,9 +2,10 @@
 then the shared ``Avoidance`` decision at its own rate, for every aircraft that
 avoids in every encounter of a batch.
 
-Only those aircraft perceive and are decided for: an aircraft that does not avoid follows its
-desired command whatever the decision says, and the decision is row by row, so
-leaving the others out changes no result and halves the work in mixed traffic."""
+Only those aircraft perceive and are decided for: an aircraft that does not avoid
+follows its desired command whatever the decision says, and the decision is row by
+row, so leaving the others out changes no result and halves the work in mixed
+traffic."""
 
 from __future__ import annotations
 

@@ -109,7 +109,7 @@ class SimulatedSensors:
             rel, own(s.psi), own(s.gamma), own(s.phi), self.radar, self.rng
         )
         radar_seen = self.has_radar[:, None] & in_view & scan
-        # What i's radar measures of j; exactly where j is unless the radar has errors.
+        # What observer n's radar measures of j; exactly where j is unless it has errors.
         z = pos[e] if measured is rel else own_pos + measured
         if self.radar.noise_m > 0:
             z = z + self.rng.normal(0.0, self.radar.noise_m, rel.shape)
