@@ -39,6 +39,10 @@ class RadarConfig:
     angle_noise_rad: float = 0.0  # 1-sigma error of the measured azimuth and elevation [rad]
 
 
+# The radar's range and view: what ``fisra sweep`` sets per cell, and may give per encounter.
+GEOMETRY_FIELDS = ("range_m", "azimuth_max_rad", "elevation_max_rad")
+
+
 @dataclass(frozen=True)
 class AdsbConfig:
     period_s: float = 1.0  # one report per second per target (as ArduPlane forwards them)

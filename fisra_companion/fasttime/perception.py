@@ -28,6 +28,7 @@ import numpy as np
 
 from fisra_companion.core.dynamics import State
 from fisra_companion.core.sensing import (
+    GEOMETRY_FIELDS,
     AdsbConfig,
     RadarConfig,
     alpha_beta,
@@ -50,7 +51,7 @@ class SimulatedSensors:
         self.all_observe = observers is None
         self.e, self.i = np.nonzero(np.ones(shape, bool) if observers is None else observers)
         e, i = self.e, self.i  # each observer's encounter and aircraft: what it sees is (N, A)
-        per_encounter = {f: np.asarray(getattr(radar, f))[e][:, None] for f in _GEOMETRY
+        per_encounter = {f: np.asarray(getattr(radar, f))[e][:, None] for f in GEOMETRY_FIELDS
                          if np.ndim(getattr(radar, f)) == 1}  # fmt: skip
         self.radar, self.adsb = replace(radar, **per_encounter), adsb
         self.has_radar = (has_radar & active)[e, i]
@@ -148,6 +149,3 @@ class SimulatedSensors:
         if self.all_observe:
             return tuple(x.reshape(*pos.shape[:2], *x.shape[1:]) for x in out)
         return out
-
-
-_GEOMETRY = ("range_m", "azimuth_max_rad", "elevation_max_rad")

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.core.sensing import RadarConfig, in_view, radar_polar
+from fisra_companion.core.sensing import GEOMETRY_FIELDS, RadarConfig, in_view, radar_polar
 from fisra_companion.core.units import DEG
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime import simulate
@@ -36,8 +36,8 @@ AZIMUTHS_DEG = (60.0, 90.0, 110.0)
 ELEVATIONS_DEG = (30.0, 45.0)
 RADAR_NEEDED = SENSING[2]
 # Flights per lock-step batch: larger than ``fisra eval``'s, since a sweep flies each
-# encounter many times and per-step Python overhead is shared by more flights; at most
-# about 1.5 GB of recorded flight for four aircraft.
+# encounter many times and per-step Python overhead is shared by more flights (a worker
+# reached about 2.4 GB on the 5,000 set's four-aircraft encounters).
 CHUNK = 3000
 # Encounters per task: every cell of a chunk is flown in one task, so that what the
 # cells share is done once; small enough that two workers stay busy on 5,000.
@@ -131,9 +131,6 @@ class _Flight:
     radar: RadarConfig
 
 
-_GEOMETRY = ("range_m", "azimuth_max_rad", "elevation_max_rad")
-
-
 def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
          seed) -> list[dict[str, _Flight]]:  # fmt: skip
     """Each group's encounters flown with its radar, all groups in one lock-step
@@ -158,7 +155,7 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
 
     def config(batch):  # each encounter's radar geometry, (E,) (``SimulatedSensors``)
         names = [sc.name for sc in batch.scenarios]
-        geo = {f: np.array([getattr(radar_of[n], f) for n in names]) for f in _GEOMETRY}
+        geo = {f: np.array([getattr(radar_of[n], f) for n in names]) for f in GEOMETRY_FIELDS}
         return replace(base, radar=replace(base.radar, **geo))
 
     results, runs = run_scenarios(tagged, logic.factory(seed, config, share_rows=True), record_fields=VIEW_FIELDS,
