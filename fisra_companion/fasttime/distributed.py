@@ -12,6 +12,18 @@ from contextlib import contextmanager
 
 from fisra_companion.errors import UsageError
 
+# Dask's defaults for a local worker, undone: they cost the numpy work of a task here
+# about a quarter of its time, measured (docs/benchmarks.md). MALLOC_TRIM_THRESHOLD_
+# makes glibc hand every large temporary array back to the kernel and fault it in
+# again; the statistical profiler, the 20 ms event-loop tick and the system monitor
+# take the GIL from the task many times a second, for a dashboard nobody opens.
+WORKER_CONFIG = {
+    "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+}
+
 
 @contextmanager
 def dask_client(workers: int | None, address: str | None) -> Iterator[object | None]:
@@ -23,6 +35,7 @@ def dask_client(workers: int | None, address: str | None) -> Iterator[object | N
     if workers is not None and workers < 1:
         raise UsageError(f"--workers: expected >= 1, got {workers}")
     try:
+        import dask
         from dask.distributed import Client, LocalCluster
     except ImportError:
         raise UsageError(
@@ -37,8 +50,9 @@ def dask_client(workers: int | None, address: str | None) -> Iterator[object | N
     else:
         # Quiet workers: a worker that heartbeats the scheduler as it closes logs a
         # harmless traceback. A task's own exception still reaches us through gather.
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.CRITICAL)  # fmt: skip
+        with dask.config.set(WORKER_CONFIG):
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.CRITICAL)  # fmt: skip
         client = Client(cluster)
     try:
         yield client
