@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 from conftest import run_cli
 
+from fisra_companion.core.dynamics import State
+from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.fasttime import evaluate
+from fisra_companion.fasttime.perception import SimulatedSensors
 from fisra_companion.formats.scenario import load_scenario
 from fisra_companion.studies import sweep
 from fisra_companion.studies.generate import Mix, generate
@@ -56,6 +60,51 @@ def test_a_flight_is_reused_by_the_radar_it_was_flown_with(encounters):
         pytest.fail("no encounter in which the two radars see differently")
     assert sweep._reuse({sc.name: [a, b]}, wide)[sc.name] is b
     assert sweep._reuse({sc.name: [a]}, wide)[sc.name] is None
+
+
+def test_views_tell_radars_apart_by_what_their_view_decides(encounters):
+    """Two radars alike along a flight differ once a stale track's prediction lies in
+    one's view and not the other's: ``radar_track_kept`` keeps it in one, drops it in
+    the other, so the flights would part (the true positions alone miss this)."""
+    logic = evaluate.resolve_logic("vertical", None)
+    narrow, wide = sweep.Cell(300.0, 60.0, 30.0).radar(), sweep.Cell(300.0, 110.0, 30.0).radar()
+    for sc in (load_scenario(p) for p in encounters):
+        (a,) = (g[sc.name] for g in sweep._fly([(narrow, [sc])], logic, 0, [narrow, wide]))
+        if sweep.radar_matters(sc) and not a.views.differs(narrow, wide)[a.index]:
+            break
+    else:
+        pytest.fail("no encounter that the two radars see alike")
+    views = a.views
+    # A prediction 200 m off, 90 deg to the right: inside ±110°, outside ±60°.
+    stale = sweep.Views(views.cuts, views.occurs.copy())
+    stale.occurs[a.index, sweep._bins(views.cuts, 200.0, np.radians(90.0), 0.0)] = True
+    assert stale.differs(narrow, wide)[a.index]
+    assert not stale.differs(narrow, narrow).any()
+    with pytest.raises(ValueError, match=r"range_m = 741\.0 is not among"):
+        views.differs(narrow, sweep.Cell(741.0, 60.0, 30.0).radar())
+
+
+def test_sensors_record_where_the_view_decides_on_a_stale_track():
+    """The stale track's prediction, where ``radar_track_kept`` asks the view about it,
+    is what ``Views`` needs besides the true positions."""
+    active = np.ones((1, 2), bool)
+
+    def state(p_n, p_e):
+        return State.from_arrays(p_n=[[0.0, p_n]], p_e=[[0.0, p_e]], p_d=-300.0, v_a=20.0,
+                                 psi=[[0.0, np.pi]], gamma=0.0, phi=0.0, phi_dot=0.0)  # fmt: skip
+
+    radar = SimulatedSensors(active, ~active, active, active, RadarConfig(), AdsbConfig(), seed=0,
+                             track_timeout_s=5.0, observers=np.array([[True, False]]))  # fmt: skip
+    radar.stale_views = []
+    for t in (0.0, 0.1):  # dead ahead, coming south at 20 m/s: a moving track
+        radar.perceive(t, state(400.0 - 20.0 * t, 0.0))
+    radar.perceive(3.0, state(340.0, 600.0))  # out of view, but within the timeout
+    assert radar.stale_views == []
+    # 5.5 s unseen: the prediction, dead ahead at 290 m, is in view, so the track goes.
+    assert not radar.perceive(5.5, state(290.0, 600.0))[2][0, 1]
+    (enc, rng, az, el), *more = radar.stale_views
+    assert more == [] and enc.tolist() == [0] and rng == pytest.approx([290.0])
+    assert az == pytest.approx([0.0]) and el == pytest.approx([0.0])
 
 
 def test_fisra_sweep_writes_table_json_and_figure(encounters, tmp_path):

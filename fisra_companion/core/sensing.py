@@ -139,9 +139,17 @@ def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig, timeout_
     prediction would stand still where it was seen. A radar that scans slowly
     (``update_period_s``) keeps a track at least three scans."""
     age = np.asarray(age_s)
-    timeout_s = max(timeout_s, 3.0 * cfg.update_period_s)
-    out_of_view = ~radar_sees(rel_ned, psi, theta, phi, cfg) & moving
-    return (age <= timeout_s + 1e-9) | (out_of_view & (age <= cfg.coast_out_of_view_s + 1e-9))
+    fresh = age <= max(timeout_s, 3.0 * cfg.update_period_s) + 1e-9
+    out_of_view = ~radar_sees(rel_ned, psi, theta, phi, cfg)
+    return fresh | (out_of_view & view_decides(age, cfg, timeout_s, moving))
+
+
+def view_decides(age_s, cfg: RadarConfig, timeout_s: float, moving=True) -> np.ndarray:
+    """Where ``radar_track_kept`` turns on whether the track's prediction is in view:
+    a moving track past its timeout, not yet coasted out of view for too long."""
+    age = np.asarray(age_s)
+    stale = age > max(timeout_s, 3.0 * cfg.update_period_s) + 1e-9
+    return stale & moving & (age <= cfg.coast_out_of_view_s + 1e-9)
 
 
 def alpha_beta(pos, vel, z, dt_s, second, alpha: float, beta: float):

@@ -33,7 +33,9 @@ from fisra_companion.core.sensing import (
     RadarConfig,
     alpha_beta,
     radar_measure,
+    radar_polar,
     radar_track_kept,
+    view_decides,
 )
 from fisra_companion.core.turns import coast, turn_rate
 
@@ -72,6 +74,10 @@ class SimulatedSensors:
         self.radar_t = np.full(pairs, -np.inf)
         self.radar_updates = np.zeros(pairs, int)
         self.radar_rate = np.zeros(pairs)
+        # When a list (``fisra sweep``): at every decision, where the radar's view decided
+        # whether a stale track was kept, (encounter, range, azimuth, elevation)
+        # of its prediction: what another radar must see alike for the same flight.
+        self.stale_views: list[tuple[np.ndarray, ...]] | None = None
 
     def perceive(self, t_s: float, s: State) -> tuple[np.ndarray, ...]:
         """Perceived intruder positions and velocities (N, A, 3), ``seen`` and turn
@@ -136,8 +142,15 @@ class SimulatedSensors:
         radar_age = t_s - self.radar_t
         since = np.where(np.isfinite(radar_age), radar_age, 0.0)
         coasted, coasted_vel = coast(self.radar_pos, self.radar_vel, self.radar_rate, since)
-        kept = radar_track_kept(radar_age, coasted - own_pos, own(s.psi), own(s.gamma),
-                                own(s.phi), r, self.timeout_s, self.radar_updates > 1)  # fmt: skip
+        att = own(s.psi), own(s.gamma), own(s.phi)
+        moving = self.radar_updates > 1
+        kept = radar_track_kept(radar_age, coasted - own_pos, *att, r, self.timeout_s, moving)
+        if self.stale_views is not None:
+            asked = view_decides(radar_age, r, self.timeout_s, moving) & self.not_self
+            if asked.any():
+                n, j = np.nonzero(asked)
+                polar = radar_polar(coasted - own_pos, *att)  # as radar_track_kept has it
+                self.stale_views.append((e[n], *(x[n, j] for x in polar)))
         seen = (kept | adsb_seen) & self.not_self
         # A radar track updated now, else ADS-B (at most a report period old), else the
         # coasted radar track.

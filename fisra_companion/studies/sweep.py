@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fisra_companion.core.sensing import GEOMETRY_FIELDS, RadarConfig, in_view, radar_polar
+from fisra_companion.core.sensing import GEOMETRY_FIELDS, RadarConfig, radar_polar
 from fisra_companion.core.units import DEG
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime import simulate
@@ -92,13 +92,16 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
     out = {}
     for logic in logics:
         blind = replace(logic.radar, range_m=0.0)
-        flights = {name: [f] for name, f in _fly([(blind, scenarios)], logic, seed)[0].items()}
+        asked = [blind, *(c.radar(logic.radar) for c in cells)]
+        flights = {
+            name: [f] for name, f in _fly([(blind, scenarios)], logic, seed, asked)[0].items()
+        }
         for rng_m in sorted({c.range_m for c in cells}):
             here = sorted((c for c in cells if c.range_m == rng_m), key=lambda c: c.fov)
             radars = [c.radar(logic.radar) for c in here]
             same = [_reuse(flights, radar) for radar in radars]
             again = [[sc for sc in scenarios if s[sc.name] is None] for s in same]
-            flown = _fly(list(zip(radars, again, strict=True)), logic, seed)
+            flown = _fly(list(zip(radars, again, strict=True)), logic, seed, asked)
             for cell, radar, s, f in zip(here, radars, same, flown, strict=True):
                 results = [dict((s[sc.name] or f[sc.name]).results) for sc in scenarios]
                 finish(results, scenarios, baseline, base_runs, replace(logic, radar=radar).config)
@@ -131,11 +134,12 @@ class _Flight:
     radar: RadarConfig
 
 
-def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
-         seed) -> list[dict[str, _Flight]]:  # fmt: skip
+def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic, seed,
+         asked: list[RadarConfig] = ()) -> list[dict[str, _Flight]]:  # fmt: skip
     """Each group's encounters flown with its radar, all groups in one lock-step
     batch: per group, its flights by scenario name. The radars may differ only in
-    range and field of view (their other fields are ``logic.radar``'s)."""
+    range and field of view (their other fields are ``logic.radar``'s). The flights'
+    views can tell apart the radars ``asked`` (by default the groups')."""
     # One encounter may fly in several groups: a name per group, and its flights side
     # by side, in one batch, so that they decide once while they are alike.
     member = {}
@@ -158,11 +162,17 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
         geo = {f: np.array([getattr(radar_of[n], f) for n in names]) for f in GEOMETRY_FIELDS}
         return replace(base, radar=replace(base.radar, **geo))
 
-    results, runs = run_scenarios(tagged, logic.factory(seed, config, share_rows=True), record_fields=VIEW_FIELDS,
-                                  chunk=CHUNK)  # fmt: skip
+    made = []  # each batch's controller, in the order of ``runs``
+
+    def controller(batch):
+        made.append(logic.factory(seed, config, share_rows=True)(batch))
+        made[-1].sensors.stale_views = []
+        return made[-1]
+
+    results, runs = run_scenarios(tagged, controller, record_fields=VIEW_FIELDS, chunk=CHUNK)
     where = {}
-    for run in runs:
-        v = Views.of(run, base.decision_period_s)
+    for run, c in zip(runs, made, strict=True):
+        v = Views.of(run, base.decision_period_s, asked or radar_of.values(), c.sensors.stale_views)
         where |= {sc.name: (v, e) for e, sc in enumerate(run.batch.scenarios)}
     for sc, r in zip(tagged, results, strict=True):
         name, k = sc.name.split("\x00")
@@ -172,39 +182,67 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic,
 
 # What ``Views.of`` reads of a flight besides what the metrics need.
 VIEW_FIELDS = (*simulate.POSITIONS, "psi", "gamma", "phi")
+SLICE = 64  # decision times binned at once: bounds the memory of ``Views.of``
 
 
 @dataclass(frozen=True)
 class Views:
-    """Along a recorded flight, at each decision time, where each other aircraft
-    was about the nose of each aircraft that avoids and has a radar: range [m],
-    azimuth and elevation [rad], each (T', E, A looking, A seen); NaN where no
-    radar looks or nothing is there to see."""
+    """What the radars asked about would have seen along a recorded flight, per
+    encounter: which bins of range, |azimuth| and |elevation| (cut at those radars'
+    limits) held anything that a radar's view decides on, at any decision time. That
+    is every other aircraft, about the nose of each aircraft that avoids and has a
+    radar, and where the flight's tracker coasted a stale track, its prediction
+    (``SimulatedSensors.stale_views``). Two of the radars see the flight alike when
+    no bin that occurs is inside one's view and not the other's: then, by induction
+    over the decisions, they fly it alike."""
 
-    rng: np.ndarray
-    az: np.ndarray
-    el: np.ndarray
+    cuts: tuple[tuple[float, ...], ...]  # sorted limits of ``GEOMETRY_FIELDS`` [m, rad]
+    occurs: np.ndarray  # (E, bins) bool
 
     @classmethod
-    def of(cls, run: simulate.Run, period_s: float) -> Views:
+    def of(cls, run: simulate.Run, period_s: float, radars, stale=()) -> Views:
+        cuts = tuple(tuple(sorted({float(getattr(r, f)) for r in radars})) for f in GEOMETRY_FIELDS)
         b, s = run.batch, run.states
-        every = max(1, round(period_s / b.dt_s))
-        pos = np.stack([s.p_n[::every], s.p_e[::every], s.p_d[::every]], -1)  # (T', E, A, 3)
-        rel = pos[:, :, None] - pos[:, :, :, None]  # (T', E, looking, seen, 3)
-        att = (getattr(s, f)[::every][..., None] for f in ("psi", "gamma", "phi"))
-        polar = radar_polar(rel, *att)
+        occurs = np.zeros((b.shape[0], math.prod(len(c) + 1 for c in cuts)), bool)
         n = b.shape[1]
-        looks = (b.has_radar & b.avoidance & b.active)[None, :, :, None]
-        there = b.active[None, :, None, :] & ~np.eye(n, dtype=bool)
-        return cls(*(np.where(looks & there, x, np.nan).astype(np.float32) for x in polar))
-
-    def sees(self, radar: RadarConfig) -> np.ndarray:
-        return in_view(self.rng, self.az, self.el, radar)  # NaN compares False: unseen
+        looks = (b.has_radar & b.avoidance & b.active)[:, :, None]
+        pairs = looks & b.active[:, None, :] & ~np.eye(n, dtype=bool)  # (E, looking, seen)
+        e, _, _ = np.nonzero(pairs)
+        times = np.arange(0, s.p_n.shape[0], max(1, round(period_s / b.dt_s)))
+        for t in (times[k : k + SLICE] for k in range(0, times.size, SLICE)):
+            pos = np.stack([s.p_n[t], s.p_e[t], s.p_d[t]], -1)  # (T', E, A, 3)
+            rel = pos[:, :, None] - pos[:, :, :, None]  # (T', E, looking, seen, 3)
+            att = (getattr(s, f)[t][..., None] for f in ("psi", "gamma", "phi"))
+            polar = radar_polar(rel, *att)
+            occurs[e, _bins(cuts, *(x[:, pairs] for x in polar))] = True
+        for enc, *polar in stale:
+            occurs[enc, _bins(cuts, *polar)] = True
+        return cls(cuts, occurs)
 
     def differs(self, a: RadarConfig, b: RadarConfig) -> np.ndarray:
         """(E,) whether radars ``a`` and ``b`` would have seen differently at some
         decision time of the flight."""
-        return (self.sees(a) != self.sees(b)).any(axis=(0, 2, 3))
+        return (self.occurs & (self._seen(a) != self._seen(b))).any(1)
+
+    def _seen(self, radar: RadarConfig) -> np.ndarray:
+        """(bins,) which bins ``radar`` sees: each of its limits is one of the cuts."""
+        limits = []
+        for f, c in zip(GEOMETRY_FIELDS, self.cuts, strict=True):
+            if float(getattr(radar, f)) not in c:
+                raise ValueError(f"{f} = {getattr(radar, f)} is not among the views' cuts {c}")
+            limits.append(c.index(float(getattr(radar, f))))
+        bins = np.indices([len(c) + 1 for c in self.cuts])
+        return np.logical_and.reduce([k <= j for k, j in zip(bins, limits, strict=True)]).ravel()
+
+
+def _bins(cuts, rng, az, el) -> np.ndarray:
+    """The bin of each sighting: per axis, how many cuts lie under it, so that a radar
+    whose limit is cut j sees it where that count is at most j (``in_view``'s <=).
+    NaN counts past every cut: nothing sees it."""
+    code = np.zeros(np.shape(rng), int)
+    for x, c in zip((rng, np.abs(az), np.abs(el)), cuts, strict=True):
+        code = code * (len(c) + 1) + np.searchsorted(c, x, side="left")
+    return code
 
 
 def sweep(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell], seed: int = 0,
