@@ -54,7 +54,7 @@ def main() -> None:
         print(f"{n:>10} {wall:>8.2f} {n * 150 / wall:>12.0f} {nmac:>6}")
     if sys.argv[1:]:
         return
-    from dask.distributed import Client, LocalCluster
+    from fisra_companion.fasttime.distributed import dask_client
 
     scen, logic = encounters(5000), Logic("fis", fis.model, "manual")
     print("\n5,000 encounters as `fisra eval` runs them (FIS + baseline):")
@@ -63,8 +63,7 @@ def main() -> None:
     alone = evaluate(scen, logic)
     wall = time.perf_counter() - t0
     print(f"{'in process':>22} {wall:>8.1f} {5000 / wall:>8.1f} {5000 / wall:>15.1f}")
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-            Client(cluster) as client:  # fmt: skip
+    with dask_client(2, None) as client:  # as ``fisra eval --workers 2`` runs
         t0 = time.perf_counter()
         spread = evaluate(scen, logic, client=client)
         wall = time.perf_counter() - t0

@@ -104,11 +104,10 @@ def main() -> None:
 
     print(f"{'setup':>22} {'s per generation':>17} {'evaluations/s':>14} {'x naive':>9}")
     rows = [("in process (1 core)", ours(model, genes, scenarios, baseline, cfg))]
-    from dask.distributed import Client, LocalCluster
+    from fisra_companion.fasttime.distributed import dask_client
 
     for workers in (1, 2):
-        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                          dashboard_address=None) as cluster, Client(cluster) as client:  # fmt: skip
+        with dask_client(workers, None) as client:  # as ``fisra train --workers`` runs
             rows.append((f"Dask, {workers} worker(s)",
                          ours(model, genes, scenarios, baseline, cfg, client, workers)))  # fmt: skip
     for name, sec in rows:
