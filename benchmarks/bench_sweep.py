@@ -60,12 +60,21 @@ def main() -> None:
             _against_naive(scenarios[:subset], logic, cells, client)
         if "--skip-full" in sys.argv:
             return
+        from dask.distributed import get_task_stream
+
         t0 = time.perf_counter()
-        full = sweep.sweep(scenarios, [logic], cells, client=client)
+        with get_task_stream(client) as stream:
+            full = sweep.sweep(scenarios, [logic], cells, client=client)
         t_full = time.perf_counter() - t0
     print(
         f"5000 encounters x {len(cells)} cells, 2 Dask workers: {t_full:.0f} s ({t_full / 60:.1f} min)"
     )
+    # Each task's worker and time on it: how evenly the two workers were loaded.
+    spans = [(d["worker"], s["start"], s["stop"]) for d in stream.data for s in d["startstops"]
+             if s["action"] == "compute"]  # fmt: skip
+    first = min(start for _, start, _ in spans)
+    for worker, start, stop in sorted(spans):
+        print(f"  {worker}: a task from {start - first:5.0f} s for {stop - start:5.0f} s")
     print(sweep.markdown(sweep.rows(full)))
     if "--out" in sys.argv:
         for path in sweep.write(full, Path(sys.argv[sys.argv.index("--out") + 1])):
