@@ -107,6 +107,19 @@ def test_sensors_record_where_the_view_decides_on_a_stale_track():
     assert az == pytest.approx([0.0]) and el == pytest.approx([0.0])
 
 
+def test_a_sweep_on_dask_is_the_sweep_in_one_process(encounters, monkeypatch):
+    """Tasks submitted dearest first, gathered in input order: the same cells."""
+    from fisra_companion.fasttime.distributed import dask_client
+
+    scenarios = [load_scenario(p) for p in encounters[:12]]
+    logic = evaluate.resolve_logic("vertical", None)
+    cells = sweep.grid(ranges=(500.0,), azimuths=(60.0,), elevations=(30.0,))
+    monkeypatch.setattr(sweep, "TASK", 3)  # several tasks, of several sizes of encounter
+    alone = sweep.sweep(scenarios, [logic], cells)
+    with dask_client(2, None) as client:
+        assert sweep.sweep(scenarios, [logic], cells, client=client) == alone
+
+
 def test_fisra_sweep_writes_table_json_and_figure(encounters, tmp_path):
     p = run_cli("fisra", "sweep", *encounters[:20], "--logic", "vertical", "--ranges", "500,4000",
                 "--azimuths", "60", "--elevations", "30,45", "--out", tmp_path, timeout=600)  # fmt: skip

@@ -264,13 +264,16 @@ def sweep(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell], see
         done = [sweep_chunk(p, logics, cells, s) for p, s in zip(parts, seeds, strict=True)]
     else:
         # The dearest first, so that no worker is left alone with one at the end: a task
-        # costs about as its encounters, their steps and their pairs of aircraft.
+        # costs about as its encounters, their steps and their pairs of aircraft. Submitted
+        # in that order too: a task starts on an idle worker as it is submitted, before
+        # the priority of those after it counts (seen in Dask's task stream).
         cost = [
             round(len(p) * p[0].n_aircraft ** 2 * max(sc.duration_s for sc in p)) for p in parts
         ]
-        futures = [client.submit(sweep_chunk, p, logics, cells, s, pure=False, priority=c)
-                   for p, s, c in zip(parts, seeds, cost, strict=True)]  # fmt: skip
-        done = client.gather(futures)
+        first = sorted(range(len(parts)), key=lambda k: -cost[k])
+        futures = {k: client.submit(sweep_chunk, parts[k], logics, cells, seeds[k], pure=False,
+                                    priority=cost[k]) for k in first}  # fmt: skip
+        done = client.gather([futures[k] for k in range(len(parts))])
     out: dict[tuple[str, Cell], list] = {
         (lg.label, c): [None] * len(scenarios) for lg in logics for c in cells
     }
