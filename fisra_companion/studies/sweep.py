@@ -162,12 +162,13 @@ def _fly(groups: list[tuple[RadarConfig, list[Scenario]]], logic: Logic, seed,
         geo = {f: np.array([getattr(radar_of[n], f) for n in names]) for f in GEOMETRY_FIELDS}
         return replace(base, radar=replace(base.radar, **geo))
 
-    made = []  # each batch's controller, in the order of ``runs``
+    factory, made = logic.factory(seed, config, share_rows=True), []  # made: as ``runs``
 
     def controller(batch):
-        made.append(logic.factory(seed, config, share_rows=True)(batch))
-        made[-1].sensors.stale_views = []
-        return made[-1]
+        c = factory(batch)
+        c.sensors.stale_views = []  # what ``Views`` needs of the tracker
+        made.append(c)
+        return c
 
     results, runs = run_scenarios(tagged, controller, record_fields=VIEW_FIELDS, chunk=CHUNK)
     where = {}
