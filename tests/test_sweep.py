@@ -107,6 +107,22 @@ def test_sensors_record_where_the_view_decides_on_a_stale_track():
     assert az == pytest.approx([0.0]) and el == pytest.approx([0.0])
 
 
+def test_a_cell_flies_after_every_cell_whose_flight_it_could_reuse():
+    cells = sweep.grid()
+    staged = sweep.stages(cells)
+    flown = [c for st in staged for c in st]
+    assert len(flown) == len(cells) and set(flown) == set(cells)  # each cell once
+    stage = {c: k for k, st in enumerate(staged) for c in st}
+    key = lambda c: tuple(getattr(c, f) for f in sweep.STAGED)  # noqa: E731
+    for a in cells:  # a sees less than b along the staged axes: a flies first
+        for b in cells:
+            if key(a) != key(b) and all(x <= y for x, y in zip(key(a), key(b), strict=True)):
+                assert stage[a] < stage[b], (a, b)
+    assert len(staged) == 6 and sweep.stages(cells, ()) == [
+        sorted(cells, key=lambda c: (c.range_m, c.fov))
+    ]
+
+
 def test_a_sweep_on_dask_is_the_sweep_in_one_process(encounters, monkeypatch):
     """Tasks submitted dearest first, gathered in input order: the same cells."""
     from fisra_companion.fasttime.distributed import dask_client

@@ -9,7 +9,7 @@ the point-mass model, pitch equals the flight-path angle gamma.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -140,8 +140,18 @@ def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig, timeout_
     (``update_period_s``) keeps a track at least three scans."""
     age = np.asarray(age_s)
     fresh = age <= max(timeout_s, 3.0 * cfg.update_period_s) + 1e-9
-    out_of_view = ~radar_sees(rel_ned, psi, theta, phi, cfg)
-    return fresh | (out_of_view & view_decides(age, cfg, timeout_s, moving))
+    decides = view_decides(age, cfg, timeout_s, moving)
+    geometry = [getattr(cfg, f) for f in GEOMETRY_FIELDS]
+    shape = np.broadcast_shapes(*map(np.shape, (fresh, decides, psi, theta, phi, *geometry)),
+                                np.shape(rel_ned)[:-1])  # fmt: skip
+    kept = np.array(np.broadcast_to(fresh, shape))
+    at = np.nonzero(np.broadcast_to(decides, shape))
+    if at[0].size:  # the view only where it decides: most tracks are fresh or never seen
+        pick = lambda x: np.broadcast_to(x, shape)[at]  # noqa: E731
+        view = replace(cfg, **dict(zip(GEOMETRY_FIELDS, map(pick, geometry), strict=True)))
+        rel = np.broadcast_to(rel_ned, (*shape, 3))[at]
+        kept[at] |= ~radar_sees(rel, pick(psi), pick(theta), pick(phi), view)
+    return kept
 
 
 def view_decides(age_s, cfg: RadarConfig, timeout_s: float, moving=True) -> np.ndarray:

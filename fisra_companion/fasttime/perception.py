@@ -149,8 +149,8 @@ class SimulatedSensors:
             asked = view_decides(radar_age, r, self.timeout_s, moving) & self.not_self
             if asked.any():
                 n, j = np.nonzero(asked)
-                polar = radar_polar(coasted - own_pos, *att)  # as radar_track_kept has it
-                self.stale_views.append((e[n], *(x[n, j] for x in polar)))
+                polar = radar_polar((coasted - own_pos)[n, j], *(x[n, 0] for x in att))
+                self.stale_views.append((e[n], *polar))
         seen = (kept | adsb_seen) & self.not_self
         # A radar track updated now, else ADS-B (at most a report period old), else the
         # coasted radar track.

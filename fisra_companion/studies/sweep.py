@@ -6,8 +6,8 @@ some manoeuvre from the first detection would have avoided it, and the loss of
 well clear. Work that every cell shares is done once (``sweep_chunk``): each
 chunk of encounters is flown without avoidance, and blind, once for all its
 cells; a cell reuses any earlier flight its radar would have seen alike
-(``Views``); what is left to fly at one range flies in one batch, each
-encounter's flights side by side; and there, ownships alike in all the decision
+(``Views``); the cells fly in stages (``stages``), what is left to fly of a
+stage in one batch, each encounter's flights side by side; and there, ownships alike in all the decision
 reads (one encounter's flights under several radars, until their views differ)
 are decided for once (``Avoidance(share_rows=True)``).
 
@@ -80,12 +80,12 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
     the slim results per (logic label, cell).
 
     The radar is the only input a cell changes. So each logic first flies the chunk
-    with a radar that sees nothing, then the cells range by range: an encounter
-    with a flight at a smaller range (or blind) that would have shown this cell's
-    radar exactly what it showed the radar it was flown with, at every decision
-    time, would fly that flight again, and is not flown. The others of every field
-    of view at one range fly together, in one lock-step batch (each encounter with
-    its cell's radar), since the per-step cost is the decision's, shared by all.
+    with a radar that sees nothing, then the cells stage by stage (``stages``): an
+    encounter with an earlier flight (blind, or of an earlier stage) that would have
+    shown this cell's radar exactly what it showed the radar it was flown with, at
+    every decision time, would fly that flight again, and is not flown. The others
+    of every cell of a stage fly together, in one lock-step batch (each encounter
+    with its cell's radar), since the per-step cost is the decision's, shared by all.
     Sensor noise is drawn otherwise than in ``fisra eval``. An encounter in which no
     aircraft that avoids has a radar flies once."""
     baseline, base_runs = run_scenarios(scenarios, chunk=CHUNK)
@@ -96,8 +96,7 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
         flights = {
             name: [f] for name, f in _fly([(blind, scenarios)], logic, seed, asked)[0].items()
         }
-        for rng_m in sorted({c.range_m for c in cells}):
-            here = sorted((c for c in cells if c.range_m == rng_m), key=lambda c: c.fov)
+        for here in stages(cells, STAGED if all(sc.n_aircraft == 2 for sc in scenarios) else ()):
             radars = [c.radar(logic.radar) for c in here]
             same = [_reuse(flights, radar) for radar in radars]
             again = [[sc for sc in scenarios if s[sc.name] is None] for s in same]
@@ -110,6 +109,29 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
                 for name, flight in f.items():
                     flights[name].append(flight)
     return out
+
+
+# The axes along which a chunk of two-aircraft encounters is flown in stages (``stages``).
+# There a flight is often reused: on the 5,000 set, 30-60 % of the cells at each range
+# and a third of the ±45° cells reuse an earlier flight. With three or four aircraft
+# some aircraft is nearly always where two views differ (a few % of flights reused),
+# and one stage for all cells is cheaper: fewer batches, and its flights of one
+# encounter decide as one while their views agree (measured in docs/benchmarks.md).
+STAGED = ("range_m", "elevation_deg")
+
+
+def stages(cells: list[Cell], axes: tuple[str, ...] = STAGED) -> list[list[Cell]]:
+    """The cells in the order they are flown: stage k holds the cells whose ranks
+    along ``axes`` sum to k (one stage for all with no axes). No cell of a stage
+    sees more than another of it on every axis, so none could have reused
+    another's flight; a stage reuses the flights of all before it, and flies in
+    one batch (cut at ``CHUNK``)."""
+    ranks = [sorted({getattr(c, f) for c in cells}) for f in axes]
+    level = lambda c: sum(r.index(getattr(c, f)) for f, r in zip(axes, ranks, strict=True))  # noqa: E731
+    out: dict[int, list[Cell]] = {}
+    for c in sorted(cells, key=lambda c: (c.range_m, c.fov)):
+        out.setdefault(level(c), []).append(c)
+    return [out[k] for k in sorted(out)]
 
 
 def _reuse(flights: dict[str, list[_Flight]], radar: RadarConfig) -> dict[str, _Flight | None]:
@@ -208,14 +230,13 @@ class Views:
         n = b.shape[1]
         looks = (b.has_radar & b.avoidance & b.active)[:, :, None]
         pairs = looks & b.active[:, None, :] & ~np.eye(n, dtype=bool)  # (E, looking, seen)
-        e, _, _ = np.nonzero(pairs)
+        e, i, j = np.nonzero(pairs)
         times = np.arange(0, s.p_n.shape[0], max(1, round(period_s / b.dt_s)))
         for t in (times[k : k + SLICE] for k in range(0, times.size, SLICE)):
             pos = np.stack([s.p_n[t], s.p_e[t], s.p_d[t]], -1)  # (T', E, A, 3)
-            rel = pos[:, :, None] - pos[:, :, :, None]  # (T', E, looking, seen, 3)
-            att = (getattr(s, f)[t][..., None] for f in ("psi", "gamma", "phi"))
-            polar = radar_polar(rel, *att)
-            occurs[e, _bins(cuts, *(x[:, pairs] for x in polar))] = True
+            att = (getattr(s, f)[t][:, e, i] for f in ("psi", "gamma", "phi"))  # (T', pairs)
+            polar = radar_polar(pos[:, e, j] - pos[:, e, i], *att)
+            occurs[e, _bins(cuts, *polar)] = True
         for enc, *polar in stale:
             occurs[enc, _bins(cuts, *polar)] = True
         return cls(cuts, occurs)
