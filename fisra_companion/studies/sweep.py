@@ -6,10 +6,10 @@ some manoeuvre from the first detection would have avoided it, and the loss of
 well clear. Work that every cell shares is done once (``sweep_chunk``): each
 chunk of encounters is flown without avoidance, and blind, once for all its
 cells; a cell reuses any earlier flight its radar would have seen alike
-(``Views``); the cells fly in stages (``stages``), what is left to fly of a
-stage in one batch, each encounter's flights side by side; and there, ownships alike in all the decision
-reads (one encounter's flights under several radars, until their views differ)
-are decided for once (``Avoidance(share_rows=True)``).
+(``Views``); the cells fly in stages (``stages``), what is left of a stage in
+one batch, each encounter's flights side by side; and there, ownships alike in
+all the decision reads (one encounter's flights under several radars, until
+their views differ) are decided for once (``Avoidance(share_rows=True)``).
 
 Pure but for ``write`` (the table, the JSON and the figures).
 """
@@ -112,11 +112,12 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
 
 
 # The axes along which a chunk of two-aircraft encounters is flown in stages (``stages``).
-# There a flight is often reused: on the 5,000 set, 30-60 % of the cells at each range
-# and a third of the ±45° cells reuse an earlier flight. With three or four aircraft
-# some aircraft is nearly always where two views differ (a few % of flights reused),
-# and one stage for all cells is cheaper: fewer batches, and its flights of one
-# encounter decide as one while their views agree (measured in docs/benchmarks.md).
+# There a cell often reuses an earlier flight: of 120 such encounters of the 5,000 set
+# whose radar matters, 43 % of the cells flown range by range, 61 % in these stages.
+# With three or four aircraft some aircraft is nearly always where two views differ
+# (of 45 four-aircraft encounters, 14 % range by range), and one stage for all cells
+# is cheaper: fewer batches, and an encounter's flights decide as one while their
+# views agree, across ranges too (docs/benchmarks.md, release 15).
 STAGED = ("range_m", "elevation_deg")
 
 
