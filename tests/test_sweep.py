@@ -31,8 +31,10 @@ def test_a_cell_is_fisra_eval_with_that_radar(encounters):
     cells = sweep.grid(ranges=(300.0, 741.0), azimuths=(60.0, 110.0), elevations=(30.0,))
     results = sweep.sweep(scenarios, [logic], cells)
     assert any(not sweep.radar_matters(s) for s in scenarios)  # some fly once for all cells
-    # Every cell: the fields of view of one range fly in one batch, and a cell may
-    # reuse a flight of either radar of an earlier batch.
+    # Every cell: two-aircraft encounters fly range by range here (one elevation), both
+    # fields of view of a range in one batch, and a cell may reuse a flight of either
+    # radar of an earlier batch; the three- and four-aircraft ones fly all four cells
+    # in one batch.
     for cell in cells:
         alone = evaluate.evaluate(scenarios, evaluate.Logic("vertical", label="vertical",
                                                             radar=cell.radar()))  # fmt: skip
