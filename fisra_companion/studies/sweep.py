@@ -89,6 +89,7 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
     Sensor noise is drawn otherwise than in ``fisra eval``. An encounter in which no
     aircraft that avoids has a radar flies once."""
     baseline, base_runs = run_scenarios(scenarios, chunk=CHUNK)
+    axes = STAGED if all(sc.n_aircraft == 2 for sc in scenarios) else ()
     out = {}
     for logic in logics:
         blind = replace(logic.radar, range_m=0.0)
@@ -96,7 +97,7 @@ def sweep_chunk(scenarios: list[Scenario], logics: list[Logic], cells: list[Cell
         flights = {
             name: [f] for name, f in _fly([(blind, scenarios)], logic, seed, asked)[0].items()
         }
-        for here in stages(cells, STAGED if all(sc.n_aircraft == 2 for sc in scenarios) else ()):
+        for here in stages(cells, axes):
             radars = [c.radar(logic.radar) for c in here]
             same = [_reuse(flights, radar) for radar in radars]
             again = [[sc for sc in scenarios if s[sc.name] is None] for s in same]
