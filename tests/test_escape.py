@@ -33,3 +33,40 @@ def test_a_radar_intruder_seen_late_is_escaped_at_full_performance(tmp_path):
     soon = (uav["t_s"] >= first) & (uav["t_s"] <= first + 2.0)
     assert np.abs(uav["roll_deg"][soon]).max() > 40.0  # the bank limit is 45 deg
     assert first < 26.0  # alerted within a second of the first return (25.1 s)
+
+
+SCENARIOS_DATA = DATA / "scenarios"
+
+
+def _fly(tmp_path, name: str) -> tuple[dict, dict]:
+    """``fisra eval`` of a test scenario: its result and the UAV's trajectory."""
+    path = SCENARIOS_DATA / f"{name}.yaml"
+    p = run_cli("fisra", "eval", path, "--trajectories", tmp_path, "--json", tmp_path / "r.json")
+    assert p.returncode == 0, p.stderr
+    (r,) = json.loads((tmp_path / "r.json").read_text())["results"]
+    return r, trajectory.read(tmp_path / f"{name}.csv")["uav"]
+
+
+def test_a_dark_intruder_just_above_is_escaped_below_it(tmp_path):
+    """Recorded enc-00240: a calibration aircraft without ADS-B Out, 8 m above the UAV
+    when the radar first sees it. The descent away from it predicts a miss 0.04 (7 m
+    of ZTHR) larger than the climb through its height; taken as a tie, the tie-break
+    chose the climb (an NMAC, 49 m slant)."""
+    r, uav = _fly(tmp_path, "recorded-dark-just-above")
+    assert r["baseline"]["nmac"] and not r["nmac"], r["min_slant_m"]
+    avoiding = uav["avoiding"] > 0
+    assert uav["alt_m"][avoiding].max() < 151.0  # never toward the intruder's height
+    assert uav["alt_m"][avoiding].min() < 120.0  # it descended
+
+
+def test_the_escape_keeps_the_desired_course_unless_the_turn_is_clearly_better(tmp_path):
+    """Recorded enc-00135: a calibration aircraft head-on at 75 m/s, seen by ADS-B.
+    The FIS's turn (120 deg away and back, with the escape's climb) added 9.2 % to the
+    UAV's path; the climb alone, on the desired course, misses by 89 m vertically."""
+    r, uav = _fly(tmp_path, "recorded-adsb-head-on")
+    assert r["baseline"]["nmac"] and not r["nmac"], r["min_slant_m"]
+    avoiding = uav["avoiding"] > 0
+    heading = np.unwrap(np.radians(uav["heading_deg"][avoiding]))
+    assert np.degrees(np.ptp(heading)) < 5.0
+    assert uav["alt_m"][avoiding].max() > 150.0 + 60.0  # the escape climbed
+    assert r["extra_path_pct"]["uav"] < 2.0, r["extra_path_pct"]

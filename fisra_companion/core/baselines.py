@@ -45,7 +45,13 @@ def vertical_command(desired: Command, own_h, sense, floor_m=-np.inf) -> Command
     )
 
 
-TIE_MISS = 0.1  # normalised predicted misses closer than this: no clear winner, coordinate
+# Normalised predicted misses closer than this: no clear winner, coordinate. 0.02 is
+# 3.5 m of ZTHR, 12 m of DMOD. 0.1 (17 m) took as a tie a climb through the height of
+# a dark intruder 8 m above the UAV against a descent away from it (recorded
+# enc-00240: the tie-break chose the climb, an NMAC). On the 300 recorded encounters
+# 0.1 -> 0.02 saved 6 NMACs of the shipped logic and lost 1 (86 -> 81), with none
+# more on the 5,000 set (docs/evaluation.md, release 16).
+TIE_MISS = 0.02
 
 
 def vertical_sense(

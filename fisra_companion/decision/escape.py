@@ -3,9 +3,10 @@
 When the flown candidate's worst normalised miss is predicted under ESCAPE_BELOW
 and adding the ``vertical`` baseline's climb or descent to its turn and speed is
 predicted to do better, that is flown, and held until clear of conflict,
-whatever sensor sees the threat. Its sense is chosen at onset and held; it
-reverses only toward the pair's tie-break (``baselines.coordinated_sense``), so
-that two aircraft that both avoid, without a data link, take opposite senses and
+whatever sensor sees the threat. The climb or descent is flown on the desired
+course and speed, without the FIS's turn, unless the turn is clearly better
+(TURN_BETTER_BY). Its sense is chosen at onset and held; it reverses only toward
+the pair's tie-break (``baselines.coordinated_sense``), so that two aircraft that both avoid, without a data link, take opposite senses and
 do not reverse together. ``escape: none`` is the paper's FIS alone.
 """
 
@@ -41,6 +42,12 @@ SHORT_S = 8.0
 # ... and the command so far is predicted to miss by less than this (normalised, as
 # ESCAPE_BELOW): about the NMAC cylinder, 500 ft of DMOD's 0.32 nmi (0.26).
 URGENT_BELOW = 0.3
+# The escape keeps the FIS's turn and speed only where they predict a worst
+# normalised miss larger than the desired course's by this much: a turn away and
+# back is most of an avoidance's extra path, a climb or descent little of it. On the
+# 300 recorded encounters the median extra path went 6.2 % -> 1.0 % with no NMAC
+# more (docs/evaluation.md, release 16).
+TURN_BETTER_BY = 0.1
 TURN_AWAY_RAD = np.pi / 2  # the urgent escape's turn, from the heading flown [rad]
 
 
@@ -54,12 +61,16 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     held = held_sense[r]
     h = sit.own.h[r]
     fis = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
-    # The escape adds a climb or descent to the FIS's turn and speed: against an
-    # intruder that avoids too, the turns the two FIS commands make compatible
-    # stay, and the vertical senses are made opposite below.
+    # The escape adds a climb or descent to the desired course, or to the FIS's turn
+    # and speed where they do clearly better: against an intruder that avoids too,
+    # turns the two FIS commands make compatible can stay, and the vertical senses
+    # are made opposite below.
     wanted = Command(fis.psi_c, sit.desired.h_c[r], fis.va_c)
-    senses = [baselines.vertical_command(wanted, h, s, floor_m) for s in (1.0, -1.0)]
-    fis_miss, up, down = worst_misses(sit, r, [fis, *senses], ra, k_h, floor_m)
+    plain = Command(sit.desired.psi_c[r], sit.desired.h_c[r], sit.desired.va_c[r])
+    senses = [baselines.vertical_command(cmd, h, s, floor_m) for cmd in (wanted, plain)
+              for s in (1.0, -1.0)]  # fmt: skip
+    fis_miss, up, down, plain_up, plain_down = worst_misses(sit, r, [fis, *senses], ra, k_h,
+                                                            floor_m)  # fmt: skip
     # The sense is chosen at onset, against the threat, with the TCAS-like
     # coordination of the ``vertical`` baseline, and then held: chosen anew each
     # cycle, two aircraft that each see the other climb both reverse, in step, and
@@ -75,9 +86,12 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     coordinated = baselines.coordinated_sense(own_pos, int_pos, ESCAPE_TIE_M) == -held
     flip = (held != 0) & worse & coordinated
     sense = np.where(held == 0, onset, np.where(flip, -held, held))
-    vert = baselines.vertical_command(wanted, h, sense, floor_m)
     vert_miss = np.where(sense > 0, up, down)
     e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
+    turn = np.where(sense > 0, up - plain_up, down - plain_down) > TURN_BETTER_BY
+    vert = baselines.vertical_command(
+        Command(np.where(turn, wanted.psi_c, plain.psi_c), wanted.h_c,
+                np.where(turn, wanted.va_c, plain.va_c)), h, sense, floor_m)  # fmt: skip
     out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
     for f in COMMAND_FIELDS:
         getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))
