@@ -128,10 +128,10 @@ class Avoidance:
         raw, chosen = choose(sit, cand, self.cfg.multi_threat, vol, k_h, floor)
         if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
             st, r = self.state, np.nonzero(sit.ra.any(-1))[0]
-            raw, st.escape_sense[r] = vertical_escape(
-                sit, raw, chosen, st.escape_sense, vol, k_h, floor
+            raw, st.escape_sense[r], st.escape_turn[r] = vertical_escape(
+                sit, raw, chosen, st.escape_sense, st.escape_turn, vol, k_h, floor
             )
-            raw, st.urgent_turn[r], st.urgent_heading[r] = urgent_escape(
+            raw, st.urgent_turn[r], st.urgent_heading[r], st.escape_sense[r] = urgent_escape(
                 sit, raw, chosen, st.escape_sense, st.urgent_turn, st.urgent_heading, vol, k_h, floor)  # fmt: skip
         return raw, np.where(sit.ra.any(-1), chosen, -1)
 

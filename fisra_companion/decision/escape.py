@@ -52,10 +52,12 @@ TURN_AWAY_RAD = np.pi / 2  # the urgent escape's turn, from the heading flown [r
 
 
 def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense: np.ndarray,
-                    ra: Volume, k_h: float, floor_m: float) -> tuple[Command, np.ndarray]:  # fmt: skip
+                    held_turn: np.ndarray, ra: Volume, k_h: float,
+                    floor_m: float) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
     """The command with the escape where it applies, (N,), and each threatened
-    ownship's escape sense (+1 climb, -1 descend, 0 none), indexed like
-    ``np.nonzero(sit.ra.any(-1))``. ``held_sense`` (N,) is the sense held so far."""
+    ownship's escape sense (+1 climb, -1 descend, 0 none) and whether the escape
+    keeps the FIS's turn (1, else 0), indexed like ``np.nonzero(sit.ra.any(-1))``.
+    ``held_sense`` and ``held_turn`` (N,) are those held so far."""
     r = np.nonzero(sit.ra.any(-1))[0]
     c = chosen[r]
     held = held_sense[r]
@@ -88,14 +90,18 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     sense = np.where(held == 0, onset, np.where(flip, -held, held))
     vert_miss = np.where(sense > 0, up, down)
     e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
-    turn = np.where(sense > 0, up - plain_up, down - plain_down) > TURN_BETTER_BY
+    # Once kept, the turn is held: chosen anew each cycle, the heading commanded
+    # switched between the FIS's and the desired one up to 26 times an encounter.
+    turn = (held_turn[r] > 0) | (
+        np.where(sense > 0, up - plain_up, down - plain_down) > TURN_BETTER_BY
+    )
     vert = baselines.vertical_command(
         Command(np.where(turn, wanted.psi_c, plain.psi_c), wanted.h_c,
                 np.where(turn, wanted.va_c, plain.va_c)), h, sense, floor_m)  # fmt: skip
     out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
     for f in COMMAND_FIELDS:
         getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))
-    return out, np.where(e, sense, 0.0)
+    return out, np.where(e, sense, 0.0), (e & turn).astype(float)
 
 
 def time_to_nmac(own_pos, own_vel, int_pos, int_vel) -> np.ndarray:
@@ -110,23 +116,25 @@ def time_to_nmac(own_pos, own_vel, int_pos, int_vel) -> np.ndarray:
 
 def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.ndarray,
                   held_turn: np.ndarray, held_heading: np.ndarray, ra: Volume, k_h: float,
-                  floor_m: float) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
+                  floor_m: float) -> tuple[Command, np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
     """When time is short (SHORT_S) and the command so far is predicted to miss by
     little more than the NMAC volume (URGENT_BELOW): escape at full performance, a
     climb or descent at the limit (``sense`` (N,), the vertical escape's, else the
     pair's best) with a turn of TURN_AWAY_RAD from the heading flown, to whichever
-    side predicts the larger worst miss. The turn and its heading are held until clear (``held_turn`` (N,):
-    +1 right, -1 left, 0 none; ``held_heading`` (N,) [rad]). Returns the command
-    (N,), and the turn and heading per threatened ownship (in
-    ``np.nonzero(sit.ra.any(-1))`` order)."""
+    side predicts the larger worst miss. The turn and its heading are held until
+    clear (``held_turn`` (N,): +1 right, -1 left, 0 none; ``held_heading`` (N,)
+    [rad]), and so is the climb or descent: it becomes the vertical escape's sense.
+    Returns the command (N,), and the turn, heading and escape sense per threatened
+    ownship (in ``np.nonzero(sit.ra.any(-1))`` order)."""
     r_all = np.nonzero(sit.ra.any(-1))[0]
     c = chosen[r_all]
     short = time_to_nmac(sit.own_pos[r_all], sit.own.velocity_ned()[r_all], sit.int_pos[r_all, c],
                          sit.int_vel[r_all, c]) < SHORT_S  # fmt: skip
     turn_all, heading_all = np.zeros(r_all.size), held_heading[r_all].copy()
+    sense_all = sense[r_all].copy()
     pick = short | (held_turn[r_all] != 0)  # only these can escape urgently: the rest is cheap
     if not pick.any():
-        return raw, turn_all, heading_all
+        return raw, turn_all, heading_all, sense_all
     r, c, short = r_all[pick], c[pick], short[pick]
     own, h, held = sit.own, sit.own.h[r], held_turn[r]
     sense = sense[r]
@@ -146,4 +154,7 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
     out.psi_c[r] = np.where(urgent, heading, now.psi_c)
     out.h_c[r] = np.where(urgent, up_or_down, now.h_c)
     turn_all[pick], heading_all[pick] = np.where(urgent, turn, 0.0), heading
-    return out, turn_all, heading_all
+    # Held as the escape's sense: else, with none yet, the vertical escape's onset
+    # (judged on the FIS's turn, not this one) could take the other sense next cycle.
+    sense_all[pick] = np.where(urgent, vs, sense)
+    return out, turn_all, heading_all, sense_all

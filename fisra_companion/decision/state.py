@@ -23,13 +23,22 @@ class ResolutionState:
         self.clear_timer = np.zeros(n)
         # The vertical escape: +1 climb, -1 descend, chosen at onset and held; 0 not escaping.
         self.escape_sense = np.zeros(n)
+        # ... 1 where it keeps the FIS's turn and speed: once kept, held until clear.
+        self.escape_turn = np.zeros(n)
         # The urgent escape's turn (+1 right, -1 left, 0 none) and heading [rad], held.
         self.urgent_turn = np.zeros(n)
         self.urgent_heading = np.zeros(n)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
 
     # The per-ownship arrays, (N,) each; the rest are the parameters.
-    ROWS = ("avoiding", "clear_timer", "escape_sense", "urgent_turn", "urgent_heading")
+    ROWS = (
+        "avoiding",
+        "clear_timer",
+        "escape_sense",
+        "escape_turn",
+        "urgent_turn",
+        "urgent_heading",
+    )
 
     def rows(self) -> list[np.ndarray]:
         """Every per-ownship array, the filtered command's included."""
@@ -56,6 +65,7 @@ class ResolutionState:
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.dt_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.clear_s)
         self.escape_sense = np.where(self.avoiding, self.escape_sense, 0.0)
+        self.escape_turn = np.where(self.avoiding, self.escape_turn, 0.0)
         urgent = self.urgent_turn != 0  # full performance: no smoothing
         self.urgent_turn = np.where(self.avoiding, self.urgent_turn, 0.0)
         # Smooth the command; on onset the filter starts from the follower's command.
