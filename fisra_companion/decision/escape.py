@@ -6,8 +6,9 @@ predicted to do better, that is flown, and held until clear of conflict,
 whatever sensor sees the threat. The climb or descent is flown on the desired
 course and speed, without the FIS's turn, unless the turn is clearly better
 (TURN_BETTER_BY). Its sense is chosen at onset and held; it reverses only toward
-the pair's tie-break (``baselines.coordinated_sense``), so that two aircraft that both avoid, without a data link, take opposite senses and
-do not reverse together. ``escape: none`` is the paper's FIS alone.
+the pair's tie-break (``baselines.coordinated_sense``), so that two aircraft that
+both avoid, without a data link, take opposite senses and do not reverse together.
+``escape: none`` is the paper's FIS alone.
 """
 
 from __future__ import annotations
@@ -45,7 +46,7 @@ URGENT_BELOW = 0.3
 # The escape keeps the FIS's turn and speed only where they predict a worst
 # normalised miss larger than the desired course's by this much: a turn away and
 # back is most of an avoidance's extra path, a climb or descent little of it. On the
-# 300 recorded encounters the median extra path went 6.2 % -> 1.0 % with no NMAC
+# 300 recorded encounters the median extra path went 6.2 % -> 1.1 % with no NMAC
 # more (docs/evaluation.md, release 16).
 TURN_BETTER_BY = 0.1
 TURN_AWAY_RAD = np.pi / 2  # the urgent escape's turn, from the heading flown [rad]
