@@ -1,4 +1,5 @@
-"""The urgent escape: when time is short, full performance from the first returns."""
+"""The escapes: on the desired course unless the FIS's turn is clearly better, a sense
+that is not a tie when the predictions differ, and full performance when time is short."""
 
 from __future__ import annotations
 
@@ -10,7 +11,15 @@ from conftest import DATA, run_cli
 from fisra_companion.decision.escape import time_to_nmac
 from fisra_companion.formats import trajectory
 
-LATE = DATA / "scenarios" / "radar-late-overtaker.yaml"
+
+def _fly(tmp_path, name: str, uav: str = "uav") -> tuple[dict, dict]:
+    """``fisra eval`` of a test scenario (tests/data/scenarios): its result and the
+    trajectory of aircraft ``uav``."""
+    path = DATA / "scenarios" / f"{name}.yaml"
+    p = run_cli("fisra", "eval", path, "--trajectories", tmp_path, "--json", tmp_path / "r.json")
+    assert p.returncode == 0, p.stderr
+    (r,) = json.loads((tmp_path / "r.json").read_text())["results"]
+    return r, trajectory.read(tmp_path / f"{name}.csv")[uav]
 
 
 def test_time_to_nmac_is_the_closure_to_the_cylinder_edge():
@@ -24,27 +33,12 @@ def test_a_radar_intruder_seen_late_is_escaped_at_full_performance(tmp_path):
     """test-01218 of the 5,000 set: seen 155 m away, 1.6 s before the NMAC. The FIS's
     turn and the smoothed climb left an NMAC (126 m slant, 96 m horizontally while
     the climb was still under 100 ft); banking to the limit at once avoids it."""
-    p = run_cli("fisra", "eval", LATE, "--trajectories", tmp_path, "--json", tmp_path / "r.json")
-    assert p.returncode == 0, p.stderr
-    (r,) = json.loads((tmp_path / "r.json").read_text())["results"]
+    r, uav = _fly(tmp_path, "radar-late-overtaker", "uav1")
     assert r["baseline"]["nmac"] and r["avoidable"] is None and not r["nmac"], r["min_slant_m"]
-    uav = trajectory.read(tmp_path / "radar-late-overtaker.csv")["uav1"]
     first = uav["t_s"][np.argmax(uav["avoiding"] > 0)]
     soon = (uav["t_s"] >= first) & (uav["t_s"] <= first + 2.0)
     assert np.abs(uav["roll_deg"][soon]).max() > 40.0  # the bank limit is 45 deg
     assert first < 26.0  # alerted within a second of the first return (25.1 s)
-
-
-SCENARIOS_DATA = DATA / "scenarios"
-
-
-def _fly(tmp_path, name: str) -> tuple[dict, dict]:
-    """``fisra eval`` of a test scenario: its result and the UAV's trajectory."""
-    path = SCENARIOS_DATA / f"{name}.yaml"
-    p = run_cli("fisra", "eval", path, "--trajectories", tmp_path, "--json", tmp_path / "r.json")
-    assert p.returncode == 0, p.stderr
-    (r,) = json.loads((tmp_path / "r.json").read_text())["results"]
-    return r, trajectory.read(tmp_path / f"{name}.csv")["uav"]
 
 
 def test_a_dark_intruder_just_above_is_escaped_below_it(tmp_path):
