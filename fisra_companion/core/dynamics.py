@@ -2,7 +2,9 @@
 
 Frames and units: positions are NED [m] relative to the scenario origin,
 ``p_d`` is down (height ``h = -p_d``), angles are radians, speeds m/s.
-There is no wind, so ground speed equals airspeed (``V_g = V_a``).
+The state is air-relative; a steady wind (``step``'s ``wind``, the air's
+velocity over the ground) adds to the position's rate: ``V_g = V_a + W``
+(``core/wind.py``). Without one, ground speed equals airspeed.
 
 Integrator: semi-implicit (symplectic) Euler with a fixed step. Each step
 first advances the attitude/speed states from the control laws (eq. 11-15),
@@ -121,8 +123,23 @@ def velocity_ned(v_a, psi, gamma) -> np.ndarray:
     return np.stack([horizontal * np.cos(psi), horizontal * np.sin(psi), -v_a * np.sin(gamma)], -1)
 
 
-def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) -> State:
+def step(
+    state: State,
+    cmd: Command,
+    limits: Limits,
+    gains: Gains,
+    dt_s: float,
+    wind: np.ndarray | None = None,
+    track_course=True,
+) -> State:
     """Advance every aircraft by ``dt_s`` seconds under command ``cmd``.
+
+    ``wind`` (..., 2) is the air's velocity over the ground (north, east) [m/s];
+    None is calm, and then the step is the paper's exactly. In wind, ``psi_c`` is a
+    ground course where ``track_course`` (a bool, or an array broadcasting to the
+    state) holds, as ArduPlane's navigation and its HEADING_TYPE_COURSE_OVER_GROUND
+    fly it: eq. 14's error is taken against the course over the ground. Elsewhere it
+    is a heading (HEADING_TYPE_HEADING).
 
     The command is first saturated to the aircraft's limits: airspeed to
     [v_min, v_max], the climb demand of eq. 11 to +-min(V, climb_max),
@@ -145,7 +162,8 @@ def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) 
     climb_demand = _clip(gains.k_h * (cmd.h_c - state.h), -sink_lim, climb_lim)
     gamma_c = _clip(np.arcsin(climb_demand / v), -limits.gamma_max_rad, limits.gamma_max_rad)
     # eq. 14: (g / V) tan(phi^c) = k_psi (psi^c - psi), heading error wrapped (erratum 8).
-    turn_demand = gains.k_psi * wrap_pi(cmd.psi_c - state.psi)
+    flown = state.psi if wind is None else np.where(track_course, _course(state, wind), state.psi)
+    turn_demand = gains.k_psi * wrap_pi(cmd.psi_c - flown)
     v_turn = np.where(gains.heading_speed_ref_mps > 0, gains.heading_speed_ref_mps, v)
     turn_g = gains.turn_efficiency * G
     phi_c = _clip(
@@ -178,15 +196,26 @@ def step(state: State, cmd: Command, limits: Limits, gains: Gains, dt_s: float) 
     # eq. 7-9 with the new speed and angles (semi-implicit Euler).
     # |gamma| <= 15 deg, so cos(gamma) > 0: sqrt is exact to rounding and 5x cheaper.
     horizontal = v_a * np.sqrt(1.0 - sin_gamma * sin_gamma)
+    v_n, v_e = horizontal * np.cos(psi), horizontal * np.sin(psi)
+    if wind is not None:
+        v_n, v_e = v_n + wind[..., 0], v_e + wind[..., 1]
     return State(
-        p_n=state.p_n + dt_s * horizontal * np.cos(psi),
-        p_e=state.p_e + dt_s * horizontal * np.sin(psi),
+        p_n=state.p_n + dt_s * v_n,
+        p_e=state.p_e + dt_s * v_e,
         p_d=state.p_d - dt_s * v_a * sin_gamma,
         v_a=v_a,
         psi=psi,
         gamma=gamma,
         phi=phi,
         phi_dot=phi_dot,
+    )
+
+
+def _course(state: State, wind: np.ndarray) -> np.ndarray:
+    """The course over the ground [rad] of an air-relative state in ``wind`` (..., 2)."""
+    horizontal = state.v_a * np.cos(state.gamma)
+    return np.arctan2(
+        horizontal * np.sin(state.psi) + wind[..., 1], horizontal * np.cos(state.psi) + wind[..., 0]
     )
 
 

@@ -27,6 +27,7 @@ from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.geometry import relative
 from fisra_companion.core.resolution import command_velocity
+from fisra_companion.core.wind import over_ground, shift_speeds
 from fisra_companion.decision.candidates import baseline_candidates, fis_candidates, geometric
 from fisra_companion.decision.config import AvoidanceConfig, Decision
 from fisra_companion.decision.escape import urgent_escape, vertical_escape
@@ -65,12 +66,27 @@ class Avoidance:
         seen: np.ndarray,
         fis_lane: np.ndarray | None = None,
         int_rate: np.ndarray | None = None,
+        ground_vel: np.ndarray | None = None,
     ) -> Decision:
         """One decision cycle. Shapes: own fields (N,), intruders (N, K, 3), seen (N, K).
         ``fis_lane`` (N,) maps each ownship to its parameter lane when the FIS has
         per-lane parameters of shape (L,). ``int_rate`` (N, K): each intruder's turn
         rate [rad/s]; a turning one is also checked on the hypotheses that it keeps
-        turning (``core.turns``), the worst counting."""
+        turning (``core.turns``), the worst counting.
+
+        ``ground_vel`` (N, 3): the ownship's NED velocity over the ground, where it
+        differs from its air velocity (wind). The decision then reasons over the
+        ground (``core.wind``): its prediction flies the ground velocity and its
+        ``psi_c`` is a course, which the autopilot must hold as one; airspeeds in and
+        out stay airspeeds. None: calm, and the decision is exactly the paper's."""
+        if ground_vel is not None:
+            over = over_ground(own, ground_vel)
+            offset = over.v_a - own.v_a
+            desired, limits = shift_speeds(desired, limits, offset)
+            d = self.decide(over, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen,
+                            fis_lane, int_rate)  # fmt: skip
+            d.command = replace(d.command, va_c=d.command.va_c - offset)
+            return d
         args = (own, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen, fis_lane,
                 int_rate)  # fmt: skip
         n = own.p_n.shape[0]

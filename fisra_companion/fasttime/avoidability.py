@@ -169,6 +169,8 @@ def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m,
         names == "min", limits.v_min_mps, np.where(names == "max", limits.v_max_mps, state.v_a)
     )
     cmd = Command(wrap_pi(state.psi + turn), np.maximum(state.h + climb, floor_m), va)
+    # In wind each grid command is a heading held (track_course=False): a turn from now.
+    wind = None if b.wind is None else b.wind[e, o]
     others = b.active[enc].copy()
     others[np.arange(enc.size), own] = False
     found = np.zeros(enc.size, bool)
@@ -181,9 +183,10 @@ def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m,
             keep = ~done
             lanes, r = lanes[keep], r[keep]
             state, limits, gains, cmd = (_take(x, keep) for x in (state, limits, gains, cmd))
+            wind = None if wind is None else wind[keep]
             if not lanes.size:
                 break
-        state = dynamics.step(state, cmd, limits, gains, dt)
+        state = dynamics.step(state, cmd, limits, gains, dt, wind, track_course=False)
         i, e = k0[r] + k, enc[r]
         dn = s.p_n[i, e] - state.p_n[:, None]  # (lanes, A)
         de = s.p_e[i, e] - state.p_e[:, None]
@@ -195,6 +198,7 @@ def _any_command_clears(run: Run, own, enc, t_start, until_s, floor_m,
             keep = ~hit
             lanes = lanes[keep]
             state, limits, gains, cmd = (_take(x, keep) for x in (state, limits, gains, cmd))
+            wind = None if wind is None else wind[keep]
             if not lanes.size:
                 break
     found[row[lanes]] = True  # clear to the end of the longest window

@@ -13,6 +13,7 @@ import numpy as np
 
 from fisra_companion.core import follower
 from fisra_companion.core.dynamics import COMMAND_FIELDS, Command, Gains, Limits, State
+from fisra_companion.core.wind import ground_velocity
 from fisra_companion.decision.avoidance import Avoidance
 from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.fasttime.perception import SimulatedSensors
@@ -47,6 +48,7 @@ class EncounterController:
             seed,
             cfg.track_timeout_s,
             observers=equipped,
+            wind=batch.wind,
         )
         # The decision predicts the ownship's climb with one altitude gain: the aircraft's
         # where they share one (one profile), else their mean.
@@ -73,8 +75,10 @@ class EncounterController:
             own = state.take(rows)
             want = Command(*(getattr(desired, f)[rows] for f in COMMAND_FIELDS))
             dh_t = follower.height_to_target(own, self.targets)
+            wind = self.batch.wind
+            ground = None if wind is None else ground_velocity(own, wind[rows])
             d = self.avoidance.decide(own, want, dh_t, self.limits, self.all_equipped,
-                                      int_pos, int_vel, seen, self.fis_lane, rate)  # fmt: skip
+                                      int_pos, int_vel, seen, self.fis_lane, rate, ground)  # fmt: skip
             held = [getattr(desired, f).copy() for f in COMMAND_FIELDS]
             for h, f in zip(held, COMMAND_FIELDS, strict=True):
                 h[rows] = getattr(d.command, f)

@@ -5,7 +5,8 @@ Radar (aircraft with ``radar`` in ``sensors``): every decision cycle, the true
 relative position of targets inside range and field of view, plus optional
 noise, tracked as the service tracks it: the velocity is estimated from the
 successive positions by the same alpha-beta filter (``sensing.alpha_beta``).
-ADS-B (``adsb`` receivers, ``adsb_out`` targets): one report per ``period_s``,
+ADS-B (``adsb`` receivers, ``adsb_out`` targets): one report per ``period_s`` of
+the ground velocity (the radar's tracker sees it too: it differences positions),
 ``latency_s`` late, with position noise and dropout, extrapolated with its
 reported velocity. Radar wins where both see. Each track's turn rate is
 filtered from its successive velocities (``turns.turn_rate``), as the service's
@@ -38,6 +39,7 @@ from fisra_companion.core.sensing import (
     view_decides,
 )
 from fisra_companion.core.turns import coast, turn_rate
+from fisra_companion.core.wind import ground_velocity
 
 
 class SimulatedSensors:
@@ -46,8 +48,9 @@ class SimulatedSensors:
     (``fisra sweep``: each encounter its own radar)."""
 
     def __init__(self, has_radar, has_adsb, adsb_out, active, radar: RadarConfig, adsb: AdsbConfig,
-                 seed, track_timeout_s: float = 5.0, observers=None):  # fmt: skip
+                 seed, track_timeout_s: float = 5.0, observers=None, wind=None):  # fmt: skip
         self.rng = np.random.default_rng(seed)
+        self.wind = wind  # (E, A, 2) or None: ADS-B reports the ground velocity
         self.timeout_s = track_timeout_s
         shape = active.shape  # (E, A)
         self.all_observe = observers is None
@@ -84,7 +87,7 @@ class SimulatedSensors:
         rates [rad/s] (N, A): entry [n, j] is what observer n perceives of aircraft j
         of its encounter; (E, A, A, ...) when every aircraft observes."""
         pos = np.stack([s.p_n, s.p_e, s.p_d], -1)
-        vel = s.velocity_ned()
+        vel = ground_velocity(s, self.wind)
         a = self.adsb
         while t_s >= self.next_report_s - 1e-9:  # ADS-B broadcasts due by now
             noise = np.zeros_like(pos)

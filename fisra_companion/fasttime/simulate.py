@@ -41,6 +41,9 @@ class Batch:
     tracked: np.ndarray
     track_pos: np.ndarray
     track_vel: np.ndarray
+    # The air's velocity over the ground (north, east) [m/s] at each aircraft, (E, A, 2);
+    # zero for a tracked aircraft (its track is its ground path). None: all calm.
+    wind: np.ndarray | None = None
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -98,6 +101,10 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
         (np.stack([x[j] for x in samples], 1) for j in (0, 1))
         if samples else (np.zeros((n_steps + 1, 0, 3)),) * 2
     )  # fmt: skip
+    wind = np.zeros((n_enc, n_ac, 2))
+    for e, sc in enumerate(scenarios):
+        wind[e] = sc.wind.ne()
+    wind[tracked | ~active] = 0.0
     # A gain all aircraft share stays a float: the step is as fast as without profiles.
     for k, v in gain_fields.items():
         if (v == v.flat[0]).all():
@@ -119,6 +126,7 @@ def pack(scenarios: list[Scenario] | tuple[Scenario, ...]) -> Batch:
         tracked=tracked,
         track_pos=track_pos,
         track_vel=track_vel,
+        wind=wind if wind.any() else None,
     )
 
 
@@ -185,8 +193,8 @@ def run(
         for name in record:
             record[name][i] = getattr(state, name)
         if i + 1 < n:
-            state = on_tracks(dynamics.step(state, cmd, batch.limits, batch.gains, batch.dt_s),
-                              batch, i + 1)  # fmt: skip
+            state = on_tracks(dynamics.step(state, cmd, batch.limits, batch.gains, batch.dt_s,
+                                            batch.wind), batch, i + 1)  # fmt: skip
     avoiding &= batch.active
     for name in ALL_FIELDS:
         record.setdefault(name, np.zeros((1, *batch.shape)))

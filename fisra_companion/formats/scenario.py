@@ -16,6 +16,7 @@ from fisra_companion.core import tracks
 from fisra_companion.core.dynamics import Gains, Limits, State
 from fisra_companion.core.follower import speed_gain
 from fisra_companion.core.units import DEG
+from fisra_companion.core.wind import wind_ne
 from fisra_companion.formats.aircraft import AircraftProfile, load_aircraft
 from fisra_companion.formats.schema import FileFormatError, Node, load_yaml
 from fisra_companion.formats.trajectory import read_track
@@ -24,7 +25,9 @@ FORMAT = "fisra-scenario/1"
 DEFAULT_DT_S = 0.05
 SENSORS = ("radar", "adsb")
 
-_TOP_KEYS = {"format", "name", "duration_s", "dt_s", "origin", "aircraft", "description"}
+_TOP_KEYS = {"format", "name", "duration_s", "dt_s", "origin", "aircraft", "description", "wind"}
+_WIND_KEYS = {"speed_mps", "from_deg"}
+MAX_WIND_MPS = 60.0  # beyond any wind a small UAV flies in: a typo, not weather
 _AIRCRAFT_KEYS = {
     "id", "start", "target", "avoidance", "adsb_out", "sensors", "v_opt_mps", "sysid",
     "v_min_mps", "v_max_mps", "bank_max_deg", "climb_max_mps", "aircraft_profile", "track",
@@ -41,6 +44,19 @@ class Origin:
     lat_deg: float
     lon_deg: float
     alt_m: float  # above mean sea level [m]
+
+
+@dataclass(frozen=True)
+class Wind:
+    """A steady wind blowing FROM ``from_deg`` (true, clockwise from north) at
+    ``speed_mps``, as a METAR gives it (SPEC §3)."""
+
+    speed_mps: float = 0.0
+    from_deg: float = 0.0
+
+    def ne(self) -> np.ndarray:
+        """The air's velocity over the ground (north, east) [m/s], shape (2,)."""
+        return wind_ne(self.speed_mps, self.from_deg)
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,6 +108,7 @@ class Scenario:
     aircraft: tuple[AircraftSpec, ...]
     dt_s: float = DEFAULT_DT_S
     origin: Origin | None = None
+    wind: Wind = Wind()
     source: str = field(default="", compare=False)
     description: str = field(default="", compare=False)
 
@@ -272,6 +289,7 @@ def parse_scenario(root: Node) -> Scenario:
         aircraft=aircraft,
         dt_s=dt_s,
         origin=origin,
+        wind=_wind(root),
         source=root.source,
         description=root["description"].string() if root.has("description") else "",
     )
@@ -289,9 +307,20 @@ def _origin(root: Node) -> Origin | None:
     return Origin(lat, lon, o.get("alt_m", 0.0).number())
 
 
+def _wind(root: Node) -> Wind:
+    if not root.has("wind"):
+        return Wind()
+    w = root["wind"].mapping(_WIND_KEYS)
+    speed = w["speed_mps"].number()
+    if not 0.0 <= speed <= MAX_WIND_MPS:
+        raise w["speed_mps"].error(f"expected a wind speed in [0, {MAX_WIND_MPS:g}] m/s, got {speed}")
+    return Wind(speed, w["from_deg"].number() % 360.0)
+
+
 def load_scenario(path: str | Path) -> Scenario:
     """Load and validate a scenario file. Raises ``FileFormatError`` (one line)."""
     return parse_scenario(load_yaml(path))
 
 
-__all__ = ["FORMAT", "AircraftSpec", "FileFormatError", "Origin", "Scenario", "load_scenario"]
+__all__ = ["FORMAT", "AircraftSpec", "FileFormatError", "Origin", "Scenario", "Wind",
+           "load_scenario"]  # fmt: skip

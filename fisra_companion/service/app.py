@@ -323,9 +323,11 @@ class Service:
         va_d = own.airspeed_mps or float(state.v_a[0])
         desired = Command(np.array([psi_d]), np.array([h_d]), np.array([va_d]))
         seen = np.ones((1, len(keys)), bool)
+        # Its own motion over the ground, as GLOBAL_POSITION_INT measures it: in wind it
+        # differs from the airspeed along the heading, and the commanded psi is a course.
         d = self.avoidance.decide(
             state, desired, np.array([h_d - h]), self.limits, np.array([True]), pos, vel, seen,
-            int_rate=rate,
+            int_rate=rate, ground_vel=np.array([own.vel_ned]),
         )  # fmt: skip
         self.last_decision = (keys, pos, d)
         avoiding = bool(d.avoiding[0])

@@ -36,6 +36,9 @@ class ServiceConfig:
     v_min_mps: float = 15.0  # the aircraft's limits (commands are clamped inside)
     v_max_mps: float = 35.0
     climb_max_mps: float = 8.0
+    # 43002's param3: the lateral acceleration that bounds ArduPlane's bank in GUIDED,
+    # atan(a / g) (9.81: 45 degrees; ArduPlane takes at least 0.05, which never turns).
+    lateral_accel_mps2: float = 9.81
     track_timeout_s: float = 5.0  # a track not updated for this long is dropped
     max_tracks: int = 1000
     adsb_max_age_s: float = 10.0  # ADS-B reports older than this (tslc) are ignored
@@ -120,5 +123,7 @@ def _value(node: Node, key: str, default):
         value = node.number(minimum=0.0)
         if key == "radar_p_detect" and value > 1.0:
             raise node.error(f"expected a probability in [0, 1], got {value}")
+        if key == "lateral_accel_mps2" and value < 1.0:
+            raise node.error(f"expected at least 1 m/s^2 (a bank of 6 degrees), got {value}")
         return value
     return node.string()

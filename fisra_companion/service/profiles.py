@@ -14,8 +14,8 @@ and it is retried after a back-off. Nothing is reported that did not happen.
 If the pilot changes the mode during a resolution, the profile stops and does
 not take control again in that conflict.
 
-- ArduPlane: GUIDED, then COMMAND_INT 43002 heading / 43001 altitude / 43000
-  airspeed when they change enough (and as a keep-alive), with their ACKs
+- ArduPlane: GUIDED, then COMMAND_INT 43002 course over the ground / 43001
+  altitude / 43000 airspeed when they change enough (and as a keep-alive), with their ACKs
   checked, retried and refusals reported.
 - PX4: OFFBOARD, fed SET_POSITION_TARGET_GLOBAL_INT from the RA on (PX4
   enters OFFBOARD only with a live setpoint stream, and leaves it when the
@@ -49,7 +49,8 @@ SETPOINT_AHEAD_M = 200.0  # PX4: how far ahead on the commanded heading the setp
 
 @dataclass
 class Resolution:
-    """A command the core asks for: heading [rad], height above home [m], airspeed [m/s]."""
+    """A command the core asks for: course over the ground [rad], height above home [m],
+    airspeed [m/s]."""
 
     psi_rad: float
     alt_m: float
@@ -231,8 +232,12 @@ class Profile:
     def _command(self, kind: str, value: float) -> None:
         ts, tc = self.target()
         if kind == HEADING:
+            # A course over the ground, which the decision means (core/wind.py): ArduPlane
+            # holds it against its own wind estimate. param3 is the lateral acceleration
+            # that bounds the bank (atan(a / g)); 0 would be 0.05 m/s^2, no turn at all.
             msg = mav.MAVLink_command_int_message(ts, tc, mav.MAV_FRAME_GLOBAL, _CMD[kind], 0, 0,
-                                                  mav.HEADING_TYPE_HEADING, value, 9.81, 0, 0, 0, 0)  # fmt: skip
+                                                  mav.HEADING_TYPE_COURSE_OVER_GROUND, value,
+                                                  self.cfg.lateral_accel_mps2, 0, 0, 0, 0)  # fmt: skip
         elif kind == ALTITUDE:
             msg = mav.MAVLink_command_int_message(ts, tc, mav.MAV_FRAME_GLOBAL_RELATIVE_ALT, _CMD[kind], 0, 0,
                                                   0, 0, 0, 0, 0, 0, value)  # fmt: skip

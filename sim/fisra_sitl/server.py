@@ -17,7 +17,7 @@ import math
 import os
 import signal
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 os.environ.setdefault("MAVLINK20", "1")
@@ -31,6 +31,8 @@ from fisra_companion.core.angles import wrap_2pi, wrap_pi
 from fisra_companion.core.dynamics import Command
 from fisra_companion.core.geo import DEFAULT_ORIGIN, Origin, geodetic_to_ned, ned_to_geodetic
 from fisra_companion.core.sensing import RadarConfig, ned_to_frd, radar_measure
+from fisra_companion.core.units import G
+from fisra_companion.core.wind import ground_velocity
 from fisra_companion.fasttime import simulate
 from fisra_companion.formats import trajectory
 from fisra_companion.formats.scenario import Scenario
@@ -50,6 +52,8 @@ ICAO_BASE = 0xF10000  # ICAO addresses of simulated aircraft: ICAO_BASE + index
 # decision periods of the service (10 Hz); an idle 2-core machine stays under 0.05 s.
 PACE_LIMIT_S = 0.3
 TIMESYNC_PERIOD_S = 1.0  # vehicle seconds; ArduPlane sends one every 10 s
+# 43002's param3 under which the recordings (and so the fitted profiles) flew [m/s^2].
+REF_HEADING_ACCEL_MPS2 = 9.81
 
 
 @dataclass(frozen=True)
@@ -188,13 +192,30 @@ class Sitl:
 
     # --- the physics step ----------------------------------------------------------------
 
-    def _commands(self, desired: Command) -> Command:
+    def _commands(self, desired: Command) -> tuple[Command, np.ndarray, dynamics.Limits]:
+        """What every aircraft flies this step: the command, whether its psi is a course
+        over the ground (the mission, loiter and a COG heading: ArduPlane navigates over
+        the ground) or a heading (HEADING_TYPE_HEADING, wings level), and its limits
+        under the GUIDED commands' rates (43000-43002's param3)."""
         psi, h, v = (np.array(getattr(desired, f), dtype=float) for f in ("psi_c", "h_c", "va_c"))
+        course = np.ones(psi.shape, bool)
+        lim = self.batch.limits
+        bank, climb, accel, decel = (np.array(np.broadcast_to(x, psi.shape), dtype=float) for x in (
+            lim.bank_max_rad, lim.climb_max_mps, lim.accel_max_mps2, lim.decel_max_mps2))  # fmt: skip
         for k, (veh, _) in self.vehicles.items():
             here_h, here_v = float(self.state.h[0, k]), float(self.state.v_a[0, k])
             g = veh.guided
             if veh.behaviour == "mission":
                 continue
+            if veh.behaviour == "guided" and veh.autopilot == "arduplane":
+                if g.heading_rad is not None and g.position_ne is None:
+                    course[0, k] = g.course
+                    bank[0, k] = guided_bank_limit(bank[0, k], g.heading_accel_mps2)
+                if g.alt_rate_mps is not None:
+                    climb[0, k] = min(climb[0, k], g.alt_rate_mps)
+                if g.accel_mps2 is not None:
+                    accel[0, k] = min(accel[0, k], g.accel_mps2)
+                    decel[0, k] = min(decel[0, k], g.accel_mps2)
             if veh.behaviour == "guided":
                 if g.alt_m is None:
                     g.alt_m = here_h
@@ -227,12 +248,16 @@ class Sitl:
                 h[0, k], v[0, k] = here_h, here_v
             else:  # MANUAL, FBWA, ...: wings level, hold what it has
                 psi[0, k], h[0, k], v[0, k] = float(self.state.psi[0, k]), here_h, here_v
-        return Command(psi, h, v)
+                course[0, k] = False
+        limits = replace(lim, bank_max_rad=bank, climb_max_mps=climb, accel_max_mps2=accel,
+                         decel_max_mps2=decel)  # fmt: skip
+        return Command(psi, h, v), course, limits
 
     def step(self) -> None:
         b = self.batch
         desired = follower.desired(self.state, b.targets_ned, b.k_vad, b.limits)
-        self.state = dynamics.step(self.state, self._commands(desired), b.limits, b.gains, b.dt_s)
+        cmd, course, limits = self._commands(desired)
+        self.state = dynamics.step(self.state, cmd, limits, b.gains, b.dt_s, b.wind, course)
         self.t_s += b.dt_s
         self.state = simulate.on_tracks(self.state, b, round(self.t_s / b.dt_s))
         for k, (veh, _) in self.vehicles.items():
@@ -273,6 +298,7 @@ class Sitl:
         if send_timesync:
             self.next_timesync_s += TIMESYNC_PERIOD_S
         fixed = t + 1e-9 >= self.gps_delay_s
+        ground = ground_velocity(s, self.batch.wind)  # what GPS, the EKF and ADS-B report
         for k, (veh, link) in self.vehicles.items():
             n, e, d = s.p_n[0, k], s.p_e[0, k], s.p_d[0, k]
             if self.faults.gps_noise_m > 0:
@@ -281,7 +307,7 @@ class Sitl:
                     e + self.rng.normal(0, self.faults.gps_noise_m),
                 )
             lat, lon, alt = ned_to_geodetic(self.origin, n, e, d) if fixed else _before_fix(t)
-            vel = s.velocity_ned()[0, k]
+            vel = ground[0, k]
             hdg = math.degrees(wrap_2pi(float(s.psi[0, k])))
             base_mode = mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | mav.MAV_MODE_FLAG_SAFETY_ARMED
             if veh.behaviour == "guided":
@@ -400,7 +426,7 @@ class Sitl:
             if j == k or not a.adsb_out or self.rng.random() < self.faults.adsb_dropout:
                 continue
             lat, lon, alt = ned_to_geodetic(self.origin, s.p_n[0, j], s.p_e[0, j], s.p_d[0, j])
-            vel = s.velocity_ned()[0, j]
+            vel = ground_velocity(s, self.batch.wind)[0, j]
             flags = (mav.ADSB_FLAGS_VALID_COORDS | mav.ADSB_FLAGS_VALID_ALTITUDE | mav.ADSB_FLAGS_VALID_HEADING
                      | mav.ADSB_FLAGS_VALID_VELOCITY | mav.ADSB_FLAGS_VALID_CALLSIGN)  # fmt: skip
             out.append(mav.MAVLink_adsb_vehicle_message(
@@ -439,19 +465,16 @@ class Sitl:
             return
         here = self._here(k)
         if kind in ("COMMAND_LONG", "COMMAND_INT"):
+            frame = None
             if kind == "COMMAND_LONG":
                 p = [m.param1, m.param2, m.param3, m.param4, m.param5, m.param6, m.param7]
             else:
                 p = [m.param1, m.param2, m.param3, m.param4, m.x / 1e7, m.y / 1e7, m.z]
-                if m.command == mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE and m.frame in (
-                    mav.MAV_FRAME_GLOBAL,
-                    mav.MAV_FRAME_GLOBAL_INT,
-                ):
-                    p[6] = m.z - self.origin.alt_m  # AMSL -> above home
+                frame = m.frame
             if veh.autopilot == "px4" and m.command == mav.MAV_CMD_DO_SET_MODE:
                 results = veh.px4_set_mode(p, here, self.t_s)
             else:
-                results = [veh.command(m.command, p, here, self._to_ne)]
+                results = [veh.command(m.command, p, here, self._to_ne, frame, self.origin.alt_m)]
             for result in results:
                 veh.count(f"cmd:{m.command}:{result}")
                 link.send(mav.MAVLink_command_ack_message(m.command, result, 0, 0, m.get_srcSystem(),
@@ -541,6 +564,16 @@ class Sitl:
         )
         return (f"fisra-sitl: pace: {'kept' if self.kept_pace else 'lost'} (vehicle time: worst step gap "
                 f"{self.worst_gap_s:.2f} s, worst companion round trip {trips or 'none answered'}; limit {PACE_LIMIT_S} s)")  # fmt: skip
+
+
+def guided_bank_limit(bank_max_rad: float, accel_mps2: float) -> float:
+    """The bank an aircraft reaches under 43002's lateral-acceleration limit [rad].
+    ArduPlane bounds its bank demand by atan(a / g); an aircraft profile's bank limit
+    is the peak roll it reached under the reference REF_HEADING_ACCEL_MPS2 (the fitted
+    ArduPlane: 50 degrees for a 45-degree demand), so a smaller limit scales it down
+    in proportion, and a larger one does not raise it."""
+    share = math.atan(accel_mps2 / G) / math.atan(REF_HEADING_ACCEL_MPS2 / G)
+    return bank_max_rad * min(share, 1.0)
 
 
 def _before_fix(t_s: float) -> tuple[float, float, float]:

@@ -70,13 +70,28 @@ GUIDED_ONLY = (
 )
 
 
+# 43001's frames that ArduPlane maps to an altitude (mavlink_coordinate_frame_to_location_alt_frame):
+# above home, absolute (AMSL), above terrain (flat at the origin's height here).
+ALT_FRAMES = {
+    mav.MAV_FRAME_GLOBAL_RELATIVE_ALT: "home", mav.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT: "home",
+    mav.MAV_FRAME_GLOBAL: "amsl", mav.MAV_FRAME_GLOBAL_INT: "amsl",
+    mav.MAV_FRAME_GLOBAL_TERRAIN_ALT: "home", mav.MAV_FRAME_GLOBAL_TERRAIN_ALT_INT: "home",
+}  # fmt: skip
+MIN_HEADING_ACCEL_MPS2 = 0.05  # ArduPlane: MAX(param3, 0.05f)
+
+
 @dataclass
 class Guided:
     """GUIDED targets: what the plane holds. None = not commanded (loiter)."""
 
     heading_rad: float | None = None
+    course: bool = False  # the heading is a course over the ground (HEADING_TYPE 0)
+    # 43002's param3 [m/s^2]: the lateral acceleration that bounds the bank.
+    heading_accel_mps2: float = MIN_HEADING_ACCEL_MPS2
     alt_m: float | None = None  # above the origin
+    alt_rate_mps: float | None = None  # 43001's param3; None: the most the aircraft can
     airspeed_mps: float | None = None
+    accel_mps2: float | None = None  # 43000's param3; None: the most the aircraft can
     position_ne: tuple[float, float] | None = None  # DO_REPOSITION / position targets
 
 
@@ -148,29 +163,17 @@ class Vehicle:
 
     # --- commands --------------------------------------------------------------------
 
-    def command(self, cmd: int, p: list[float], here_ne, to_ne, frame: int | None = None) -> int:
+    def command(self, cmd: int, p: list[float], here_ne, to_ne, frame: int | None = None,
+                home_amsl_m: float = 0.0) -> int:  # fmt: skip
         """Apply a COMMAND_LONG/INT; returns the MAV_RESULT ArduPlane would give.
-        ``p`` are params 1-7 (for COMMAND_INT, 5-7 are x, y, z already scaled)."""
+        ``p`` are params 1-7 (for COMMAND_INT, 5-7 are x, y, z already scaled);
+        ``frame`` is COMMAND_INT's (None for COMMAND_LONG)."""
         if cmd in GUIDED_ONLY and self.autopilot == "px4":
             return mav.MAV_RESULT_UNSUPPORTED  # ArduPlane's commands
         if cmd in GUIDED_ONLY and self.mode != GUIDED:
             return mav.MAV_RESULT_FAILED
-        if cmd == mav.MAV_CMD_GUIDED_CHANGE_HEADING:
-            if not (0.0 <= p[1] < 360.0) or not math.isfinite(p[1]):
-                return mav.MAV_RESULT_DENIED
-            self.guided.heading_rad = math.radians(p[1])
-            self.guided.position_ne = None
-            return mav.MAV_RESULT_ACCEPTED
-        if cmd == mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE:
-            if not math.isfinite(p[6]):
-                return mav.MAV_RESULT_DENIED
-            self.guided.alt_m = p[6]
-            return mav.MAV_RESULT_ACCEPTED
-        if cmd == mav.MAV_CMD_GUIDED_CHANGE_SPEED:
-            if not (self.v_min_mps <= p[1] <= self.v_max_mps):
-                return mav.MAV_RESULT_DENIED
-            self.guided.airspeed_mps = p[1]
-            return mav.MAV_RESULT_ACCEPTED
+        if cmd in GUIDED_ONLY:
+            return self._guided_command(cmd, p, frame, home_amsl_m)
         if cmd == mav.MAV_CMD_DO_SET_MODE:
             return (
                 mav.MAV_RESULT_ACCEPTED
@@ -206,6 +209,47 @@ class Vehicle:
         if cmd in (mav.MAV_CMD_COMPONENT_ARM_DISARM, mav.MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES):
             return mav.MAV_RESULT_ACCEPTED
         return mav.MAV_RESULT_UNSUPPORTED
+
+    def _guided_command(self, cmd: int, p: list[float], frame: int | None, home_amsl_m: float) -> int:
+        """43000-43002 in GUIDED, as ArduPlane's handle_command_int_guided_slew_commands
+        answers them (a COMMAND_LONG converted to COMMAND_INT first: ``frame`` None,
+        its z above home). ``p[6]`` is z in the frame's own units. Non-finite values
+        are DENIED where ArduPlane would take them: stricter, never looser."""
+        g = self.guided
+        if not all(math.isfinite(x) for x in (p[0], p[1], p[2])):
+            return mav.MAV_RESULT_DENIED
+        if cmd == mav.MAV_CMD_GUIDED_CHANGE_HEADING:
+            if not 0.0 <= p[1] < 360.0:
+                return mav.MAV_RESULT_DENIED
+            kind = int(p[0])
+            if kind == mav.HEADING_TYPE_DEFAULT:  # clears the heading target: loiter again
+                g.heading_rad = None
+                return mav.MAV_RESULT_ACCEPTED
+            if kind not in (mav.HEADING_TYPE_COURSE_OVER_GROUND, mav.HEADING_TYPE_HEADING):
+                return mav.MAV_RESULT_DENIED
+            g.heading_rad, g.course = math.radians(p[1]), kind == mav.HEADING_TYPE_COURSE_OVER_GROUND
+            g.heading_accel_mps2 = max(p[2], MIN_HEADING_ACCEL_MPS2)
+            g.position_ne = None
+            return mav.MAV_RESULT_ACCEPTED
+        if cmd == mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE:
+            z = p[6]
+            # ArduPlane: "disallow default value of -1 and dangerous value of zero".
+            if z in (0.0, -1.0) or not math.isfinite(z):
+                return mav.MAV_RESULT_DENIED
+            kind = "home" if frame is None else ALT_FRAMES.get(frame)
+            if kind is None:
+                return mav.MAV_RESULT_DENIED
+            g.alt_m = z - home_amsl_m if kind == "amsl" else z
+            g.alt_rate_mps = abs(p[2]) if p[2] != 0.0 else None  # 0: the most it can
+            return mav.MAV_RESULT_ACCEPTED
+        # MAV_CMD_GUIDED_CHANGE_SPEED
+        if int(p[0]) != mav.SPEED_TYPE_AIRSPEED:
+            return mav.MAV_RESULT_DENIED
+        if not self.v_min_mps <= p[1] <= self.v_max_mps:
+            return mav.MAV_RESULT_FAILED  # outside AIRSPEED_MIN..AIRSPEED_MAX
+        g.airspeed_mps = p[1]
+        g.accel_mps2 = abs(p[2]) if p[2] != 0.0 else None  # 0: the most it can
+        return mav.MAV_RESULT_ACCEPTED
 
     def request_data_stream(self, stream_id: int, rate_hz: int, start: int) -> None:
         for name, group in STREAMS.items():

@@ -1,4 +1,4 @@
-# expect: top-unknown.yaml: wind: unknown key
+# expect: top-unknown.yaml: weather: unknown key
 format: fisra-scenario/1
 name: bad
 duration_s: 10
@@ -6,4 +6,4 @@ aircraft:
   - id: a
     start: {north_m: 0, east_m: 0, alt_m: 100, airspeed_mps: 25, heading_deg: 0}
     target: {north_m: 1000, east_m: 0, alt_m: 100}
-wind: 5
+weather: 5

@@ -1,0 +1,9 @@
+# expect: wind-missing-from.yaml: wind.from_deg
+format: fisra-scenario/1
+name: bad
+duration_s: 10
+aircraft:
+  - id: a
+    start: {north_m: 0, east_m: 0, alt_m: 100, airspeed_mps: 25, heading_deg: 0}
+    target: {north_m: 1000, east_m: 0, alt_m: 100}
+wind: {speed_mps: 3}

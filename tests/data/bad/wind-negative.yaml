@@ -1,0 +1,9 @@
+# expect: wind-negative.yaml: wind.speed_mps: expected a wind speed in [0, 60] m/s, got -3.0
+format: fisra-scenario/1
+name: bad
+duration_s: 10
+aircraft:
+  - id: a
+    start: {north_m: 0, east_m: 0, alt_m: 100, airspeed_mps: 25, heading_deg: 0}
+    target: {north_m: 1000, east_m: 0, alt_m: 100}
+wind: {speed_mps: -3, from_deg: 270}
