@@ -26,7 +26,14 @@ def script(name: str) -> str:
     return found
 
 
-def run_cli(name: str, *args, input: str | None = None, timeout: float = 120, cwd=None):
+# A guard against a hung process, not a measure of speed: no verdict may hang on a
+# wall-clock limit that a busy machine can reach. The slowest command a test runs
+# takes about 2 min on an idle 2-core machine; on the low-priority worker of a loaded
+# one it has taken over 120 s (issue 38). Benchmarks measure time (benchmarks/).
+HANG_GUARD_S = 900.0
+
+
+def run_cli(name: str, *args, input: str | None = None, timeout: float = HANG_GUARD_S, cwd=None):
     return subprocess.run(
         [script(name), *map(str, args)],
         capture_output=True,

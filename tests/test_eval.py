@@ -162,7 +162,7 @@ def test_noncooperative_intruder_flies_straight():
 
 
 def test_paper_command_writes_figures_and_table(tmp_path):
-    res = run_cli("fisra", "paper", "--out", tmp_path, timeout=300)
+    res = run_cli("fisra", "paper", "--out", tmp_path)
     assert res.returncode == 0, res.stderr
     table = (tmp_path / "results.md").read_text()
     assert "no collision avoidance" in table and "manual FIS" in table

@@ -64,8 +64,7 @@ def test_fit_aircraft_reproduces_the_shipped_profile(tmp_path):
     """``fisra fit-aircraft`` on the recording gives the shipped file's limits and
     gains exactly: the fit is deterministic, and what ships is what it gives."""
     out = tmp_path / "arduplane.yaml"
-    r = run_cli("fisra", "fit-aircraft", STEPS_TLOG, "--name", "arduplane", "--out", out,
-                timeout=400)  # fmt: skip
+    r = run_cli("fisra", "fit-aircraft", STEPS_TLOG, "--name", "arduplane", "--out", out)
     assert r.returncode == 0, r.stderr
     assert "| 10 |" in r.stdout and "Worst judged error" in r.stdout
     got, shipped = aircraft.load_aircraft(out), aircraft.load_aircraft("arduplane")

@@ -146,7 +146,7 @@ def test_the_smoothed_track_stays_near_the_fixes():
 def test_generate_from_recordings_is_reproducible_and_every_encounter_a_conflict(tmp_path):
     args = ("--from-recordings", RECORDED, "--count", "6", "--seed", "3")
     for out in ("a", "b"):
-        r = run_cli("fisra", "generate", *args, "--out", tmp_path / out, timeout=300)
+        r = run_cli("fisra", "generate", *args, "--out", tmp_path / out)
         assert r.returncode == 0, r.stderr
     names = sorted(p.name for p in (tmp_path / "a").iterdir())
     assert len(names) == 12  # a scenario and its track each

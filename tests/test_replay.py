@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import DATA, REFERENCE, SCENARIOS, run_cli
+from conftest import DATA, HANG_GUARD_S, REFERENCE, SCENARIOS, run_cli
 from mav import Gcs, free_base_port, mav, mavutil, start
 from test_figure import assert_nontrivial_png
 from test_service import fly, min_separation
@@ -238,5 +238,5 @@ def test_companions_started_before_the_fix_fly_the_paper_head_on(tmp_path):
     assert (196, "HEARTBEAT") in sources and (196, "STATUSTEXT") in sources
     dump = Path(sys.executable).parent / "mavlogdump.py"
     res = subprocess.run([sys.executable, str(dump), "--types", "STATUSTEXT", str(tlog)],
-                         capture_output=True, text=True, timeout=120)  # fmt: skip
+                         capture_output=True, text=True, timeout=HANG_GUARD_S)  # fmt: skip
     assert res.returncode == 0 and "position valid" in res.stdout, res.stderr[-500:]

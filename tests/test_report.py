@@ -106,8 +106,7 @@ def test_report_from_eval_files_with_dask_equal_to_in_process(tmp_path):
     fis.mkdir()
     local = run_cli("fisra", "eval", *files, "--json", fis / "local.json")
     assert local.returncode == 0, local.stderr
-    dask = run_cli("fisra", "eval", *files, "--workers", 2, "--json", tmp_path / "dask.json",
-                   timeout=300)  # fmt: skip
+    dask = run_cli("fisra", "eval", *files, "--workers", 2, "--json", tmp_path / "dask.json")
     assert dask.returncode == 0, dask.stderr
     assert (tmp_path / "dask.json").read_text() == (fis / "local.json").read_text()
 

@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import DATA, SCENARIOS
+from conftest import DATA, HANG_GUARD_S, SCENARIOS
 from mav import free_base_port, mav, mavutil, start, wait_bound
 
 from fisra_companion.fasttime import metrics
@@ -80,7 +80,7 @@ def _fly_once(scenario, tmp_path, speedup, companions, extra, proxy_for, sitl_ar
     try:
         if proxy:
             proxy.run_until(sitl)
-        assert sitl.wait(400) == 0, sitl.stderr.read()
+        assert sitl.wait(HANG_GUARD_S) == 0, sitl.stderr.read()
         stderr = sitl.stderr.read()
     finally:
         for p in procs:
@@ -242,10 +242,11 @@ def test_results_do_not_depend_on_speedup(tmp_path):
 # converging-3 at 5x: three companions at 10x would need 1.4 cores for their
 # decisions alone (about 4.7 ms each with turning traffic, 100 a second at 10x).
 @pytest.mark.parametrize("scenario,speedup", [("noncoop-radar", 10), ("converging-3", 5),
-                                              ("adsb-head-on", 10)])  # fmt: skip
+                                              ("adsb-head-on", 10), ("crosswind-head-on", 10)])  # fmt: skip
 def test_hard_encounters_no_nmac(tmp_path, scenario, speedup):
     """``adsb-head-on``: one companion, against an intruder that broadcasts ADS-B and
-    never avoids (the geometry a real ArduPlane flew into an NMAC at 106 m)."""
+    never avoids (the geometry a real ArduPlane flew into an NMAC at 106 m).
+    ``crosswind-head-on``: the same kind of intruder, head-on in a 10 m/s crosswind."""
     fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=speedup,
         check=no_nmac_and_every_companion_resolved)  # fmt: skip
 

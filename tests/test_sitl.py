@@ -41,18 +41,14 @@ def test_guided_rules_like_arduplane(sitl):
     assert hb.custom_mode == 10 and hb.base_mode & mav.MAV_MODE_FLAG_SAFETY_ARMED  # AUTO, armed
     gcs.request_streams(10)
     heading = mav.MAV_CMD_GUIDED_CHANGE_HEADING
-    gcs.command_int(heading, 1, 90.0)
+    gcs.command_int(heading, 1, 90.0, 9.81)
     assert gcs.ack(heading) == mav.MAV_RESULT_FAILED  # not in GUIDED
     assert gcs.set_mode(15) == mav.MAV_RESULT_ACCEPTED
     assert gcs.wait("HEARTBEAT", cond=lambda m: m.custom_mode == 15) is not None
-    gcs.command_int(heading, 1, 400.0)
-    assert gcs.ack(heading) == mav.MAV_RESULT_DENIED  # outside [0, 360)
-    gcs.command_int(heading, 1, 90.0)
+    gcs.command_int(heading, 1, 90.0, 9.81)
     assert gcs.ack(heading) == mav.MAV_RESULT_ACCEPTED
     gcs.command_int(mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE, z=340.0)
     assert gcs.ack(mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE) == mav.MAV_RESULT_ACCEPTED
-    gcs.command_int(mav.MAV_CMD_GUIDED_CHANGE_SPEED, 0, 80.0)
-    assert gcs.ack(mav.MAV_CMD_GUIDED_CHANGE_SPEED) == mav.MAV_RESULT_DENIED  # beyond v_max
     gcs.command_int(mav.MAV_CMD_GUIDED_CHANGE_SPEED, 0, 20.0)
     assert gcs.ack(mav.MAV_CMD_GUIDED_CHANGE_SPEED) == mav.MAV_RESULT_ACCEPTED
     gcs.command_long(31999)
@@ -64,6 +60,100 @@ def test_guided_rules_like_arduplane(sitl):
     assert abs(pos.hdg / 100 - 90) <= 5
     assert abs(pos.relative_alt / 1000 - 340) <= 5
     assert abs(hud.airspeed - 20) <= 1
+
+
+# ArduPlane's handle_command_int_guided_slew_commands, case by case: (command, params
+# 1-3, z, frame, mode, result). COMMAND_LONG is converted to COMMAND_INT first.
+HEADING, ALTITUDE, SPEED = (mav.MAV_CMD_GUIDED_CHANGE_HEADING, mav.MAV_CMD_GUIDED_CHANGE_ALTITUDE,
+                            mav.MAV_CMD_GUIDED_CHANGE_SPEED)  # fmt: skip
+GLOBAL, RELATIVE = mav.MAV_FRAME_GLOBAL, mav.MAV_FRAME_GLOBAL_RELATIVE_ALT
+REFUSALS = {
+    "heading outside GUIDED": (HEADING, (1, 90.0, 9.81), 0.0, GLOBAL, 10, mav.MAV_RESULT_FAILED),
+    "altitude outside GUIDED": (ALTITUDE, (0, 0, 0), 340.0, RELATIVE, 10, mav.MAV_RESULT_FAILED),
+    "speed outside GUIDED": (SPEED, (0, 20.0, 0), 0.0, GLOBAL, 10, mav.MAV_RESULT_FAILED),
+    "heading type 3": (HEADING, (3, 90.0, 9.81), 0.0, GLOBAL, 15, mav.MAV_RESULT_DENIED),
+    "heading 360": (HEADING, (1, 360.0, 9.81), 0.0, GLOBAL, 15, mav.MAV_RESULT_DENIED),
+    "heading -1": (HEADING, (0, -1.0, 9.81), 0.0, GLOBAL, 15, mav.MAV_RESULT_DENIED),
+    "altitude z 0": (ALTITUDE, (0, 0, 0), 0.0, RELATIVE, 15, mav.MAV_RESULT_DENIED),
+    "altitude z -1": (ALTITUDE, (0, 0, 0), -1.0, RELATIVE, 15, mav.MAV_RESULT_DENIED),
+    "altitude local frame": (ALTITUDE, (0, 0, 0), 340.0, mav.MAV_FRAME_LOCAL_NED, 15,
+                             mav.MAV_RESULT_DENIED),
+    "ground speed": (SPEED, (1, 20.0, 0), 0.0, GLOBAL, 15, mav.MAV_RESULT_DENIED),
+    "airspeed above AIRSPEED_MAX": (SPEED, (0, 80.0, 0), 0.0, GLOBAL, 15, mav.MAV_RESULT_FAILED),
+    "airspeed below AIRSPEED_MIN": (SPEED, (0, 10.0, 0), 0.0, GLOBAL, 15, mav.MAV_RESULT_FAILED),
+    # ... and what it takes: each heading type, AMSL and terrain frames, a climb rate.
+    "course over ground": (HEADING, (0, 90.0, 9.81), 0.0, GLOBAL, 15, mav.MAV_RESULT_ACCEPTED),
+    "heading default": (HEADING, (2, 0.0, 0), 0.0, GLOBAL, 15, mav.MAV_RESULT_ACCEPTED),
+    "altitude AMSL": (ALTITUDE, (0, 0, 0), 924.0, GLOBAL, 15, mav.MAV_RESULT_ACCEPTED),
+    "altitude terrain": (ALTITUDE, (0, 0, 2.0), 340.0, mav.MAV_FRAME_GLOBAL_TERRAIN_ALT, 15,
+                         mav.MAV_RESULT_ACCEPTED),
+}  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def one_sitl():
+    """One SITL for the refusal cases, at 1x: each case takes a fraction of a second."""
+    port = free_base_port()
+    gcs = Gcs(port)
+    p = start("fisra-sitl", PAPER, "--port", port, "--speedup", 1)
+    gcs.connect()
+    yield gcs
+    p.kill()
+    p.wait(10)
+    gcs.close()
+
+
+@pytest.mark.parametrize("case", list(REFUSALS))
+def test_each_guided_command_is_answered_as_arduplane_answers_it(one_sitl, case):
+    cmd, params, z, frame, mode, result = REFUSALS[case]
+    gcs = one_sitl
+    assert gcs.set_mode(mode) == mav.MAV_RESULT_ACCEPTED
+    assert gcs.wait("HEARTBEAT", cond=lambda m: m.custom_mode == mode) is not None
+    gcs.command_int(cmd, *params, z=z, frame=frame)
+    assert gcs.ack(cmd) == result, case
+    # The same as COMMAND_LONG (z as param7, above home), where the frame does not decide.
+    if frame in (GLOBAL, RELATIVE) and not (cmd == ALTITUDE and frame == GLOBAL):
+        gcs.command_long(cmd, *params, 0, 0, 0, z)
+        assert gcs.ack(cmd) == result, f"{case} (COMMAND_LONG)"
+
+
+def _heading_after(gcs, seconds: float, cmd_params) -> float:
+    """GUIDED, one 43002, then the ATTITUDE yaw [deg] ``seconds`` of vehicle time later."""
+    assert gcs.set_mode(15) == mav.MAV_RESULT_ACCEPTED
+    gcs.command_int(HEADING, *cmd_params)
+    assert gcs.ack(HEADING) == mav.MAV_RESULT_ACCEPTED
+    first = gcs.wait("ATTITUDE").time_boot_ms
+    att = gcs.wait("ATTITUDE", 30, cond=lambda m: m.time_boot_ms > first + seconds * 1000)
+    return math.degrees(att.yaw) % 360
+
+
+@pytest.mark.parametrize("accel,turns", [(0.0, False), (9.81, True)])
+def test_a_heading_with_no_lateral_acceleration_does_not_turn(sitl, accel, turns):
+    """ArduPlane bounds the bank by atan(max(param3, 0.05) / g): 0 is 0.05 m/s^2, a
+    bank of 0.3 deg. A companion that sends 0 turns nowhere."""
+    _p, gcs, _ = sitl(speedup=10)
+    gcs.connect()
+    gcs.request_streams(10)
+    yaw = _heading_after(gcs, 20.0, (1, 90.0, accel))
+    assert (abs(yaw - 90.0) < 5.0) if turns else (yaw < 5.0 or yaw > 355.0), yaw
+
+
+def test_in_wind_a_course_is_flown_over_the_ground_and_a_heading_in_the_air(sitl):
+    """In the crosswind scenario (10 m/s from the west), HEADING_TYPE_COURSE_OVER_GROUND
+    0 deg tracks north with the nose into the wind; HEADING_TYPE_HEADING 0 deg points
+    the nose north and drifts east. GLOBAL_POSITION_INT and VFR_HUD report ground velocity."""
+    _p, gcs, _ = sitl(speedup=10, scenario=SCENARIOS / "crosswind-head-on.yaml")
+    gcs.connect()
+    gcs.request_streams(10)
+    for kind, nose, track in ((0, -23.6, 0.0), (1, 0.0, 23.6)):
+        yaw = _heading_after(gcs, 25.0, (kind, 0.0, 9.81))
+        pos = gcs.wait("GLOBAL_POSITION_INT")
+        course = math.degrees(math.atan2(pos.vy, pos.vx))
+        hud = gcs.wait("VFR_HUD")
+        assert abs((yaw - nose + 180) % 360 - 180) < 3.0, (kind, yaw)
+        assert abs(course - track) < 3.0, (kind, course)
+        assert abs(hud.groundspeed - math.hypot(pos.vx, pos.vy) / 100) < 0.5
+        assert abs(hud.groundspeed - hud.airspeed) > 1.0  # the wind, not the airspeed
 
 
 def test_fresh_link_streams_at_1hz_until_asked(sitl):

@@ -140,7 +140,7 @@ def test_a_sweep_on_dask_is_the_sweep_in_one_process(encounters, monkeypatch):
 
 def test_fisra_sweep_writes_table_json_and_figure(encounters, tmp_path):
     p = run_cli("fisra", "sweep", *encounters[:20], "--logic", "vertical", "--ranges", "500,4000",
-                "--azimuths", "60", "--elevations", "30,45", "--out", tmp_path, timeout=600)  # fmt: skip
+                "--azimuths", "60", "--elevations", "30,45", "--out", tmp_path)  # fmt: skip
     assert p.returncode == 0, p.stderr
     doc = json.loads((tmp_path / "sweep.json").read_text())
     assert {(d["range_m"], d["elevation_deg"]) for d in doc} == {

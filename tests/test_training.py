@@ -14,7 +14,7 @@ def train(tmp_path, name, *extra, generations=3):
     out = tmp_path / f"{name}.yaml"
     res = run_cli(
         "fisra", "train", "--scenarios", *TRAIN, "--validation", *VAL, "--out", out,
-        "--seed", 7, "--generations", generations, "--population", 4, *extra, timeout=600,
+        "--seed", 7, "--generations", generations, "--population", 4, *extra,
     )  # fmt: skip
     assert res.returncode == 0, res.stderr
     return out
@@ -64,7 +64,7 @@ def test_same_seed_same_file_and_resume_is_exact(runs, tmp_path):
     part = runs("part", generations=2)
     res = run_cli(
         "fisra", "train", "--scenarios", *TRAIN, "--validation", *VAL, "--out", tmp_path / "resumed.yaml",
-        "--seed", 7, "--generations", 3, "--population", 4, "--resume", part.with_suffix(".ckpt"), timeout=600,
+        "--seed", 7, "--generations", 3, "--population", 4, "--resume", part.with_suffix(".ckpt"),
     )  # fmt: skip
     assert res.returncode == 0, res.stderr
     strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731

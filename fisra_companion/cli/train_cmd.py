@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import shlex
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from fisra_companion.cli.common import add_aircraft_option, aircraft_profile
@@ -105,11 +106,13 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def _generate(args: argparse.Namespace) -> int:
-    from fisra_companion.studies.generate import CLASSES, EQUIPAGE, Mix, generate
+    from fisra_companion.studies.generate import CLASSES, EQUIPAGE, MAX_WIND_MPS, Mix, generate
 
     for flag, value in (("--no-conflict", args.no_conflict), ("--symmetric", args.symmetric)):
         if not 0.0 <= value <= 1.0:
             raise UsageError(f"{flag}: expected a fraction in [0, 1], got {value}")
+    if not 0.0 <= args.wind <= MAX_WIND_MPS:
+        raise UsageError(f"--wind: expected a speed in [0, {MAX_WIND_MPS:g}] m/s, got {args.wind}")
     mix = Mix(no_conflict=args.no_conflict, symmetric=args.symmetric, traffic=args.traffic)
     if args.mix:
         weights = dict(CLASSES_W := {c: 0.0 for c in CLASSES + EQUIPAGE})
@@ -134,6 +137,7 @@ def _generate(args: argparse.Namespace) -> int:
             args.symmetric,
             args.traffic,
         )
+    mix = replace(mix, wind_mps=args.wind)
     if args.stratified and args.traffic != "mixed":
         raise UsageError("--stratified: only with --traffic mixed")
     if args.from_recordings:
@@ -152,7 +156,7 @@ def _from_recordings(args: argparse.Namespace) -> int:
     files = expand_folders(args.from_recordings, PATTERNS, "--from-recordings")
     try:
         paths = recorded.generate(files, args.count, args.seed, Path(args.out), args.prefix,
-                                  adsb_out=args.adsb_out)  # fmt: skip
+                                  adsb_out=args.adsb_out, wind_mps=args.wind)  # fmt: skip
     except ValueError as exc:
         raise UsageError(f"--from-recordings: {exc}") from None
     print(f"{len(paths)} scenarios in {args.out}")
@@ -220,6 +224,9 @@ def add_parsers(sub) -> None:
                           "a cut of a real track")  # fmt: skip
     gen.add_argument("--adsb-out", type=float, default=0.5, metavar="FRACTION",
                      help="with --from-recordings: fraction of intruders that broadcast ADS-B (default 0.5)")  # fmt: skip
+    gen.add_argument("--wind", type=float, default=0.0, metavar="MAX_MPS",
+                     help="draw each encounter's wind: speed uniform in [0, MAX_MPS] m/s, from "
+                          "any direction (default 0: calm; at most 14, below the UAVs' 15 m/s)")  # fmt: skip
     gen.set_defaults(func=_generate)
 
 

@@ -313,7 +313,9 @@ def _wind(root: Node) -> Wind:
     w = root["wind"].mapping(_WIND_KEYS)
     speed = w["speed_mps"].number()
     if not 0.0 <= speed <= MAX_WIND_MPS:
-        raise w["speed_mps"].error(f"expected a wind speed in [0, {MAX_WIND_MPS:g}] m/s, got {speed}")
+        raise w["speed_mps"].error(
+            f"expected a wind speed in [0, {MAX_WIND_MPS:g}] m/s, got {speed}"
+        )
     return Wind(speed, w["from_deg"].number() % 360.0)
 
 

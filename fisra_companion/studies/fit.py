@@ -27,6 +27,7 @@ from fisra_companion.core import dynamics
 from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.units import DEG
+from fisra_companion.core.wind import ground_velocity
 from fisra_companion.formats.aircraft import AircraftProfile
 from fisra_companion.formats.schema import FileFormatError
 
@@ -56,6 +57,10 @@ class Recording:
     cmd_height: np.ndarray
     cmd_airspeed: np.ndarray
     source: str = ""
+    # Over the ground, from GLOBAL_POSITION_INT's velocity: course (unwrapped) [rad] and
+    # ground speed [m/s]. Where the air moves, these part from heading and airspeed.
+    course: np.ndarray | None = None
+    ground_speed: np.ndarray | None = None
 
     def targets_at(self, t_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         k = np.searchsorted(self.cmd_t_s, t_s, side="right") - 1
@@ -82,7 +87,7 @@ def read_tlog(path: str | Path) -> Recording:
         if kind == "ATTITUDE":
             att.append((now, m.yaw, m.roll))
         elif kind == "GLOBAL_POSITION_INT":
-            pos.append((now, m.relative_alt / 1000.0))
+            pos.append((now, m.relative_alt / 1000.0, m.vx / 100.0, m.vy / 100.0))
         elif kind == "VFR_HUD":
             hud.append((now, m.airspeed))
         elif kind == "HEARTBEAT" and m.get_srcComponent() == 1 and m.type != 6:  # not a GCS
@@ -135,6 +140,8 @@ def read_tlog(path: str | Path) -> Recording:
         cmd_height=c[:, 2],
         cmd_airspeed=c[:, 3],
         source=Path(path).name,
+        course=np.unwrap(np.interp(t, p[:, 0], np.unwrap(np.arctan2(p[:, 3], p[:, 2])))),
+        ground_speed=np.interp(t, p[:, 0], np.hypot(p[:, 2], p[:, 3])),
     )
 
 
@@ -150,15 +157,20 @@ class Trace:
     roll: np.ndarray
     height: np.ndarray
     airspeed: np.ndarray
+    course: np.ndarray | None = None  # over the ground [rad], unwrapped
+    ground_speed: np.ndarray | None = None  # [m/s]
 
 
 def recorded(rec: Recording) -> Trace:
-    return Trace(rec.heading, rec.roll, rec.height, rec.airspeed)
+    return Trace(rec.heading, rec.roll, rec.height, rec.airspeed, rec.course, rec.ground_speed)
 
 
-def replay(rec: Recording, limits: Limits, gains: Gains, dt_s: float = DT_S) -> Trace:
+def replay(rec: Recording, limits: Limits, gains: Gains, dt_s: float = DT_S,
+           wind: np.ndarray | None = None) -> Trace:  # fmt: skip
     """The model flown from the recording's state at its first target under its
-    targets; ``limits`` and ``gains`` may hold (P,) arrays of parameter sets."""
+    targets (headings, as the recordings' HEADING_TYPE_HEADING); ``limits`` and
+    ``gains`` may hold (P,) arrays of parameter sets. ``wind`` (2,): the air's
+    velocity over the ground [m/s], for the course and ground speed over the ground."""
     shape = np.broadcast(*vars(limits).values(), *vars(gains).values()).shape
     state = State.from_arrays(
         p_n=np.zeros(shape), p_e=0.0, p_d=-rec.height[0], v_a=rec.airspeed[0],
@@ -167,16 +179,19 @@ def replay(rec: Recording, limits: Limits, gains: Gains, dt_s: float = DT_S) -> 
     n = int(np.ceil((rec.t_s[-1] - rec.t_s[0]) / dt_s)) + 1
     times = rec.t_s[0] + dt_s * np.arange(n)
     psi_c, h_c, va_c = rec.targets_at(times)
-    out = np.empty((n, 4, *shape))
+    out = np.empty((n, 6, *shape))
     turned = np.zeros(shape)  # heading unwrapped along the flight
     for i in range(n):
-        out[i] = (turned, state.phi, state.h, state.v_a)
+        vel = ground_velocity(state, wind)
+        course, speed = np.arctan2(vel[..., 1], vel[..., 0]), np.hypot(vel[..., 0], vel[..., 1])
+        out[i] = (turned, state.phi, state.h, state.v_a, course, speed)
         cmd = Command(np.full(shape, psi_c[i]), np.full(shape, h_c[i]), np.full(shape, va_c[i]))
-        new = dynamics.step(state, cmd, limits, gains, dt_s)
+        new = dynamics.step(state, cmd, limits, gains, dt_s, wind, track_course=False)
         turned = turned + wrap_pi(new.psi - state.psi)
         state = new
+    out[:, 4] = np.unwrap(out[:, 4], axis=0)
     at = lambda k: _interp(rec.t_s, times, out[:, k])  # noqa: E731
-    return Trace(rec.heading[0] + at(0), at(1), at(2), at(3))
+    return Trace(rec.heading[0] + at(0), at(1), at(2), at(3), at(4), at(5))
 
 
 def _interp(t: np.ndarray, times: np.ndarray, values: np.ndarray) -> np.ndarray:
@@ -297,12 +312,17 @@ def worst_error(table: list[dict]) -> float:
 
 def residuals(rec: Recording, model: Trace) -> dict[str, float]:
     """The largest difference along the whole recording, per channel: heading
-    [deg], height [m], airspeed [m/s]."""
-    return {
+    [deg], height [m], airspeed [m/s]; and where both have them, course over the
+    ground [deg] and ground speed [m/s]."""
+    out = {
         "heading_deg": float(np.abs(model.heading - rec.heading).max() / DEG),
         "height_m": float(np.abs(model.height - rec.height).max()),
         "airspeed_mps": float(np.abs(model.airspeed - rec.airspeed).max()),
     }
+    if model.course is not None and rec.course is not None:
+        out["course_deg"] = float(np.abs(wrap_pi(model.course - rec.course)).max() / DEG)
+        out["ground_speed_mps"] = float(np.abs(model.ground_speed - rec.ground_speed).max())
+    return out
 
 
 # --- the fit -----------------------------------------------------------------------------
@@ -364,10 +384,11 @@ def fit(rec: Recording, name: str, base: Limits = Limits(), seed: int = 0) -> Ai
     )
 
 
-def report(rec: Recording, profile: AircraftProfile) -> dict:
-    """What a profile's replay of ``rec`` gives beside the recording: the per-step
-    table, the worst judged error and the largest trace residuals."""
-    model = replay(rec, profile.limits, profile.gains)
+def report(rec: Recording, profile: AircraftProfile, wind: np.ndarray | None = None) -> dict:
+    """What a profile's replay of ``rec`` (flown in ``wind``, (2,) [m/s]) gives beside
+    the recording: the per-step table, the worst judged error and the largest trace
+    residuals."""
+    model = replay(rec, profile.limits, profile.gains, wind=wind)
     table = compare(rec, model)
     return {"steps": table, "worst_judged_error": round(worst_error(table), 3),
             "max_residual": {k: round(v, 2) for k, v in residuals(rec, model).items()}}  # fmt: skip

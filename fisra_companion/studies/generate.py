@@ -16,6 +16,9 @@ Distributions (docs/generator.md):
 - overtaking: the faster at 1.3-1.8 x the slower's speed, within +-10 deg;
 - vertical: one aircraft climbs or descends through the other's level at 1-3 m/s
   (manned-like: 2-5 m/s); in mixed traffic never below TRAFFIC_FLOOR_M;
+- wind (``--wind MAX``, default none): per encounter, speed ~ U(0, MAX) m/s from a
+  direction ~ U(0, 360) deg, from a random stream of its own; each aircraft's path is
+  stretched along its course by its ground speed over airspeed (``wind_stretch``);
 - equipage, ``traffic: mixed`` (the default): drawn per aircraft on independent
   axes (``Traffic``): whether it runs this logic, whether it broadcasts ADS-B,
   its sensors; the first aircraft (the UAV) always avoids. Most intruders do
@@ -46,6 +49,7 @@ import yaml
 
 from fisra_companion.core.dynamics import Limits
 from fisra_companion.core.units import FT
+from fisra_companion.core.wind import wind_ne
 from fisra_companion.formats.scenario import FORMAT
 
 CLASSES = ("head-on", "crossing", "overtaking", "vertical", "converging")
@@ -58,6 +62,8 @@ EQUIPAGE = ("cooperative", "noncooperative", "radar-only", "adsb-only")  # the l
 TRAFFIC = ("mixed", "legacy")
 SENSOR_SETS = (("radar", "adsb"), ("radar",), ("adsb",))
 MIN_START_M = 1000 * FT  # 304.8 m: twice the NMAC's horizontal radius
+WIND_STREAM = 1  # the wind's random stream beside the seed's ([seed, WIND_STREAM])
+MAX_WIND_MPS = 14.0  # below the slowest UAV's 15 m/s, so that every course can be held
 
 
 @dataclass(frozen=True)
@@ -118,6 +124,7 @@ class Mix:
     symmetric: float = 0.0  # of the conflicts; with 0 no draw is made, so sets stay as they were
     traffic: str = "mixed"  # mixed | legacy
     weights: Traffic = Traffic()  # traffic: mixed
+    wind_mps: float = 0.0  # each encounter's wind: speed ~ U(0, wind_mps), any direction
 
 
 def distance_covered(v0: float, d0: float, t: float, v_min: float = Limits.v_min_mps) -> float:
@@ -151,19 +158,46 @@ def _start_for(v0: float, t_cpa: float, beyond: float, v_min: float) -> tuple[fl
     return lo, lo + beyond
 
 
+def wind_stretch(v0: float, course: float, wind=None) -> float:
+    """Ground speed over airspeed of an aircraft at ``v0`` [m/s] holding ``course``
+    [rad] in ``wind`` (north, east) [m/s], crabbing into it; exactly 1.0 in calm.
+    A generator scales an aircraft's distances along its course by it, so that it
+    still meets its CPA point at its time (to first order: the follower's speed law
+    then decays at the calm rate)."""
+    if wind is None or not np.any(wind):
+        return 1.0
+    u = np.array([math.cos(course), math.sin(course)])
+    along = float(np.dot(wind, u))
+    cross = float(wind[1] * u[0] - wind[0] * u[1])
+    return (math.sqrt(max(v0 * v0 - cross * cross, 0.0)) + along) / v0
+
+
+def draw_wind(rng: np.random.Generator, max_mps: float) -> dict | None:
+    """A scenario's ``wind``: speed ~ U(0, max_mps), from ~ U(0, 360) deg; None for 0."""
+    speed, from_deg = rng.uniform(0.0, 1.0) * max_mps, rng.uniform(0.0, 360.0)
+    return (
+        {"speed_mps": round(float(speed), 2), "from_deg": round(float(from_deg), 1)}
+        if max_mps > 0
+        else None
+    )
+
+
 def _velocity_at_cpa(
-    v0: float, t_cpa: float, beyond: float, heading: float, v_min: float
+    v0: float, t_cpa: float, beyond: float, heading: float, v_min: float, wind=None
 ) -> np.ndarray:
-    """Horizontal velocity (north, east) [m/s] on reaching the CPA point."""
+    """Horizontal ground velocity (north, east) [m/s] on reaching the CPA point."""
     speed = speed_at(v0, _start_for(v0, t_cpa, beyond, v_min)[1], t_cpa, v_min)
-    return speed * np.array([math.cos(heading), math.sin(heading)])
+    return (
+        speed * wind_stretch(v0, heading, wind) * np.array([math.cos(heading), math.sin(heading)])
+    )
 
 
 def _aircraft(
-    ident, cpa_ne, cpa_alt, heading, v0, t_cpa, beyond, target_alt=None, climb=None, **extra
-):
+    ident, cpa_ne, cpa_alt, heading, v0, t_cpa, beyond, target_alt=None, climb=None, wind=None,
+    **extra,
+):  # fmt: skip
     s_cpa, d0 = _start_for(v0, t_cpa, beyond, extra.get("v_min_mps", Limits.v_min_mps))
-    u = np.array([math.cos(heading), math.sin(heading)])
+    u = np.array([math.cos(heading), math.sin(heading)]) * wind_stretch(v0, heading, wind)
     start = np.asarray(cpa_ne) - s_cpa * u
     target = start + d0 * u
     start_alt = cpa_alt if climb is None else cpa_alt - climb * t_cpa
@@ -194,8 +228,9 @@ EQUIPAGE_CELLS = [(s, i) for s in SENSOR_SETS for i in range(len(INTRUDER_KINDS)
 
 
 def encounter(
-    name: str, rng: np.random.Generator, mix: Mix = Mix(), cell: int | None = None
-) -> dict:
+    name: str, rng: np.random.Generator, mix: Mix = Mix(), cell: int | None = None,
+    wind: dict | None = None,
+) -> dict:  # fmt: skip
     """One scenario document (``fisra-scenario/1``). The class, equipage and
     conflict are drawn once; the geometry is redrawn until every pair starts at
     least MIN_START_M apart horizontally, so the mix keeps its weights. With
@@ -225,7 +260,7 @@ def encounter(
             equip[0] = Equip(True, equip[0].adsb_out, sensors)
             equip[1] = Equip(k.avoidance, k.adsb_out, equip[1].sensors, manned)
     while True:
-        doc = geometry(name, rng, cls, equip, conflict, symmetric, mix.weights)
+        doc = geometry(name, rng, cls, equip, conflict, symmetric, mix.weights, wind)
         if min_start_separation(doc) >= MIN_START_M:
             return doc
 
@@ -266,6 +301,7 @@ def geometry(
     conflict: bool,
     symmetric: bool = False,
     weights: Traffic = Traffic(),
+    wind: dict | None = None,
 ) -> dict:
     """One draw of an encounter of the given class, equipage and conflict, with no
     check of its start (the drawing laws of the module docstring, unconditioned).
@@ -273,7 +309,10 @@ def geometry(
     manned-like aircraft draws its speed (and climb) from ``weights``.
     A symmetric draw zeroes what breaks the symmetry (one speed and one distance
     beyond the CPA for all UAVs; an overtake keeps its speeds and heading, so only
-    its miss is exact); an ordinary draw makes exactly the draws it always did."""
+    its miss is exact); an ordinary draw makes exactly the draws it always did.
+    ``wind`` (a scenario's ``wind``) stretches each aircraft's path along its course
+    (``wind_stretch``), so that it meets its CPA point at its time in that wind."""
+    w_ne = None if wind is None else wind_ne(wind["speed_mps"], wind["from_deg"])
     t_cpa = rng.uniform(45, 70)
     alt = rng.uniform(120, 280)
     miss_h = rng.uniform(0, 120) if conflict else rng.uniform(800, 1500)
@@ -304,7 +343,8 @@ def geometry(
             hdg = psi0 + 2 * math.pi * k / n + jitter * rng.uniform(-0.2, 0.2)
             p = side * rng.uniform(-miss_h, miss_h) / 2
             h = alt + jitter * rng.uniform(-15, 15)
-            aircraft.append(_aircraft(f"uav{k + 1}", p, h, hdg, v(k), t_cpa, beyond(), **extra(k)))
+            aircraft.append(_aircraft(f"uav{k + 1}", p, h, hdg, v(k), t_cpa, beyond(), wind=w_ne,
+                                      **extra(k)))  # fmt: skip
     else:
         if cls == "head-on":
             rel = math.pi + jitter * rng.uniform(-0.17, 0.17)
@@ -331,13 +371,13 @@ def geometry(
         psi2, b1, b2 = psi0 + rel, beyond(), beyond()
         # uav2's CPA point is offset across the relative velocity at CPA, so that the
         # drawn miss is the closest approach (not just the separation at t_cpa).
-        v_rel = _velocity_at_cpa(v2, t_cpa, b2, psi2, v_min(1)) - _velocity_at_cpa(
-            v1, t_cpa, b1, psi0, v_min(0)
+        v_rel = _velocity_at_cpa(v2, t_cpa, b2, psi2, v_min(1), w_ne) - _velocity_at_cpa(
+            v1, t_cpa, b1, psi0, v_min(0), w_ne
         )
         across = np.array([-v_rel[1], v_rel[0]]) / max(float(np.hypot(*v_rel)), 1e-9)
-        a1 = _aircraft("uav1", (0.0, 0.0), alt, psi0, v1, t_cpa, b1, **extra(0))
+        a1 = _aircraft("uav1", (0.0, 0.0), alt, psi0, v1, t_cpa, b1, wind=w_ne, **extra(0))
         a2 = _aircraft("uav2", across * miss_h, alt + miss_v, psi2, v2, t_cpa, b2,
-                       target_alt=target_alt, climb=climb, **extra(1))  # fmt: skip
+                       target_alt=target_alt, climb=climb, wind=w_ne, **extra(1))  # fmt: skip
         aircraft = [a1, a2]
     equips = legacy_equipage(equip, len(aircraft)) if isinstance(equip, str) else equip
     for a, e in zip(aircraft, equips, strict=True):
@@ -347,14 +387,16 @@ def geometry(
         if not e.adsb_out:
             a["adsb_out"] = False
     label = equip if isinstance(equip, str) else equipage_label(equip)
-    return {
+    doc = {
         "format": FORMAT,
         "name": name,
         "description": f"generated: {cls}, {label}, "
         + ("symmetric conflict" if symmetric else "conflict" if conflict else "no conflict"),
         "duration_s": round(t_cpa + 40.0, 1),
-        "aircraft": aircraft,
     }
+    if wind is not None:
+        doc["wind"] = wind
+    return doc | {"aircraft": aircraft}
 
 
 def generate(
@@ -368,10 +410,14 @@ def generate(
     """Write ``count`` encounters; ``stratified`` sets each one's class and
     equipage cell in turn (``encounter``'s ``cell``) instead of drawing them."""
     rng = np.random.default_rng(seed)
+    # Wind from a stream of its own: the same seed gives the same encounters with and
+    # without it, only flown in wind.
+    wind_rng = np.random.default_rng([seed, WIND_STREAM])
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
     for k in range(count):
-        doc = encounter(f"{prefix}-{k:05d}", rng, mix, k if stratified else None)
+        wind = draw_wind(wind_rng, mix.wind_mps)
+        doc = encounter(f"{prefix}-{k:05d}", rng, mix, k if stratified else None, wind)
         p = out_dir / f"{doc['name']}.yaml"
         p.write_text(yaml.safe_dump(doc, sort_keys=False, width=120))
         paths.append(p)

@@ -31,9 +31,10 @@ import yaml
 from fisra_companion.core.dynamics import Limits
 from fisra_companion.core.geo import Origin, geodetic_to_ned
 from fisra_companion.core.units import DEG
+from fisra_companion.core.wind import wind_ne
 from fisra_companion.formats.recordings import Recorded
 from fisra_companion.formats.scenario import FORMAT
-from fisra_companion.studies.generate import _start_for
+from fisra_companion.studies.generate import WIND_STREAM, _start_for, draw_wind, wind_stretch
 
 MAX_GAP_S = 20.0  # a longer silence splits a track [s]: a circling glider turns 180 deg in 20 s
 SMOOTH_S = 7.5  # 1-sigma of the offsets' Gaussian smoothing [s]: "about 15 s"
@@ -140,11 +141,13 @@ def pieces(
 
 
 def encounter_doc(
-    piece: Piece, rng: np.random.Generator, name: str, adsb_out: bool
+    piece: Piece, rng: np.random.Generator, name: str, adsb_out: bool, wind: dict | None = None
 ) -> tuple[dict, np.ndarray]:
     """The scenario document and the intruder's track rows (t_s, north, east, alt)
     of one draw: the UAV flies straight at ``UAV_SPEED_MPS`` and meets the piece at
-    a random time, from a random bearing, with small random offsets."""
+    a random time, from a random bearing, with small random offsets. In ``wind`` (a
+    scenario's ``wind``) the UAV's path is stretched along its course to meet it at
+    the same time (``generate.wind_stretch``); the track is a ground path, unchanged."""
     t_meet = rng.uniform(*MEET_S)
     bearing = rng.uniform(0, 2 * math.pi)
     side = rng.uniform(*MISS_M) * rng.choice([-1, 1])
@@ -160,7 +163,9 @@ def encounter_doc(
     # Placed as the generator places its aircraft: under the follower's speed law it
     # is at the meeting point at t_meet (``generate._start_for``).
     before, _ = _start_for(UAV_SPEED_MPS, t_meet, BEYOND_M, Limits.v_min_mps)
-    heading = np.array([math.cos(bearing), math.sin(bearing)])
+    w_ne = None if wind is None else wind_ne(wind["speed_mps"], wind["from_deg"])
+    stretch = wind_stretch(UAV_SPEED_MPS, bearing, w_ne)
+    heading = np.array([math.cos(bearing), math.sin(bearing)]) * stretch
     start, target = -before * heading, BEYOND_M * heading
     manoeuvre = "manoeuvring" if piece.manoeuvring else "straight"
     intruder = "adsb-out" if adsb_out else "dark"
@@ -169,6 +174,7 @@ def encounter_doc(
         "name": name,
         "description": f"recorded: {piece.kind or 'recorded'}, radar+adsb vs {intruder}, conflict",
         "duration_s": DURATION_S,
+        **({"wind": wind} if wind is not None else {}),
         "aircraft": [
             {"id": "uav",
              "start": {"north_m": round(float(start[0]), 2), "east_m": round(float(start[1]), 2),
@@ -188,7 +194,8 @@ def encounter_doc(
 
 
 def generate(paths: list[str | Path], count: int, seed: int, out: Path, prefix: str = "rec",
-             adsb_out: float = 0.5, manoeuvring: float = 0.7) -> list[Path]:  # fmt: skip
+             adsb_out: float = 0.5, manoeuvring: float = 0.7,
+             wind_mps: float = 0.0) -> list[Path]:  # fmt: skip
     """``count`` encounters from the recordings at ``paths``, each an NMAC without
     avoidance, into ``out`` (``<prefix>-NNNNN.yaml`` and its track ``.csv``). A
     fraction ``adsb_out`` of the intruders broadcast ADS-B; ``manoeuvring`` of the
@@ -205,6 +212,7 @@ def generate(paths: list[str | Path], count: int, seed: int, out: Path, prefix: 
         raise ValueError("no low, slow pieces in the recordings")
     groups = [[p for p in found if p.manoeuvring], [p for p in found if not p.manoeuvring]]
     rng = np.random.default_rng(seed)
+    wind_rng = np.random.default_rng([seed, WIND_STREAM])  # the same draws with or without
     out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
     for _ in range(50):  # batches of draws; a set that needs more is refused
@@ -216,7 +224,8 @@ def generate(paths: list[str | Path], count: int, seed: int, out: Path, prefix: 
                 else groups[1]
             )
             piece = group[int(rng.integers(len(group)))]
-            draws.append(encounter_doc(piece, rng, f"draw-{k:05d}", bool(rng.random() < adsb_out)))
+            draws.append(encounter_doc(piece, rng, f"draw-{k:05d}", bool(rng.random() < adsb_out),
+                                       draw_wind(wind_rng, wind_mps)))  # fmt: skip
         with tempfile.TemporaryDirectory() as tmp:
             scs = [load_scenario(_write(Path(tmp), d["name"], dict(d), rows)) for d, rows in draws]
             results, _ = run_scenarios(scs)  # without avoidance: is each a conflict?

@@ -210,7 +210,9 @@ class Vehicle:
             return mav.MAV_RESULT_ACCEPTED
         return mav.MAV_RESULT_UNSUPPORTED
 
-    def _guided_command(self, cmd: int, p: list[float], frame: int | None, home_amsl_m: float) -> int:
+    def _guided_command(
+        self, cmd: int, p: list[float], frame: int | None, home_amsl_m: float
+    ) -> int:
         """43000-43002 in GUIDED, as ArduPlane's handle_command_int_guided_slew_commands
         answers them (a COMMAND_LONG converted to COMMAND_INT first: ``frame`` None,
         its z above home). ``p[6]`` is z in the frame's own units. Non-finite values
@@ -227,7 +229,10 @@ class Vehicle:
                 return mav.MAV_RESULT_ACCEPTED
             if kind not in (mav.HEADING_TYPE_COURSE_OVER_GROUND, mav.HEADING_TYPE_HEADING):
                 return mav.MAV_RESULT_DENIED
-            g.heading_rad, g.course = math.radians(p[1]), kind == mav.HEADING_TYPE_COURSE_OVER_GROUND
+            g.heading_rad, g.course = (
+                math.radians(p[1]),
+                kind == mav.HEADING_TYPE_COURSE_OVER_GROUND,
+            )
             g.heading_accel_mps2 = max(p[2], MIN_HEADING_ACCEL_MPS2)
             g.position_ne = None
             return mav.MAV_RESULT_ACCEPTED
