@@ -20,7 +20,7 @@ from fisra_companion.fis import load_fis
 from fisra_companion.formats.aircraft import load_aircraft
 from fisra_companion.formats.resources import shipped_fis
 from fisra_companion.formats.scenario import load_scenario, parse_scenario
-from fisra_companion.formats.schema import Node
+from fisra_companion.formats.schema import FileFormatError, Node
 from fisra_companion.studies import fit, generate
 
 CROSSWIND = SCENARIOS / "crosswind-head-on.yaml"
@@ -115,11 +115,10 @@ def test_the_generator_draws_wind_on_its_own_stream_and_keeps_its_conflicts(tmp_
 
 def test_a_wind_draw_is_none_when_calm_and_absent_from_the_file():
     assert generate.draw_wind(np.random.default_rng(0), 0.0) is None
-    doc = generate.encounter(
-        "w", np.random.default_rng(0), wind={"speed_mps": 5.0, "from_deg": 90.0}
-    )
-    assert parse_scenario(Node(doc, "<generated>")).wind.from_deg == 90.0
-    assert "wind" not in generate.encounter("c", np.random.default_rng(0))
+    windy = generate.Mix(wind_mps=10.0)
+    doc = generate.encounter("w", np.random.default_rng(0), windy, None, np.random.default_rng(1))
+    assert 0.0 <= parse_scenario(Node(doc, "<generated>")).wind.speed_mps <= 10.0
+    assert "wind" not in generate.encounter("c", np.random.default_rng(0), windy)  # no stream
 
 
 @pytest.fixture(scope="module")
@@ -163,3 +162,68 @@ def test_the_arduplane_profile_tracks_the_ground_in_wind_as_it_does_in_calm(wind
     # Flown without the wind, the same profile misses the ground track by far.
     blind = ground_errors(wind_rec, None)
     assert blind["course_max_deg"] > 30.0 and blind["speed_p95_mps"] > 5.0, blind
+
+
+def test_the_companion_asks_arduplane_for_a_course_with_a_bank_it_can_fly(tmp_path):
+    """43002 as a course over the ground (what the decision means), with the
+    configured lateral acceleration; a config that would never turn is refused."""
+    from pymavlink.dialects.v20 import ardupilotmega as mav
+
+    from fisra_companion.service.config import ServiceConfig, load_config
+    from fisra_companion.service.profiles import Profile
+
+    sent = []
+    cfg = ServiceConfig(lateral_accel_mps2=5.0)
+    profile = Profile(cfg, sent.append, lambda: (1, 1), lambda *a, **k: None)
+    profile._command("heading", 90.0)
+    (msg,) = sent
+    assert msg.command == mav.MAV_CMD_GUIDED_CHANGE_HEADING
+    assert msg.param1 == mav.HEADING_TYPE_COURSE_OVER_GROUND and msg.param2 == 90.0
+    assert msg.param3 == 5.0
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("lateral_accel_mps2: 0\n")
+    with pytest.raises(FileFormatError, match=r"bad.yaml: lateral_accel_mps2: expected at least 1"):
+        load_config(bad)
+
+
+def head_on_decisions(wind):
+    """The shipped logic's decisions over 40 s of a head-on in which the UAV flies north
+    at 22 m/s over the ground and the intruder south at 25 m/s, both as measured over
+    the ground; the UAV's air state is its ground motion less ``wind`` (None: calm)."""
+    from fisra_companion.decision.avoidance import Avoidance
+
+    avoid = Avoidance(load_fis(shipped_fis()), 1)
+    w = np.zeros(2) if wind is None else wind
+    air = np.array([22.0, 0.0]) - w  # north at 22 m/s over the ground
+    desired = Command(np.array([0.0]), np.array([150.0]), np.array([np.hypot(*air)]))
+    out = []
+    for t in np.arange(0.0, 40.0, 0.5):
+        own = State.from_arrays(p_n=[22.0 * t], p_e=[0.0], p_d=[-150.0], v_a=[np.hypot(*air)],
+                                psi=[np.arctan2(air[1], air[0])], gamma=[0.0], phi=[0.0],
+                                phi_dot=[0.0])  # fmt: skip
+        p = np.array([[[1800.0 - 25.0 * t, 10.0, -150.0]]])
+        v = np.array([[[-25.0, 0.0, 0.0]]])
+        ground = None if wind is None else np.array([[22.0, 0.0, 0.0]])
+        d = avoid.decide(own, desired, np.zeros(1), Limits(), np.array([True]), p, v,
+                         np.ones((1, 1), bool), ground_vel=ground)  # fmt: skip
+        out.append((d.avoiding[0], d.level[0, 0], d.command.psi_c[0], d.command.h_c[0],
+                    d.command.va_c[0]))  # fmt: skip
+    return np.array(out)
+
+
+def test_the_decision_over_the_ground_alerts_as_in_calm_and_commands_airspeeds():
+    """In a crosswind the pair's motion over the ground is the calm one, so the alerts
+    come at the same cycles; the commands are courses, and airspeeds within the
+    aircraft's airspeed limits (a tailwind does not make its full speed faster)."""
+    calm = head_on_decisions(None)
+    assert calm[:, 0].any()  # it did alert and avoid
+    for wind in (np.array([0.0, 10.0]), np.array([-8.0, 0.0]), np.array([6.0, 0.0])):
+        windy = head_on_decisions(wind)
+        np.testing.assert_array_equal(windy[:, 1], calm[:, 1])  # TA / RA at the same cycles
+        before = ~windy[:, 0].astype(bool)
+        np.testing.assert_allclose(windy[before, 2], 0.0, atol=1e-12)  # the desired course
+        air_speed = np.hypot(*(np.array([22.0, 0.0]) - wind))
+        np.testing.assert_allclose(windy[before, 4], air_speed, rtol=1e-12)
+        assert np.all(
+            (windy[:, 4] >= Limits.v_min_mps - 1e-9) & (windy[:, 4] <= Limits.v_max_mps + 1e-9)
+        )

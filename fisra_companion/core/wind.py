@@ -8,9 +8,9 @@ velocity is its air velocity plus the wind (``V_g = V_a + W``).
 
 The decision logic reasons over the ground: what it predicts and commands is a
 ground track. ``over_ground`` gives it the ownship as it moves over the ground
-(speed, course and flight-path angle of the ground velocity), and
-``speed_offset`` the amount by which ground speed exceeds airspeed, so that its
-speed commands and limits can be carried between the two frames.
+(speed, course and flight-path angle of the ground velocity), and ``ground_frame``
+carries its commands and limits there, with the offset that takes its commanded
+airspeed back into the air.
 """
 
 from __future__ import annotations
@@ -54,12 +54,24 @@ def over_ground(own: State, ground_vel: np.ndarray) -> State:
     )
 
 
-def shift_speeds(cmd: Command, limits: Limits, offset) -> tuple[Command, Limits]:
-    """The command's airspeed and the limits' speed bounds shifted by ``offset`` [m/s]
-    (ground speed minus airspeed, per aircraft): into the ground frame with
-    ``+offset``, back into the air with ``-offset``. Along-track wind to first order:
-    a resolution asks for a change of speed, and the wind adds the same to any."""
-    return (
-        replace(cmd, va_c=cmd.va_c + offset),
-        replace(limits, v_min_mps=limits.v_min_mps + offset, v_max_mps=limits.v_max_mps + offset),
-    )
+def ground_frame(
+    own: State, desired: Command, limits: Limits, ground_vel: np.ndarray
+) -> tuple[State, Command, Limits, np.ndarray]:
+    """The decision's inputs over the ground: ``own`` moving with ``ground_vel``
+    (``over_ground``), and ``desired``'s airspeed and the limits' speed bounds raised
+    by the speed offset, ground speed minus airspeed (along-track wind to first order:
+    a resolution asks for a change of speed, and the wind adds the same to any). The
+    offset (N,) is returned, to take the commanded airspeed back into the air.
+
+    The climb limit stays the air's, and tightens to what the aircraft can fly there,
+    V_a sin(gamma_max) (eq. 11-12's limits). Over the ground the decision's own speed
+    is the ground speed: left alone, the wind would set the climb it predicts, and
+    its prediction would take the climb out of the ground speed as out of an airspeed
+    (a UAV at 16 m/s in a 7 m/s headwind, climbing at 8 m/s, would be predicted to
+    cover 4 m/s over the ground instead of 7)."""
+    over = over_ground(own, ground_vel)
+    offset = over.v_a - own.v_a
+    climb = np.minimum(limits.climb_max_mps, own.v_a * np.sin(limits.gamma_max_rad))
+    speeds = dict(v_min_mps=limits.v_min_mps + offset, v_max_mps=limits.v_max_mps + offset)
+    over_limits = replace(limits, climb_max_mps=climb, **speeds)
+    return over, replace(desired, va_c=desired.va_c + offset), over_limits, offset

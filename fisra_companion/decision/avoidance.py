@@ -27,7 +27,7 @@ from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.geometry import relative
 from fisra_companion.core.resolution import command_velocity
-from fisra_companion.core.wind import over_ground, shift_speeds
+from fisra_companion.core.wind import ground_frame
 from fisra_companion.decision.candidates import baseline_candidates, fis_candidates, geometric
 from fisra_companion.decision.config import AvoidanceConfig, Decision
 from fisra_companion.decision.escape import urgent_escape, vertical_escape
@@ -78,11 +78,10 @@ class Avoidance:
         differs from its air velocity (wind). The decision then reasons over the
         ground (``core.wind``): its prediction flies the ground velocity and its
         ``psi_c`` is a course, which the autopilot must hold as one; airspeeds in and
-        out stay airspeeds. None: calm, and the decision is exactly the paper's."""
+        out stay airspeeds (``core.wind.ground_frame``). None: calm, and the decision
+        is exactly release 16's."""
         if ground_vel is not None:
-            over = over_ground(own, ground_vel)
-            offset = over.v_a - own.v_a
-            desired, limits = shift_speeds(desired, limits, offset)
+            over, desired, limits, offset = ground_frame(own, desired, limits, ground_vel)
             d = self.decide(over, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen,
                             fis_lane, int_rate)  # fmt: skip
             d.command = replace(d.command, va_c=d.command.va_c - offset)

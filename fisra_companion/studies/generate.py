@@ -40,6 +40,7 @@ Distributions (docs/generator.md):
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -63,6 +64,9 @@ TRAFFIC = ("mixed", "legacy")
 SENSOR_SETS = (("radar", "adsb"), ("radar",), ("adsb",))
 MIN_START_M = 1000 * FT  # 304.8 m: twice the NMAC's horizontal radius
 WIND_STREAM = 1  # the wind's random stream beside the seed's ([seed, WIND_STREAM])
+WIND_TRIES = (
+    20  # winds drawn before an encounter is left calm (the 5,000 set: 5 at most, 22 redrawn)
+)
 MAX_WIND_MPS = 14.0  # below the slowest UAV's 15 m/s, so that every course can be held
 
 
@@ -229,7 +233,7 @@ EQUIPAGE_CELLS = [(s, i) for s in SENSOR_SETS for i in range(len(INTRUDER_KINDS)
 
 def encounter(
     name: str, rng: np.random.Generator, mix: Mix = Mix(), cell: int | None = None,
-    wind: dict | None = None,
+    wind_rng: np.random.Generator | None = None,
 ) -> dict:  # fmt: skip
     """One scenario document (``fisra-scenario/1``). The class, equipage and
     conflict are drawn once; the geometry is redrawn until every pair starts at
@@ -260,9 +264,22 @@ def encounter(
             equip[0] = Equip(True, equip[0].adsb_out, sensors)
             equip[1] = Equip(k.avoidance, k.adsb_out, equip[1].sensors, manned)
     while True:
-        doc = geometry(name, rng, cls, equip, conflict, symmetric, mix.weights, wind)
+        before = copy.deepcopy(rng)
+        doc = geometry(name, rng, cls, equip, conflict, symmetric, mix.weights)
         if min_start_separation(doc) >= MIN_START_M:
-            return doc
+            break
+    if wind_rng is None or mix.wind_mps <= 0:
+        return doc
+    # The same geometry in a wind drawn from its own stream (``rng`` stays where the
+    # calm draw left it, so the set is the calm set encounter for encounter). A wind
+    # that would start a pair too close is drawn again.
+    for _ in range(WIND_TRIES):
+        wind = draw_wind(wind_rng, mix.wind_mps)
+        windy = geometry(name, copy.deepcopy(before), cls, equip, conflict, symmetric,
+                         mix.weights, wind)  # fmt: skip
+        if min_start_separation(windy) >= MIN_START_M:
+            return windy
+    return doc
 
 
 def draw_equipage(rng: np.random.Generator, n: int, w: Traffic = Traffic()) -> list[Equip]:
@@ -416,8 +433,7 @@ def generate(
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
     for k in range(count):
-        wind = draw_wind(wind_rng, mix.wind_mps)
-        doc = encounter(f"{prefix}-{k:05d}", rng, mix, k if stratified else None, wind)
+        doc = encounter(f"{prefix}-{k:05d}", rng, mix, k if stratified else None, wind_rng)
         p = out_dir / f"{doc['name']}.yaml"
         p.write_text(yaml.safe_dump(doc, sort_keys=False, width=120))
         paths.append(p)
