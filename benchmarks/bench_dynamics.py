@@ -1,5 +1,7 @@
 """Aircraft-steps per second of the vectorised dynamics (eq. 7-15 + follower),
-against a plain per-aircraft Python loop of the same equations, same run.
+against a plain per-aircraft Python loop of the same equations, same run; and
+the same step in wind (each aircraft's own, tracking its course over the
+ground), against the calm step of the same run.
 
     python benchmarks/bench_dynamics.py
 """
@@ -61,12 +63,13 @@ def setup(n: int):
     return s, tgt, np.full(n, 25 / 4000)
 
 
-def bench_vector(n: int, steps: int) -> float:
+def bench_vector(n: int, steps: int, windy: bool = False) -> float:
     s, tgt, k = setup(n)
     lim, g = Limits(), Gains()
+    wind = np.random.default_rng(1).uniform(-12.0, 12.0, (n, 2)) if windy else None
     t0 = time.perf_counter()
     for _ in range(steps):
-        s = dynamics.step(s, follower.desired(s, tgt, k, lim), lim, g, DT)
+        s = dynamics.step(s, follower.desired(s, tgt, k, lim), lim, g, DT, wind)
     return n * steps / (time.perf_counter() - t0)
 
 
@@ -84,11 +87,14 @@ def bench_loop(n: int, steps: int) -> float:
 
 
 def main() -> None:
-    print(f"{'N':>7} {'vector steps/s':>16} {'loop steps/s':>14} {'ratio':>8}")
+    print(f"{'N':>7} {'vector steps/s':>16} {'loop steps/s':>14} {'ratio':>8} "
+          f"{'in wind steps/s':>16} {'wind/calm':>10}")  # fmt: skip
     for n, steps in [(1, 4000), (100, 2000), (10_000, 200)]:
         vec = bench_vector(n, steps)
         loop = bench_loop(n, max(10, steps // max(1, n // 100)))
-        print(f"{n:>7} {vec:>16,.0f} {loop:>14,.0f} {vec / loop:>7.1f}x")
+        windy = bench_vector(n, steps, windy=True)
+        print(f"{n:>7} {vec:>16,.0f} {loop:>14,.0f} {vec / loop:>7.1f}x {windy:>16,.0f} "
+              f"{windy / vec:>9.2f}x")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -215,12 +215,28 @@ def judge_flight(rec: fit.Recording, flown: fit.Recording) -> tuple[float, dict[
     return worst, diffs
 
 
+def guided_acks(tlog) -> dict[int, set[int]]:
+    """The results a tlog's autopilot (component 1) gave to 43000-43002, per command."""
+    from pymavlink import mavutil
+
+    conn = mavutil.mavlink_connection(str(tlog), robust_parsing=True)
+    out: dict[int, set[int]] = {}
+    while (m := conn.recv_match(type="COMMAND_ACK")) is not None:
+        if m.get_srcComponent() == 1 and 43000 <= m.command <= 43002:
+            out.setdefault(m.command, set()).add(m.result)
+    return out
+
+
 def test_the_sitl_with_the_arduplane_profile_flies_like_the_recording(rec, tmp_path):
     worst, diffs = judge_flight(
         rec, fly_recorded_commands(rec, tmp_path / "sitl.tlog", "arduplane")
     )
     assert worst <= 0.2, worst
     assert all(diffs[k] <= TRACE_BOUNDS[k] for k in TRACE_BOUNDS), diffs
+    # The recorded ArduPlane ACCEPTED every one of these commands; so does the SITL.
+    want = {c: {mav.MAV_RESULT_ACCEPTED} for c in (43000, 43001, 43002)}
+    assert guided_acks(STEPS_TLOG) == want
+    assert guided_acks(tmp_path / "sitl.tlog") == want
 
 
 def test_the_sitl_with_a_wrong_profile_fails_the_same_check(rec, tmp_path):
