@@ -28,12 +28,12 @@ VERTICAL_STEP_M = 150.0  # height change a vertical RA asks for
 
 def vertical(
     own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr,
-    floor_m=-np.inf,
+    floor_m=-np.inf, offset_mps=0.0,
 ) -> Command:  # fmt: skip
     """Per pair (P,): climb or descend by VERTICAL_STEP_M (not below ``floor_m`` [m]),
     on the desired heading and speed."""
     sense = vertical_sense(own_pos, own_h, int_pos, int_vel, climb_max, desired, k_h, dmod, zthr,
-                           floor_m=floor_m)  # fmt: skip
+                           floor_m=floor_m, offset_mps=offset_mps)  # fmt: skip
     return vertical_command(desired, own_h, sense, floor_m)
 
 
@@ -56,7 +56,7 @@ TIE_MISS = 0.02
 
 def vertical_sense(
     own_pos, own_h, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr,
-    tie_m=(0.0, 0.0), floor_m=-np.inf,
+    tie_m=(0.0, 0.0), floor_m=-np.inf, offset_mps=0.0,
 ) -> np.ndarray:  # fmt: skip
     """Per pair (P,): +1 to climb, -1 to descend, whichever predicts the larger miss,
     each levelling off at its commanded height: a descent stops at ``floor_m``. An
@@ -69,7 +69,7 @@ def vertical_sense(
     (``coordinated_sense``, with ``tie_m``)."""
     both = np.reshape([1.0, -1.0], (2, *[1] * np.ndim(own_h)))  # both senses in one pass
     misses = command_miss(own_pos, own_h, vertical_command(desired, own_h, both, floor_m), int_pos,
-                          int_vel, k_h, climb_max, dmod, zthr)  # fmt: skip
+                          int_vel, k_h, climb_max, dmod, zthr, offset_mps)  # fmt: skip
     tie = np.abs(misses[0] - misses[1]) < TIE_MISS
     coordinated = coordinated_sense(own_pos, int_pos, tie_m)
     return np.where(tie, coordinated, np.where(misses[0] >= misses[1], 1.0, -1.0))
@@ -96,7 +96,7 @@ def coordinated_sense(own_pos, int_pos, tie_m=(0.0, 0.0)) -> np.ndarray:
 
 def perpendicular(
     own_pos, own_psi, own_h, own_v, int_pos, int_vel, climb_max, desired: Command, k_h, dmod, zthr,
-    floor_m=-np.inf,
+    floor_m=-np.inf, offset_mps=0.0,
 ) -> Command:  # fmt: skip
     """Per pair (P,): the line of sight's bearing +-90 deg, at the current height and
     speed (level, so ``floor_m`` does not bind)."""
@@ -104,7 +104,8 @@ def perpendicular(
     best = None
     for side in (1.0, -1.0):
         cmd = Command(wrap_pi(los + side * np.pi / 2), own_h + 0.0 * los, own_v + 0.0 * los)
-        miss = command_miss(own_pos, own_h, cmd, int_pos, int_vel, k_h, climb_max, dmod, zthr)
+        miss = command_miss(own_pos, own_h, cmd, int_pos, int_vel, k_h, climb_max, dmod, zthr,
+                            offset_mps)  # fmt: skip
         best = (miss, cmd) if best is None else _better(best, (miss, cmd))
     return best[1]
 
@@ -122,7 +123,7 @@ HEIGHTS_M = np.array([-100.0, -50.0, 0.0, 50.0, 100.0])
 
 def geometric(
     own_pos, desired_psi, own_h, own_v, int_pos, int_vel, seen, climb_max, k_h, dmod, zthr,
-    floor_m=-np.inf,
+    floor_m=-np.inf, offset_mps=0.0,
 ) -> Command:  # fmt: skip
     """Per ownship (M,): the heading (about the desired track) and height change, from
     a grid, that maximises the worst normalised miss against all its (M, K) perceived
@@ -135,7 +136,8 @@ def geometric(
     v = np.broadcast_to(own_v[:, None], psi.shape)
     cand = Command(psi[..., None], h[..., None], v[..., None])  # (M, C, 1) against (M, 1, K)
     miss = command_miss(own_pos[:, None, None], own_h[:, None, None], cand, int_pos[:, None],
-                        int_vel[:, None], k_h, np.asarray(climb_max)[..., None, None], dmod, zthr)  # fmt: skip
+                        int_vel[:, None], k_h, np.asarray(climb_max)[..., None, None], dmod, zthr,
+                        np.asarray(offset_mps)[..., None, None])  # fmt: skip
     worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (M, C)
     score = np.minimum(worst, 1.5) - 1e-3 * (
         np.abs(dpsi) / np.pi + np.abs(dh) / 100.0

@@ -102,22 +102,30 @@ def predicted_miss(
     return np.maximum(h, z, out=h).min(-1)
 
 
-def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps) -> np.ndarray:
+def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps, offset_mps=0.0) -> np.ndarray:
     """The NED velocity a command asks for, for CPA prediction: airspeed along
-    psi^c and the climb rate of eq. 11 toward h^c."""
+    psi^c and the climb rate of eq. 11 toward h^c.
+
+    ``offset_mps``: where the decision reasons over the ground (``core.wind``), its
+    speeds are ground speeds, this much above the airspeeds. The climb comes out of
+    the airspeed, the wind adds the offset to what is left: a UAV at 16 m/s in a
+    7 m/s headwind, climbing at 8 m/s, covers 13.9 - 7 = 6.9 m/s over the ground, not
+    the 4.1 m/s of a 9 m/s "airspeed". 0 (calm) is the plain split."""
+    air = np.maximum(cmd.va_c - offset_mps, 0.0)
     climb = np.clip(k_h * (cmd.h_c - own_h), -climb_max_mps, climb_max_mps)
-    climb = np.clip(climb, -cmd.va_c, cmd.va_c)
-    horizontal = np.sqrt(np.maximum(cmd.va_c**2 - climb**2, 0.0))
+    climb = np.clip(climb, -air, air)
+    horizontal = np.sqrt(np.maximum(air**2 - climb**2, 0.0)) + offset_mps
     return np.stack([horizontal * np.cos(cmd.psi_c), horizontal * np.sin(cmd.psi_c), -climb], -1)
 
 
 def command_miss(
-    own_pos, own_h, cmd: Command, int_pos, int_vel, k_h: float, climb_max_mps, dmod_m, zthr_m
-) -> np.ndarray:
+    own_pos, own_h, cmd: Command, int_pos, int_vel, k_h: float, climb_max_mps, dmod_m, zthr_m,
+    offset_mps=0.0,
+) -> np.ndarray:  # fmt: skip
     """``predicted_miss`` of flying ``cmd``: its velocity (``command_velocity``), the
     climb or descent levelling off at h^c. Every argument broadcasts as in
     ``predicted_miss``; ``own_h``, ``cmd`` and ``climb_max_mps`` have its shape less
-    the vector axis."""
-    vel = command_velocity(cmd, own_h, k_h, climb_max_mps)
+    the vector axis, as ``offset_mps`` (``command_velocity``)."""
+    vel = command_velocity(cmd, own_h, k_h, climb_max_mps, offset_mps)
     dz = np.abs(cmd.h_c - own_h)
     return predicted_miss(own_pos, vel, int_pos, int_vel, dmod_m, zthr_m, dz)

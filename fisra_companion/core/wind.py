@@ -61,17 +61,14 @@ def ground_frame(
     (``over_ground``), and ``desired``'s airspeed and the limits' speed bounds raised
     by the speed offset, ground speed minus airspeed (along-track wind to first order:
     a resolution asks for a change of speed, and the wind adds the same to any). The
-    offset (N,) is returned, to take the commanded airspeed back into the air.
+    offset (N,) is returned, to take the commanded airspeed back into the air, and
+    for the decision's predictions: a climb comes out of the airspeed, not the ground
+    speed (``core.resolution.command_velocity``).
 
-    The climb limit stays the air's, and tightens to what the aircraft can fly there,
-    V_a sin(gamma_max) (eq. 11-12's limits). Over the ground the decision's own speed
-    is the ground speed: left alone, the wind would set the climb it predicts, and
-    its prediction would take the climb out of the ground speed as out of an airspeed
-    (a UAV at 16 m/s in a 7 m/s headwind, climbing at 8 m/s, would be predicted to
-    cover 4 m/s over the ground instead of 7)."""
+    As the wind falls to nothing the frame becomes the air's, and the decision the
+    calm one: nothing in it switches on at some wind."""
     over = over_ground(own, ground_vel)
     offset = over.v_a - own.v_a
-    climb = np.minimum(limits.climb_max_mps, own.v_a * np.sin(limits.gamma_max_rad))
-    speeds = dict(v_min_mps=limits.v_min_mps + offset, v_max_mps=limits.v_max_mps + offset)
-    over_limits = replace(limits, climb_max_mps=climb, **speeds)
+    over_limits = replace(limits, v_min_mps=limits.v_min_mps + offset,
+                          v_max_mps=limits.v_max_mps + offset)  # fmt: skip
     return over, replace(desired, va_c=desired.va_c + offset), over_limits, offset

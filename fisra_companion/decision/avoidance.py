@@ -80,15 +80,13 @@ class Avoidance:
         ``psi_c`` is a course, which the autopilot must hold as one; airspeeds in and
         out stay airspeeds (``core.wind.ground_frame``). None: calm, and the decision
         is exactly release 16's."""
+        offset = 0.0
         if ground_vel is not None:
-            over, desired, limits, offset = ground_frame(own, desired, limits, ground_vel)
-            d = self.decide(over, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen,
-                            fis_lane, int_rate)  # fmt: skip
-            d.command = replace(d.command, va_c=d.command.va_c - offset)
-            return d
+            own, desired, limits, offset = ground_frame(own, desired, limits, ground_vel)
         args = (own, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen, fis_lane,
-                int_rate)  # fmt: skip
+                int_rate, offset)  # fmt: skip
         n = own.p_n.shape[0]
+        d = None
         if self.share_rows:
             # The decision is row by row: rows alike in all it reads decide alike.
             first, inverse = distinct_rows(n, *args, *self.state.rows())
@@ -96,11 +94,14 @@ class Avoidance:
                 self.state = self.state.take(first)
                 d = self._decide(*(_take(a, first, n) for a in args))
                 self.state = self.state.take(inverse)
-                return d.take(inverse)
-        return self._decide(*args)
+                d = d.take(inverse)
+        d = self._decide(*args) if d is None else d
+        if ground_vel is not None:
+            d.command = replace(d.command, va_c=d.command.va_c - offset)
+        return d
 
     def _decide(self, own, desired, dh_target_m, limits, equipped, int_pos, int_vel, seen,
-                fis_lane, int_rate) -> Decision:  # fmt: skip
+                fis_lane, int_rate, offset) -> Decision:  # fmt: skip
         own_pos = np.stack([own.p_n, own.p_e, own.p_d], -1)
         own_vel = own.velocity_ned()
         k = int_pos.shape[1]
@@ -112,9 +113,8 @@ class Avoidance:
                                                            int_rate, seen)  # fmt: skip
         rel = relative(own_pos[:, None], own_vel[:, None], int_pos, int_vel)  # (N, K)
         level = np.where(seen, self.detector.level(rel), 0)
-        desired_vel = command_velocity(
-            desired, own.h, self.gains.k_h, np.broadcast_to(limits.climb_max_mps, own.h.shape)
-        )
+        climb_max = np.broadcast_to(limits.climb_max_mps, own.h.shape)
+        desired_vel = command_velocity(desired, own.h, self.gains.k_h, climb_max, offset)
         dz = np.abs(desired.h_c - own.h)  # the desired climb levels off there
         ra = threat_pairs(level, self.state.avoiding, equipped, own_pos, desired_vel, dz, int_pos,
                           int_vel, self.detector.ra)  # fmt: skip
@@ -123,7 +123,7 @@ class Avoidance:
         raw = desired
         if threatened.any():
             sit = Situation(own, own_pos, rel, ra, seen, desired, dh_target_m, limits, int_pos,
-                            int_vel, fis_lane)  # fmt: skip
+                            int_vel, fis_lane, offset)  # fmt: skip
             raw, chosen = self._resolve(sit)
         out = self.state.step(threatened, raw, desired, limits)
         if ghosts:  # a hypothesis speaks for its intruder

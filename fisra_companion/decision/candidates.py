@@ -34,7 +34,7 @@ def baseline_candidates(sit: Situation, rows, cols, logic: str, ra: Volume, k_h:
     wanted = Command(d.psi_c[rows], d.h_c[rows], d.va_c[rows])
     return baseline(sit.own_pos[rows], own.psi[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows, cols],
                     sit.int_vel[rows, cols], sit.climb_max[rows], wanted, k_h, ra.dmod_m,
-                    ra.zthr_m, floor_m=floor_m)  # fmt: skip
+                    ra.zthr_m, floor_m=floor_m, offset_mps=sit.offset[rows])  # fmt: skip
 
 
 def geometric(sit: Situation, ra: Volume, k_h: float, floor_m: float) -> tuple[Command, np.ndarray]:
@@ -45,7 +45,7 @@ def geometric(sit: Situation, ra: Volume, k_h: float, floor_m: float) -> tuple[C
     rows = np.nonzero(threatened)[0]
     cmd = baselines.geometric(sit.own_pos[rows], sit.desired.psi_c[rows], own.h[rows], own.v_a[rows], sit.int_pos[rows],
                               sit.int_vel[rows], sit.seen[rows], sit.climb_max[rows], k_h,
-                              ra.dmod_m, ra.zthr_m, floor_m)  # fmt: skip
+                              ra.dmod_m, ra.zthr_m, floor_m, sit.offset[rows])  # fmt: skip
     d = sit.desired
     out = Command(d.psi_c.copy(), d.h_c.copy(), d.va_c.copy())
     out.psi_c[rows], out.h_c[rows], out.va_c[rows] = cmd.psi_c, cmd.h_c, cmd.va_c

@@ -84,7 +84,8 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     # would otherwise both reverse, in step, again.
     own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
     onset = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], wanted,
-                                     k_h, ra.dmod_m, ra.zthr_m, ESCAPE_TIE_M, floor_m)  # fmt: skip
+                                     k_h, ra.dmod_m, ra.zthr_m, ESCAPE_TIE_M, floor_m,
+                                     sit.offset[r])  # fmt: skip
     worse = np.where(held > 0, down - up, up - down) > ESCAPE_REVERSE_BY
     coordinated = baselines.coordinated_sense(own_pos, int_pos, ESCAPE_TIE_M) == -held
     flip = (held != 0) & worse & coordinated
@@ -142,7 +143,8 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
     own_pos, int_pos, int_vel = sit.own_pos[r], sit.int_pos[r, c], sit.int_vel[r, c]
     now = Command(raw.psi_c[r], raw.h_c[r], raw.va_c[r])
     best = baselines.vertical_sense(own_pos, h, int_pos, int_vel, sit.climb_max[r], now, k_h,
-                                    ra.dmod_m, ra.zthr_m, ESCAPE_TIE_M, floor_m)  # fmt: skip
+                                    ra.dmod_m, ra.zthr_m, ESCAPE_TIE_M, floor_m,
+                                    sit.offset[r])  # fmt: skip
     vs = np.where(sense != 0, sense, best)
     up_or_down = np.maximum(h + vs * baselines.VERTICAL_STEP_M, floor_m)
     side = [Command(own.psi[r] + s * TURN_AWAY_RAD, up_or_down, now.va_c) for s in (1.0, -1.0)]

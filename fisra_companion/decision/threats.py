@@ -45,11 +45,19 @@ class Situation:
     int_pos: np.ndarray
     int_vel: np.ndarray
     fis_lane: np.ndarray | None
+    # Ground speed minus airspeed of the frame the decision reasons in [m/s]: 0 in
+    # the air's (calm), the wind's along-track part over the ground (core.wind).
+    ground_offset: np.ndarray | float = 0.0
 
     @property
     def climb_max(self) -> np.ndarray:
         """(N,) climb-rate limit [m/s]."""
         return np.broadcast_to(np.asarray(self.limits.climb_max_mps), self.own.p_n.shape)
+
+    @property
+    def offset(self) -> np.ndarray:
+        """(N,) ground speed minus airspeed of the decision's frame [m/s] (0 calm)."""
+        return np.broadcast_to(np.asarray(self.ground_offset), self.own.p_n.shape)
 
 
 def threat_pairs(level, avoiding, equipped, own_pos, desired_vel, dz_m, int_pos, int_vel,
@@ -99,7 +107,8 @@ def worst_miss(
     cmd = Command(np.asarray(cmd.psi_c)[c], np.maximum(cmd.h_c, floor_m)[c],
                   np.clip(np.asarray(cmd.va_c)[c], per(lim.v_min_mps), per(lim.v_max_mps)))  # fmt: skip
     miss = command_miss(sit.own_pos[own], sit.own.h[own], cmd, sit.int_pos[own, k], sit.int_vel[own, k],
-                        k_h, per(lim.climb_max_mps), ra.dmod_m, ra.zthr_m)  # fmt: skip
+                        k_h, per(lim.climb_max_mps), ra.dmod_m, ra.zthr_m,
+                        sit.offset[own])  # fmt: skip
     out = np.full(r.shape, np.inf)
     if c.size:  # the least per candidate: pairs come row by row (np.nonzero's order)
         first = np.flatnonzero(np.r_[True, c[1:] != c[:-1]])
