@@ -10,6 +10,7 @@ from conftest import DATA, SCENARIOS
 
 from fisra_companion.core import dynamics
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
+from fisra_companion.core.resolution import command_velocity
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.core.units import DEG
 from fisra_companion.core.wind import ground_velocity, over_ground, wind_ne
@@ -227,3 +228,19 @@ def test_the_decision_over_the_ground_alerts_as_in_calm_and_commands_airspeeds()
         assert np.all(
             (windy[:, 4] >= Limits.v_min_mps - 1e-9) & (windy[:, 4] <= Limits.v_max_mps + 1e-9)
         )
+
+
+def test_a_climb_over_the_ground_comes_out_of_the_airspeed():
+    """A UAV at 16 m/s of air into a 7 m/s headwind is at 9 m/s over the ground, the
+    speed the decision reasons with (offset -7). Climbing at 8 m/s it covers
+    sqrt(16^2 - 8^2) - 7 = 6.9 m/s over the ground, as the point mass flies it, not
+    the sqrt(9^2 - 8^2) = 4.1 m/s of a 9 m/s airspeed; no offset is the calm split."""
+    climb = Command(np.array([0.0]), np.array([1000.0]), np.array([9.0]))
+    vel = command_velocity(climb, np.array([0.0]), 1.0, 8.0, offset_mps=-7.0)
+    np.testing.assert_allclose(vel[0], [np.sqrt(16.0**2 - 8.0**2) - 7.0, 0.0, -8.0])
+    calm = command_velocity(climb, np.array([0.0]), 1.0, 8.0)
+    np.testing.assert_allclose(calm[0], [np.sqrt(9.0**2 - 8.0**2), 0.0, -8.0])
+
+    state = State.from_arrays(p_n=[0.0], p_e=0.0, p_d=0.0, v_a=16.0, psi=0.0,
+                              gamma=np.arcsin(8.0 / 16.0), phi=0.0, phi_dot=0.0)  # fmt: skip
+    np.testing.assert_allclose(ground_velocity(state, wind_ne(7.0, 0.0))[0], vel[0], atol=1e-9)

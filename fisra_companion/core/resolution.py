@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from fisra_companion.core.angles import wrap_pi
-from fisra_companion.core.dynamics import Command
+from fisra_companion.core.dynamics import Command, Limits
 from fisra_companion.core.geometry import Relative, h_frame, relative_bearing
 
 
@@ -100,6 +100,13 @@ def predicted_miss(
     z = np.abs(z, out=z)
     z /= zthr_m
     return np.maximum(h, z, out=h).min(-1)
+
+
+def flyable_climb(v_air_mps, limits: Limits) -> np.ndarray:
+    """The climb rate [m/s] an aircraft at airspeed ``v_air_mps`` can hold: the climb
+    limit, or the flight-path-angle limit at that speed, V sin(gamma_max), whichever
+    binds first (eq. 11-12's saturations, as ``core.dynamics.step`` flies them)."""
+    return np.minimum(limits.climb_max_mps, v_air_mps * np.sin(limits.gamma_max_rad))
 
 
 def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps, offset_mps=0.0) -> np.ndarray:

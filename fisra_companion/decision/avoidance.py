@@ -26,7 +26,7 @@ from fisra_companion.core import turns
 from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.geometry import relative
-from fisra_companion.core.resolution import command_velocity
+from fisra_companion.core.resolution import command_velocity, flyable_climb
 from fisra_companion.core.wind import ground_frame
 from fisra_companion.decision.candidates import baseline_candidates, fis_candidates, geometric
 from fisra_companion.decision.config import AvoidanceConfig, Decision
@@ -113,7 +113,7 @@ class Avoidance:
                                                            int_rate, seen)  # fmt: skip
         rel = relative(own_pos[:, None], own_vel[:, None], int_pos, int_vel)  # (N, K)
         level = np.where(seen, self.detector.level(rel), 0)
-        climb_max = np.broadcast_to(limits.climb_max_mps, own.h.shape)
+        climb_max = np.broadcast_to(flyable_climb(own.v_a - offset, limits), own.h.shape)
         desired_vel = command_velocity(desired, own.h, self.gains.k_h, climb_max, offset)
         dz = np.abs(desired.h_c - own.h)  # the desired climb levels off there
         ra = threat_pairs(level, self.state.avoiding, equipped, own_pos, desired_vel, dz, int_pos,

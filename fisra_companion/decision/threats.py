@@ -25,7 +25,7 @@ import numpy as np
 from fisra_companion.core.detection import RA, TA, Volume
 from fisra_companion.core.dynamics import COMMAND_FIELDS, Command, Limits, State
 from fisra_companion.core.geometry import Relative
-from fisra_companion.core.resolution import command_miss, predicted_miss
+from fisra_companion.core.resolution import command_miss, flyable_climb, predicted_miss
 from fisra_companion.core.units import NMAC_HORIZONTAL_M
 
 
@@ -51,8 +51,10 @@ class Situation:
 
     @property
     def climb_max(self) -> np.ndarray:
-        """(N,) climb-rate limit [m/s]."""
-        return np.broadcast_to(np.asarray(self.limits.climb_max_mps), self.own.p_n.shape)
+        """(N,) the climb rate [m/s] each ownship can hold at its airspeed
+        (``flyable_climb``), what every prediction of its commands climbs at."""
+        air = self.own.v_a - self.offset
+        return np.broadcast_to(flyable_climb(air, self.limits), self.own.p_n.shape)
 
     @property
     def offset(self) -> np.ndarray:
@@ -107,7 +109,7 @@ def worst_miss(
     cmd = Command(np.asarray(cmd.psi_c)[c], np.maximum(cmd.h_c, floor_m)[c],
                   np.clip(np.asarray(cmd.va_c)[c], per(lim.v_min_mps), per(lim.v_max_mps)))  # fmt: skip
     miss = command_miss(sit.own_pos[own], sit.own.h[own], cmd, sit.int_pos[own, k], sit.int_vel[own, k],
-                        k_h, per(lim.climb_max_mps), ra.dmod_m, ra.zthr_m,
+                        k_h, sit.climb_max[own], ra.dmod_m, ra.zthr_m,
                         sit.offset[own])  # fmt: skip
     out = np.full(r.shape, np.inf)
     if c.size:  # the least per candidate: pairs come row by row (np.nonzero's order)
