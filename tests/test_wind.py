@@ -244,3 +244,11 @@ def test_a_climb_over_the_ground_comes_out_of_the_airspeed():
     state = State.from_arrays(p_n=[0.0], p_e=0.0, p_d=0.0, v_a=16.0, psi=0.0,
                               gamma=np.arcsin(8.0 / 16.0), phi=0.0, phi_dot=0.0)  # fmt: skip
     np.testing.assert_allclose(ground_velocity(state, wind_ne(7.0, 0.0))[0], vel[0], atol=1e-9)
+
+
+def test_a_ground_velocity_in_calm_decides_as_calm():
+    """The service always passes its ground velocity: in calm it must decide as fast
+    time's calm decision does (the ground frame has nothing that switches on)."""
+    calm = head_on_decisions(None)
+    assert calm[:, 0].any()
+    np.testing.assert_allclose(head_on_decisions(np.zeros(2)), calm, rtol=0, atol=1e-9)

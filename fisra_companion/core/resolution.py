@@ -111,7 +111,8 @@ def flyable_climb(v_air_mps, limits: Limits) -> np.ndarray:
 
 def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps, offset_mps=0.0) -> np.ndarray:
     """The NED velocity a command asks for, for CPA prediction: airspeed along
-    psi^c and the climb rate of eq. 11 toward h^c.
+    psi^c and the climb rate of eq. 11 toward h^c, within +-``climb_max_mps`` (the
+    climb the aircraft can hold, ``flyable_climb``).
 
     ``offset_mps``: where the decision reasons over the ground (``core.wind``), its
     speeds are ground speeds, this much above the airspeeds. The climb comes out of

@@ -78,8 +78,8 @@ class Avoidance:
         differs from its air velocity (wind). The decision then reasons over the
         ground (``core.wind``): its prediction flies the ground velocity and its
         ``psi_c`` is a course, which the autopilot must hold as one; airspeeds in and
-        out stay airspeeds (``core.wind.ground_frame``). None: calm, and the decision
-        is exactly release 16's."""
+        out stay airspeeds (``core.wind.ground_frame``). None: calm; a ground velocity
+        equal to the air velocity gives the same decision, to rounding."""
         offset = 0.0
         if ground_vel is not None:
             own, desired, limits, offset = ground_frame(own, desired, limits, ground_vel)
