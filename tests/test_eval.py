@@ -10,7 +10,12 @@ from conftest import CONFIGS, DATA, SCENARIOS, run_cli
 from fisra_companion.core.dynamics import State
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig, frd_to_ned, ned_to_frd, radar_sees
 from fisra_companion.core.units import DEG
+from fisra_companion.decision.config import DECIDERS, AvoidanceConfig
+from fisra_companion.fasttime.evaluate import fis_controller, run_scenarios
 from fisra_companion.fasttime.perception import SimulatedSensors
+from fisra_companion.fis import load_fis
+from fisra_companion.formats.resources import shipped_fis
+from fisra_companion.formats.scenario import load_scenario
 from fisra_companion.formats.trajectory import COLUMNS
 
 MANUAL = CONFIGS / "fis" / "manual.yaml"
@@ -221,3 +226,24 @@ def test_shipped_fis_resolves_every_library_encounter():
     out = json.loads(run_cli("fisra", "eval", *paths).stdout)["results"]
     assert len(out) == len(paths) >= 10
     assert [r["scenario"] for r in out if r["nmac_equipped"]] == []
+
+
+ESCAPES_DECIDE = ("escape", "turn+escape", "urgent")
+
+
+@pytest.mark.parametrize(
+    ("cfg", "decides"),
+    [({}, ESCAPES_DECIDE), ({"escape": "none"}, ("own",)), ({"logic": "vertical"}, ("own",))],
+)
+def test_the_results_say_what_set_the_command(cfg, decides):
+    """Every second an aircraft avoids is put down to one part of the logic
+    (DECIDERS). The FIS alone and a baseline set it all themselves; the shipped logic
+    resolves the paper's head-on by its vertical escape (docs/avoidance.md)."""
+    sc = load_scenario(SCENARIOS / "paper-head-on.yaml")
+    [r], _ = run_scenarios([sc], fis_controller(load_fis(shipped_fis()), AvoidanceConfig(**cfg)))
+    assert set(r["time_deciding_s"]) == {"uav1", "uav2"}
+    for a, parts in r["time_deciding_s"].items():
+        assert set(parts) == set(DECIDERS)
+        total = r["time_avoiding_s"][a]
+        assert total > 10.0 and sum(parts.values()) == pytest.approx(total)
+        assert sum(parts[d] for d in decides) == pytest.approx(total)

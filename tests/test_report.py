@@ -156,3 +156,15 @@ def test_shards_of_one_logic_join_but_may_not_overlap(tmp_path):
         "| x | 2 | 1 / 2 | 0.500 [0.095, 0.905] | 1 |"
         in (tmp_path / "rep" / "report.md").read_text()
     )
+
+
+def test_the_report_shows_what_decided_and_n_a_for_older_files():
+    a, b = result("a", False, True, avoid=(10.0, 0.0)), result("b", False, True, avoid=(30.0, 0.0))
+    a["time_deciding_s"] = {"uav1": {"own": 10.0, "turn+escape": 0.0, "escape": 0.0, "urgent": 0.0}}
+    b["time_deciding_s"] = {"uav1": {"own": 0.0, "turn+escape": 0.0, "escape": 27.0, "urgent": 3.0}}
+    s = report.summarise([a, b])
+    assert s.deciding_s == (10.0, 0.0, 27.0, 3.0)
+    assert s.decider_shares == pytest.approx((0.25, 0.0, 0.675, 0.075))
+    head, rows = report.summary_table({"fis": [a, b], "old": [result("c", False, True)]})
+    column = head.index("what decides (own / turn+escape / escape / urgent)")
+    assert rows[0][column] == "25 / 0 / 68 / 8 %" and rows[1][column] == "n/a"

@@ -15,6 +15,7 @@ import pytest
 from conftest import DATA, HANG_GUARD_S, SCENARIOS
 from mav import free_base_port, mav, mavutil, start, wait_bound
 
+from fisra_companion.decision.config import DECIDERS
 from fisra_companion.fasttime import metrics
 from fisra_companion.formats import trajectory
 from fisra_companion.formats.scenario import load_scenario
@@ -178,6 +179,14 @@ def no_nmac_and_every_companion_resolved(truth, events, min_sep_m=0.0):
     sep, nmac = min_separation(truth)
     assert not nmac and sep > min_sep_m, f"NMAC or too close: minimum separation {sep:.1f} m"
     assert events and all(any(e["event"] == "ra" for e in ev) for ev in events.values())
+    # Each RA says what set its command, and its clear what set it in turn.
+    for ev in events.values():
+        for e in ev:
+            if e["event"] == "ra":
+                assert e["decider"] in DECIDERS, e
+                onset = e["decider"]
+            elif e["event"] == "clear":
+                assert e["deciders"][0] == onset and set(e["deciders"]) <= set(DECIDERS), e
 
 
 def test_both_equipped_head_on_no_collision_and_without_it_collides(tmp_path):

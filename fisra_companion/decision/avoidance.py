@@ -128,7 +128,7 @@ class Avoidance:
         out = self.state.step(threatened, raw, desired, limits)
         if ghosts:  # a hypothesis speaks for its intruder
             level, chosen = turns.fold(level, k), np.where(chosen >= 0, chosen % k, -1)
-        return Decision(out, self.state.avoiding.copy(), level, chosen)
+        return Decision(out, self.state.avoiding.copy(), level, chosen, self.state.decider())
 
     def _resolve(self, sit: Situation) -> tuple[Command, np.ndarray]:
         """The raw resolution per ownship (N,) and the threat it answers (-1 none)."""

@@ -33,14 +33,26 @@ class AvoidanceConfig:
     adsb: AdsbConfig = field(default_factory=AdsbConfig)
 
 
+# What set the command of an ownship that avoids (``Decision.decider``, 1-based; 0 is
+# not avoiding; docs/avoidance.md):
+DECIDERS = (
+    "own",  # the logic's own command: the FIS's (or the baseline's)
+    "turn+escape",  # the FIS's turn and speed with the vertical escape's climb or descent
+    "escape",  # the vertical escape, on the desired course and speed
+    "urgent",  # the urgent escape: full climb or descent with a 90-degree turn
+)
+
+
 @dataclass
 class Decision:
     command: Command  # what to fly, (N,)
     avoiding: np.ndarray  # (N,) bool
     level: np.ndarray  # (N, K) alert level per intruder
     threat: np.ndarray  # (N,) index of the threat whose command is flown, -1 none
+    decider: np.ndarray  # (N,) int8: 1 + the DECIDERS index of what set the command, 0 none
 
     def take(self, index: np.ndarray) -> Decision:
         """The decision of the ownships at ``index``: row k is row ``index[k]``."""
         cmd = Command(*(getattr(self.command, f)[index] for f in COMMAND_FIELDS))
-        return Decision(cmd, self.avoiding[index], self.level[index], self.threat[index])
+        return Decision(cmd, self.avoiding[index], self.level[index], self.threat[index],
+                        self.decider[index])  # fmt: skip

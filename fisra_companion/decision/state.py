@@ -47,6 +47,14 @@ class ResolutionState:
             *(getattr(self.filtered, f) for f in COMMAND_FIELDS),
         ]
 
+    def decider(self) -> np.ndarray:
+        """(N,) int8: what sets each ownship's command (``config.DECIDERS``, 1-based;
+        0 not avoiding), from the escapes it holds. Through the clear-of-conflict wait
+        it is what set the command held."""
+        code = np.where(self.urgent_turn != 0, 4,
+                        np.where(self.escape_sense != 0, np.where(self.escape_turn > 0, 2, 3), 1))  # fmt: skip
+        return np.where(self.avoiding, code, 0).astype(np.int8)
+
     def take(self, index: np.ndarray) -> ResolutionState:
         """The state of the ownships at ``index``, a copy: row k is row ``index[k]``."""
         out = copy.copy(self)

@@ -65,7 +65,7 @@ class EncounterController:
         self.all_equipped = np.ones(n, bool)
         self.next_decision_s = 0.0
         self.held = None
-        self.avoiding = np.zeros(batch.shape, bool)
+        self.deciding = np.zeros(batch.shape, np.int8)  # Decision.decider, 0 not avoiding
 
     def __call__(self, t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
         rows = self.rows
@@ -83,13 +83,13 @@ class EncounterController:
             for h, f in zip(held, COMMAND_FIELDS, strict=True):
                 h[rows] = getattr(d.command, f)
             self.held = Command(*held)
-            self.avoiding = np.zeros(self.batch.shape, bool)
-            self.avoiding[rows] = d.avoiding
+            self.deciding = np.zeros(self.batch.shape, np.int8)
+            self.deciding[rows] = d.decider
         # Between decisions the avoiding aircraft hold their command; the others follow.
-        a = self.avoiding
+        a = self.deciding > 0
         cmd = Command(
             psi_c=np.where(a, self.held.psi_c, desired.psi_c),
             h_c=np.where(a, self.held.h_c, desired.h_c),
             va_c=np.where(a, self.held.va_c, desired.va_c),
         )
-        return cmd, a
+        return cmd, self.deciding

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fisra_companion.core.units import FT, NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
+from fisra_companion.decision.config import DECIDERS
 from fisra_companion.fasttime.simulate import Run
 
 
@@ -119,8 +120,13 @@ def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
     lengths = path_lengths(run)
     # Only within each scenario's own duration: a batch flies its longest, and what
     # happens after a scenario's end must not depend on which batch it was in.
-    avoiding = run.avoiding & in_time
+    deciding = np.where(in_time, run.deciding, 0)
+    avoiding = deciding > 0
     avoid_time = avoiding.sum(axis=0) * run.batch.dt_s
+    # (D, E, A): how long each part of the logic set the command (DECIDERS)
+    decided = (
+        np.stack([(deciding == c + 1).sum(axis=0) for c in range(len(DECIDERS))]) * run.batch.dt_s
+    )
     # An RA at any time: an aircraft avoids from its first RA on, so this is derived.
     alerts = avoiding.any(axis=0)
     ttt = time_to_target(run)
@@ -150,6 +156,11 @@ def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
                 "path_length_m": _per(ids, lengths[e, :k]),
                 "path_cost_m": _per(ids, cost[e, :k]),
                 "time_avoiding_s": _per(ids, avoid_time[e, :k]),
+                "time_deciding_s": {
+                    ids[a]: {name: float(decided[c, e, a]) for c, name in enumerate(DECIDERS)}
+                    for a in range(k)
+                    if sc.aircraft[a].avoidance
+                },
                 "time_to_target_s": _per(ids, ttt[e, :k]),
             }
         )

@@ -151,13 +151,14 @@ class Controller(Protocol):
     """Turns the follower's desired command into the flown one (collision avoidance)."""
 
     def __call__(self, t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
-        """Return the command to fly and an (E, A) bool mask of aircraft avoiding."""
+        """Return the command to fly and (E, A) what decides it: 0 the follower (not
+        avoiding), else ``Decision.decider`` (1 + a ``decision.config.DECIDERS`` index)."""
         ...
 
 
 def no_avoidance(t_s: float, state: State, desired: Command) -> tuple[Command, np.ndarray]:
     """The baseline: everybody flies the target follower."""
-    return desired, np.zeros(np.shape(state.p_n), bool)
+    return desired, np.zeros(np.shape(state.p_n), np.int8)
 
 
 @dataclass
@@ -167,7 +168,12 @@ class Run:
     batch: Batch
     t_s: np.ndarray  # (T,)
     states: State  # fields (T, E, A)
-    avoiding: np.ndarray  # (T, E, A) bool
+    deciding: np.ndarray  # (T, E, A) int8: what decides the command (Controller), 0 none
+
+    @property
+    def avoiding(self) -> np.ndarray:
+        """(T, E, A) bool: avoiding, whatever decides."""
+        return self.deciding > 0
 
 
 ALL_FIELDS = tuple(f.name for f in fields(State))
@@ -185,17 +191,17 @@ def run(
     state = on_tracks(batch.state0, batch, 0)
     n = batch.n_steps + 1
     record = {name: np.empty((n, *batch.shape)) for name in record_fields}
-    avoiding = np.zeros((n, *batch.shape), bool)
+    deciding = np.zeros((n, *batch.shape), np.int8)
     for i in range(n):
         t = i * batch.dt_s
         desired = follower.desired(state, batch.targets_ned, batch.k_vad, batch.limits)
-        cmd, avoiding[i] = controller(t, state, desired)
+        cmd, deciding[i] = controller(t, state, desired)
         for name in record:
             record[name][i] = getattr(state, name)
         if i + 1 < n:
             state = on_tracks(dynamics.step(state, cmd, batch.limits, batch.gains, batch.dt_s,
                                             batch.wind), batch, i + 1)  # fmt: skip
-    avoiding &= batch.active
+    deciding *= batch.active
     for name in ALL_FIELDS:
         record.setdefault(name, np.zeros((1, *batch.shape)))
-    return Run(batch, np.arange(n) * batch.dt_s, State(**record), avoiding)
+    return Run(batch, np.arange(n) * batch.dt_s, State(**record), deciding)

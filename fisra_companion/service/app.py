@@ -24,7 +24,7 @@ from fisra_companion.core.detection import RA
 from fisra_companion.core.dynamics import Command, Limits
 from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.decision.avoidance import Avoidance
-from fisra_companion.decision.config import AvoidanceConfig
+from fisra_companion.decision.config import DECIDERS, AvoidanceConfig
 from fisra_companion.fis import FIS
 from fisra_companion.formats.adsb import Report
 from fisra_companion.service.config import ServiceConfig
@@ -91,6 +91,7 @@ class Service:
                                lambda: (self.own.origin, self.own.north_m, self.own.east_m))  # fmt: skip
         self.next_decision_s = -math.inf
         self.avoiding = False
+        self.deciders: list[str] = []  # what set the command during this RA, in turn (DECIDERS)
         self.telemetry_lost = False
         self.streams = Streams(self.send, lambda: self.target)
         self.stream_seen: dict[str, float] = {}
@@ -334,16 +335,24 @@ class Service:
         command = {"heading_deg": round(math.degrees(float(d.command.psi_c[0])) % 360, 1) % 360,
                    "alt_m": round(float(d.command.h_c[0]), 1),
                    "airspeed_mps": round(float(d.command.va_c[0]), 2)}  # fmt: skip
+        decider = DECIDERS[d.decider[0] - 1] if avoiding else None
         if avoiding != self.avoiding:
             n = int((d.level[0] == RA).sum())
             if avoiding:
                 k = int(d.threat[0])
                 name = track_name(keys[k]) if k >= 0 else str(n)
+                self.deciders = [decider]
                 self.report("ra", f"RA: {name} ({n} threat(s))", mav.MAV_SEVERITY_ALERT,
-                            threat=threat_id(keys[k]) if k >= 0 else None, command=command)  # fmt: skip
+                            threat=threat_id(keys[k]) if k >= 0 else None, command=command,
+                            decider=decider)  # fmt: skip
             else:
-                self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE, command=command)
+                self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE, command=command,
+                            deciders=self.deciders)  # fmt: skip
             self.avoiding = avoiding
+        elif avoiding and decider != self.deciders[-1]:
+            # The log, not the GCS: the pilot needs the RA and its clear, not each hand-over.
+            log.warning("RA: now decided by %s (%s)", decider, command)
+            self.deciders.append(decider)
         self.threat_reports.update(keys, pos, vel, d.level[0], own, self.advisory, now)
         res = Resolution(
             float(d.command.psi_c[0]), float(d.command.h_c[0]), float(d.command.va_c[0])

@@ -41,6 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from fisra_companion.core.units import FT
+from fisra_companion.decision.config import DECIDERS
 from fisra_companion.errors import UsageError
 from fisra_companion.formats.files import expand_folders
 from fisra_companion.studies.generate import CLASSES, EQUIPAGE, parse_equipage
@@ -105,6 +106,15 @@ class Summary:
     time_avoiding_s: tuple[float, ...]  # per manoeuvring aircraft
     lowc: int = 0  # losses of well clear with the logic
     lowc_without: int = 0  # ... and without avoidance
+    # Avoiding time [s] summed over the aircraft, by what set the command (DECIDERS);
+    # empty for results files of versions that did not record it.
+    deciding_s: tuple[float, ...] = ()
+
+    @property
+    def decider_shares(self) -> tuple[float, ...]:
+        """The share of the avoiding time each part of the logic decided (DECIDERS)."""
+        total = sum(self.deciding_s)
+        return tuple(t / total for t in self.deciding_s) if total else ()
 
     @property
     def lowc_ratio(self) -> float:
@@ -137,7 +147,11 @@ class Summary:
 def summarise(results: list[dict]) -> Summary:
     extra, avoiding = [], []
     non_conflicts = false_alerts = 0
+    decided = np.zeros(len(DECIDERS))
+    recorded = any("time_deciding_s" in r for r in results)
     for r in results:
+        for parts in r.get("time_deciding_s", {}).values():
+            decided += [parts.get(name, 0.0) for name in DECIDERS]
         for a, t in r["time_avoiding_s"].items():
             if t:
                 avoiding.append(t)
@@ -162,6 +176,7 @@ def summarise(results: list[dict]) -> Summary:
         time_avoiding_s=tuple(avoiding),
         lowc=sum(bool(r.get("lowc_equipped")) for r in results),
         lowc_without=sum(bool(r["baseline"].get("lowc_equipped")) for r in results),
+        deciding_s=tuple(float(t) for t in decided) if recorded else (),
     )
 
 
@@ -281,7 +296,8 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
             "NMAC lost but avoidable", "NMAC unavoidable with this sensor",
             "NMAC between blind aircraft only", "LoWC ratio (LoWC / without)", "collisions",
             "collision ratio", "induced NMAC", "alert rate (non-conflicts)",
-            "extra path median", "extra path p95", "time avoiding (mean)"]  # fmt: skip
+            "extra path median", "extra path p95", "time avoiding (mean)",
+            "what decides (" + " / ".join(DECIDERS) + ")"]  # fmt: skip
     rows = []
     for label, results in by_logic.items():
         s = summarise(results)
@@ -305,6 +321,9 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
                 f"{s.extra_path(50):.2f} %" if s.extra_path_pct else "n/a",
                 f"{s.extra_path(95):.2f} %" if s.extra_path_pct else "n/a",
                 f"{np.mean(s.time_avoiding_s):.1f} s" if s.time_avoiding_s else "n/a",
+                " / ".join(f"{100 * x:.0f}" for x in s.decider_shares) + " %"
+                if s.decider_shares
+                else "n/a",
             ]
         )
     return head, rows
