@@ -247,3 +247,16 @@ def test_the_results_say_what_set_the_command(cfg, decides):
         total = r["time_avoiding_s"][a]
         assert total > 10.0 and sum(parts.values()) == pytest.approx(total)
         assert sum(parts[d] for d in decides) == pytest.approx(total)
+
+
+def test_the_miss_at_the_closest_approach_is_the_least_slant_range():
+    """Its two parts make the least slant range, with and without avoidance; the
+    head-ons without it meet level, and with it pass over or under."""
+    files = [PAPER, SCENARIOS / "crosswind-head-on.yaml", SCENARIOS / "converging-3.yaml"]
+    results = evaluate(*files)
+    for r in results:
+        for run in (r, r["baseline"]):
+            slant = np.hypot(run["cpa_horizontal_m"], run["cpa_vertical_m"])
+            assert slant == pytest.approx(run["min_slant_equipped_m"], abs=2e-3)  # mm in the JSON
+    for r in results[:2]:
+        assert r["cpa_vertical_m"] > 100.0 and r["baseline"]["cpa_vertical_m"] < 1.0

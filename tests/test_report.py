@@ -168,3 +168,30 @@ def test_the_report_shows_what_decided_and_n_a_for_older_files():
     head, rows = report.summary_table({"fis": [a, b], "old": [result("c", False, True)]})
     column = head.index("what decides (own / turn+escape / escape / urgent)")
     assert rows[0][column] == "25 / 0 / 68 / 8 %" and rows[1][column] == "n/a"
+
+
+def test_the_miss_at_the_closest_approach_over_the_resolutions():
+    """Median and 5th percentile of the misses of the encounters in which an aircraft
+    avoided, all and by what shows the intruders; unalerted encounters do not count."""
+    results = []
+    for i, (h, v, alerted) in enumerate([(10.0, 100.0, True), (30.0, 50.0, True),
+                                         (20.0, 80.0, True), (0.0, 0.0, False)]):  # fmt: skip
+        r = result(
+            f"r{i}",
+            False,
+            True,
+            alerted=alerted,
+            desc="generated: head-on, adsb vs adsb-out, conflict",
+        )
+        r["cpa_horizontal_m"], r["cpa_vertical_m"] = h, v
+        results.append(r)
+    s = report.summarise(results)
+    assert (s.resolutions, s.cpa_horizontal_m, s.cpa_vertical_m) == (
+        3,
+        (10.0, 30.0, 20.0),
+        (100.0, 50.0, 80.0),
+    )
+    head, rows = report.resolution_table({"fis": results})
+    assert [r[1] for r in rows] == ["all", "ADS-B, no intruder avoids"]
+    h, v = head.index("miss at CPA, horizontal: median / p5"), head.index("vertical: median / p5")
+    assert rows[0][2] == "3" and rows[0][h] == "20 m / 11 m" and rows[0][v] == "80 m / 53 m"

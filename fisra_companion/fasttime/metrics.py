@@ -42,6 +42,8 @@ SEPARATION_KEYS = (
     "min_slant_equipped_m",
     "lowc",
     "lowc_equipped",
+    "cpa_horizontal_m",
+    "cpa_vertical_m",
 )
 
 
@@ -117,6 +119,15 @@ def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
     nmac_pair = (nmac_t & equipped).any(axis=0)  # (E, P): which pairs met
     lowc_eq = (lowc_t & equipped).any(axis=(0, 2))
     slant_eq = np.where(equipped, slant, big)
+    # The miss at the closest approach: the horizontal and vertical separation when the
+    # pairs with an aircraft that avoids (else all pairs) are closest in slant range.
+    closest = np.where(equipped.any(-1, keepdims=True), slant_eq, slant)  # (T, E, P)
+    n_enc = closest.shape[1]
+    cpa_h = cpa_v = np.full(n_enc, big)  # None in the results: no pair to approach
+    if closest.shape[2]:
+        flat = closest.transpose(1, 0, 2).reshape(n_enc, -1).argmin(-1)
+        t_cpa, p_cpa = np.unravel_index(flat, closest[:, 0].shape)
+        cpa_h, cpa_v = h[t_cpa, np.arange(n_enc), p_cpa], v[t_cpa, np.arange(n_enc), p_cpa]
     lengths = path_lengths(run)
     # Only within each scenario's own duration: a batch flies its longest, and what
     # happens after a scenario's end must not depend on which batch it was in.
@@ -150,6 +161,8 @@ def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
                     ids[a] for a in range(k) if (nmac_pair[e] & ((i == a) | (j == a))).any()
                 ],
                 "min_slant_equipped_m": _finite(slant_eq[:, e].min()),
+                "cpa_horizontal_m": _finite(cpa_h[e]),
+                "cpa_vertical_m": _finite(cpa_v[e]),
                 "lowc": bool(lowc[e]),
                 "lowc_equipped": bool(lowc_eq[e]),
                 "alerted": {i: bool(a) for i, a in zip(ids, alert, strict=True)},

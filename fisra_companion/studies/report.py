@@ -109,6 +109,10 @@ class Summary:
     # Avoiding time [s] summed over the aircraft, by what set the command (DECIDERS);
     # empty for results files of versions that did not record it.
     deciding_s: tuple[float, ...] = ()
+    # The miss at the closest approach [m] of each encounter in which an aircraft
+    # avoided (a resolution): horizontal and vertical, at the least slant range.
+    cpa_horizontal_m: tuple[float, ...] = ()
+    cpa_vertical_m: tuple[float, ...] = ()
 
     @property
     def decider_shares(self) -> tuple[float, ...]:
@@ -142,6 +146,10 @@ class Summary:
 
     def extra_path(self, q: float) -> float:
         return float(np.percentile(self.extra_path_pct, q)) if self.extra_path_pct else math.nan
+
+    @property
+    def resolutions(self) -> int:
+        return len(self.cpa_horizontal_m)
 
 
 def summarise(results: list[dict]) -> Summary:
@@ -177,7 +185,16 @@ def summarise(results: list[dict]) -> Summary:
         lowc=sum(bool(r.get("lowc_equipped")) for r in results),
         lowc_without=sum(bool(r["baseline"].get("lowc_equipped")) for r in results),
         deciding_s=tuple(float(t) for t in decided) if recorded else (),
+        **_misses(results),
     )
+
+
+def _misses(results: list[dict]) -> dict[str, tuple[float, ...]]:
+    """``Summary``'s misses at the closest approach, over the resolutions (files of
+    versions that did not record them give none)."""
+    resolved = [r for r in results if any(r["alerted"].values()) and "cpa_vertical_m" in r]
+    return {k: tuple(float(r[k]) for r in resolved if r[k] is not None)
+            for k in ("cpa_horizontal_m", "cpa_vertical_m")}  # fmt: skip
 
 
 SENSING = (
@@ -342,6 +359,33 @@ def breakdown_table(by_logic: dict[str, list[dict]], by: int) -> tuple[list[str]
     return head, rows
 
 
+def resolution_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list[str]]]:
+    """What a user judges a resolution by, per logic, all encounters and then by what
+    shows the intruders: the well-clear ratio, the miss at the closest approach
+    (median and 5th percentile over the resolutions), the time avoiding and the path."""
+    head = ["logic", "what shows the intruders", "resolutions", "LoWC ratio (LoWC / without)",
+            "miss at CPA, horizontal: median / p5", "vertical: median / p5",
+            "time avoiding (mean)", "extra path median"]  # fmt: skip
+    rows = []
+    for label, results in by_logic.items():
+        if label == "none":
+            continue
+        groups = {"all": summarise(results), **breakdown(results, 2)}
+        for k, s in groups.items():
+            rows.append([label, k, str(s.resolutions),
+                         f"{_num(s.lowc_ratio)} ({s.lowc} / {s.lowc_without})",
+                         _quantiles(s.cpa_horizontal_m), _quantiles(s.cpa_vertical_m),
+                         f"{np.mean(s.time_avoiding_s):.1f} s" if s.time_avoiding_s else "n/a",
+                         f"{s.extra_path(50):.2f} %" if s.extra_path_pct else "n/a"])  # fmt: skip
+    return head, rows
+
+
+def _quantiles(miss: tuple[float, ...]) -> str:
+    if not miss:
+        return "n/a"
+    return f"{np.percentile(miss, 50):.0f} m / {np.percentile(miss, 5):.0f} m"
+
+
 def _cell(s: Summary) -> str:
     """NMACs / conflicts (risk ratio [95 % Wilson]), and how many of the NMACs were
     unalerted, lost but avoidable, and unavoidable with this sensor."""
@@ -445,6 +489,10 @@ def write(
             "NMACs / conflicts (risk ratio) by what shows the intruders",
             breakdown_table(by_logic, 2),
         ),
+        (
+            "Resolutions: well clear, the miss at the closest approach, time and path",
+            resolution_table(by_logic),
+        ),
     ]
     note = (
         "A conflict is an encounter with an NMAC (500 ft horizontally and 100 ft "
@@ -456,7 +504,9 @@ def write(
         "and their combinations) from one decision period after the sensors first showed "
         "the intruder keeps clear of it, and unavoidable with this sensor otherwise. LoWC: "
         "inside 2000 ft and 250 ft at once (ASTM F3442). Extra path is per aircraft that "
-        "manoeuvred."
+        "manoeuvred. A resolution is an encounter in which an aircraft avoided; its miss "
+        "at the closest approach is the horizontal and vertical separation when the pairs "
+        "with an aircraft that avoids are closest in slant range."
     )
     md = [f"# {title}", "", note, ""]
     body = [f"<h1>{html.escape(title)}</h1>", f"<p>{html.escape(note)}</p>"]
