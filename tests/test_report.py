@@ -195,3 +195,7 @@ def test_the_miss_at_the_closest_approach_over_the_resolutions():
     assert [r[1] for r in rows] == ["all", "ADS-B, no intruder avoids"]
     h, v = head.index("miss at CPA, horizontal: median / p5"), head.index("vertical: median / p5")
     assert rows[0][2] == "3" and rows[0][h] == "20 m / 11 m" and rows[0][v] == "80 m / 53 m"
+    # A file of a version that did not record the misses: its resolutions count, n/a.
+    old = result("old", False, True, alerted=True)
+    _, rows = report.resolution_table({"old": [old]})
+    assert rows[0][2] == "1" and rows[0][h] == rows[0][v] == "n/a"

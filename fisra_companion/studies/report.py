@@ -111,6 +111,7 @@ class Summary:
     deciding_s: tuple[float, ...] = ()
     # The miss at the closest approach [m] of each encounter in which an aircraft
     # avoided (a resolution): horizontal and vertical, at the least slant range.
+    resolutions: int = 0
     cpa_horizontal_m: tuple[float, ...] = ()
     cpa_vertical_m: tuple[float, ...] = ()
 
@@ -146,10 +147,6 @@ class Summary:
 
     def extra_path(self, q: float) -> float:
         return float(np.percentile(self.extra_path_pct, q)) if self.extra_path_pct else math.nan
-
-    @property
-    def resolutions(self) -> int:
-        return len(self.cpa_horizontal_m)
 
 
 def summarise(results: list[dict]) -> Summary:
@@ -189,12 +186,13 @@ def summarise(results: list[dict]) -> Summary:
     )
 
 
-def _misses(results: list[dict]) -> dict[str, tuple[float, ...]]:
-    """``Summary``'s misses at the closest approach, over the resolutions (files of
-    versions that did not record them give none)."""
-    resolved = [r for r in results if any(r["alerted"].values()) and "cpa_vertical_m" in r]
-    return {k: tuple(float(r[k]) for r in resolved if r[k] is not None)
-            for k in ("cpa_horizontal_m", "cpa_vertical_m")}  # fmt: skip
+def _misses(results: list[dict]) -> dict:
+    """``Summary``'s resolutions and their misses at the closest approach (files of
+    versions that did not record the misses give none)."""
+    resolved = [r for r in results if any(r["alerted"].values())]
+    misses = {k: tuple(float(r[k]) for r in resolved if r.get(k) is not None)
+              for k in ("cpa_horizontal_m", "cpa_vertical_m")}  # fmt: skip
+    return {"resolutions": len(resolved), **misses}
 
 
 SENSING = (
