@@ -117,8 +117,8 @@ def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps, offset_mps=
     ``offset_mps``: where the decision reasons over the ground (``core.wind``), its
     speeds are ground speeds, this much above the airspeeds. The climb comes out of
     the airspeed, the wind adds the offset to what is left: a UAV at 16 m/s in a
-    7 m/s headwind, climbing at 8 m/s, covers 13.9 - 7 = 6.9 m/s over the ground, not
-    the 4.1 m/s of a 9 m/s "airspeed". 0 (calm) is the plain split."""
+    7 m/s headwind, climbing at 4 m/s, covers 15.5 - 7 = 8.5 m/s over the ground, not
+    the 8.1 m/s of a 9 m/s "airspeed". 0 (calm) is the plain split."""
     air = np.maximum(cmd.va_c - offset_mps, 0.0)
     climb = np.clip(k_h * (cmd.h_c - own_h), -climb_max_mps, climb_max_mps)
     climb = np.clip(climb, -air, air)
