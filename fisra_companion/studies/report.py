@@ -109,8 +109,8 @@ class Summary:
     # Avoiding time [s] summed over the aircraft, by what set the command (DECIDERS);
     # empty for results files of versions that did not record it.
     deciding_s: tuple[float, ...] = ()
-    # The miss at the closest approach [m] of each encounter in which an aircraft
-    # avoided (a resolution): horizontal and vertical, at the least slant range.
+    # Encounters in which an aircraft avoided (resolutions), and the miss at the
+    # closest approach [m] of each: horizontal and vertical, at the least slant range.
     resolutions: int = 0
     cpa_horizontal_m: tuple[float, ...] = ()
     cpa_vertical_m: tuple[float, ...] = ()
@@ -147,6 +147,13 @@ class Summary:
 
     def extra_path(self, q: float) -> float:
         return float(np.percentile(self.extra_path_pct, q)) if self.extra_path_pct else math.nan
+
+    def extra_path_text(self, q: float) -> str:
+        return f"{self.extra_path(q):.2f} %" if self.extra_path_pct else "n/a"
+
+    @property
+    def time_avoiding_text(self) -> str:
+        return f"{np.mean(self.time_avoiding_s):.1f} s" if self.time_avoiding_s else "n/a"
 
 
 def summarise(results: list[dict]) -> Summary:
@@ -333,9 +340,9 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
                 f"{s.false_alerts} / {s.non_conflicts} ({_pct(s.alert_rate)})"
                 if s.non_conflicts
                 else "n/a (no non-conflicts)",
-                f"{s.extra_path(50):.2f} %" if s.extra_path_pct else "n/a",
-                f"{s.extra_path(95):.2f} %" if s.extra_path_pct else "n/a",
-                f"{np.mean(s.time_avoiding_s):.1f} s" if s.time_avoiding_s else "n/a",
+                s.extra_path_text(50),
+                s.extra_path_text(95),
+                s.time_avoiding_text,
                 " / ".join(f"{100 * x:.0f}" for x in s.decider_shares) + " %"
                 if s.decider_shares
                 else "n/a",
@@ -373,8 +380,7 @@ def resolution_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[l
             rows.append([label, k, str(s.resolutions),
                          f"{_num(s.lowc_ratio)} ({s.lowc} / {s.lowc_without})",
                          _quantiles(s.cpa_horizontal_m), _quantiles(s.cpa_vertical_m),
-                         f"{np.mean(s.time_avoiding_s):.1f} s" if s.time_avoiding_s else "n/a",
-                         f"{s.extra_path(50):.2f} %" if s.extra_path_pct else "n/a"])  # fmt: skip
+                         s.time_avoiding_text, s.extra_path_text(50)])  # fmt: skip
     return head, rows
 
 
