@@ -29,11 +29,13 @@ def _floats(flag: str, text: str, low: float, high: float) -> tuple[float, ...]:
     return values
 
 
-def _radar(config: str | None):
-    """The radar of a fisra-companion config file (its radar_* keys), as the service reads it."""
+def _from_config(config: str | None) -> dict:
+    """What fast time takes of a fisra-companion config file, as the service reads
+    it: the radar (its radar_* keys) and the well-clear layer (well_clear*)."""
     from fisra_companion.service.config import load_config
 
-    return load_config(config).radar
+    cfg = load_config(config)
+    return {"radar": cfg.radar, "well_clear": cfg.well_clear_config}
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
@@ -46,9 +48,9 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
                        _floats("--azimuths", args.azimuths, 1.0, 180.0),
                        _floats("--elevations", args.elevations, 1.0, 90.0))  # fmt: skip
     names = args.logic or ["fis"]
-    radar = _radar(args.config)
+    extra = _from_config(args.config)
     logics = [replace(evaluate.resolve_logic(n, args.fis if n == "fis" else None,
-                                             args.escape if n == "fis" else None), radar=radar)
+                                             args.escape if n == "fis" else None), **extra)
               for n in names]  # fmt: skip
     if len({lg.label for lg in logics}) != len(logics):
         raise UsageError("--logic: each logic once")
@@ -67,7 +69,9 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from fisra_companion.fasttime.distributed import dask_client
 
     name = "none" if args.no_avoidance else (args.logic or "fis")
-    logic = replace(evaluate.resolve_logic(name, args.fis, args.escape), radar=_radar(args.config))
+    logic = replace(
+        evaluate.resolve_logic(name, args.fis, args.escape), **_from_config(args.config)
+    )
     with dask_client(args.workers, args.dask) as client:
         # A missing file is left to the scenario loader's one-line error.
         paths = expand_folders(args.scenarios, "*.yaml")
@@ -191,7 +195,8 @@ def build_parser() -> Parser:
                    help="the FIS's vertical escape (default vertical; none: the FIS alone)")  # fmt: skip
     e.add_argument("--json", metavar="OUT", help="write the results JSON here (default stdout)")
     e.add_argument("--config", metavar="FILE",
-                   help="a fisra-companion config whose radar_* keys describe the radar (docs/config.md)")  # fmt: skip
+                   help="a fisra-companion config whose radar_* keys describe the radar and whose "
+                        "well_clear* keys the well-clear layer (docs/config.md)")  # fmt: skip
     add_aircraft_option(e)
     e.add_argument("--trajectories", metavar="DIR", help="write <scenario>.csv per scenario")
     e.add_argument("--seed", type=int, default=0, help="seed of the sensor noise (default 0)")

@@ -37,12 +37,12 @@ def vertical(
     return vertical_command(desired, own_h, sense, floor_m)
 
 
-def vertical_command(desired: Command, own_h, sense, floor_m=-np.inf) -> Command:
+def vertical_command(desired: Command, own_h, sense, floor_m=-np.inf,
+                     step_m: float = VERTICAL_STEP_M) -> Command:  # fmt: skip
     """The vertical RA of ``sense`` (+1 climb, -1 descend) on the desired heading and
-    speed; a descent stops at ``floor_m`` [m] (the ownship's ``min_alt_m``)."""
-    return Command(
-        desired.psi_c, np.maximum(own_h + sense * VERTICAL_STEP_M, floor_m), desired.va_c
-    )
+    speed: ``step_m`` from ``own_h`` [m]; a descent stops at ``floor_m`` [m] (the
+    ownship's ``min_alt_m``)."""
+    return Command(desired.psi_c, np.maximum(own_h + sense * step_m, floor_m), desired.va_c)
 
 
 # Normalised predicted misses closer than this: no clear winner, coordinate. 0.02 is

@@ -105,6 +105,14 @@ def with_hypotheses(own_pos, own_vel, int_pos, int_vel, rate, seen):
     return _columns(int_pos, ghost), _columns(int_vel, vel), _columns(seen, ok)
 
 
+def column_times(k: int, hypotheses: bool) -> np.ndarray:
+    """(K (1 + H),) or (K,): how long each column's intruder turns before it flies
+    the straight line the decision sees [s]: 0 for the intruders themselves, t of
+    ``TIMES_S`` for their ghosts. Before that time a ghost's line is fictitious."""
+    times = np.r_[0.0, TIMES_S] if hypotheses else np.zeros(1)
+    return np.repeat(times, k)
+
+
 def _columns(now: np.ndarray, hyp: np.ndarray) -> np.ndarray:
     """(N, K, ...) and (H, N, K, ...) -> (N, (1 + H) K, ...), column h K + k."""
     return np.concatenate([now[None], hyp]).swapaxes(0, 1).reshape(now.shape[0], -1, *now.shape[2:])

@@ -22,9 +22,9 @@ from dataclasses import fields, is_dataclass, replace
 
 import numpy as np
 
-from fisra_companion.core import turns
-from fisra_companion.core.detection import detector
-from fisra_companion.core.dynamics import Command, Gains, Limits, State
+from fisra_companion.core import turns, wellclear
+from fisra_companion.core.detection import Volume, detector
+from fisra_companion.core.dynamics import COMMAND_FIELDS, Command, Gains, Limits, State
 from fisra_companion.core.geometry import relative
 from fisra_companion.core.resolution import command_velocity, flyable_climb
 from fisra_companion.core.wind import ground_frame
@@ -32,7 +32,7 @@ from fisra_companion.decision.candidates import baseline_candidates, fis_candida
 from fisra_companion.decision.config import AvoidanceConfig, Decision
 from fisra_companion.decision.escape import urgent_escape, vertical_escape
 from fisra_companion.decision.state import ResolutionState
-from fisra_companion.decision.threats import Situation, choose, threat_pairs
+from fisra_companion.decision.threats import Situation, choose, resolved, threat_pairs
 from fisra_companion.fis import FIS
 
 
@@ -118,21 +118,74 @@ class Avoidance:
         dz = np.abs(desired.h_c - own.h)  # the desired climb levels off there
         ra = threat_pairs(level, self.state.avoiding, equipped, own_pos, desired_vel, dz, int_pos,
                           int_vel, self.detector.ra)  # fmt: skip
-        threatened = ra.any(-1)
+        wc_level, wc = self._well_clear(own_pos, own_vel, desired_vel, dz, equipped, int_pos,
+                                        int_vel, seen, turns.column_times(k, ghosts))  # fmt: skip
+        collision = ra.any(-1)
+        wc &= ~collision[:, None]  # an RA is collision avoidance's: it takes over
+        threatened = collision | wc.any(-1)
         chosen = np.full(own.p_n.shape, -1)
         raw = desired
         if threatened.any():
             sit = Situation(own, own_pos, rel, ra, seen, desired, dh_target_m, limits, int_pos,
                             int_vel, fis_lane, offset)  # fmt: skip
-            raw, chosen = self._resolve(sit)
-        out = self.state.step(threatened, raw, desired, limits)
+            if collision.any():
+                raw, chosen = self._resolve(sit, self.detector.ra)
+            if wc.any():
+                w = wc.any(-1)
+                wc_raw, wc_chosen = self._resolve(replace(sit, ra=wc), self.cfg.well_clear.volume)
+                raw = Command(*(np.where(w, getattr(wc_raw, f), getattr(raw, f))
+                                for f in COMMAND_FIELDS))  # fmt: skip
+                chosen = np.where(w, wc_chosen, chosen)
+        out = self.state.step(threatened, raw, desired, limits, collision)
         if ghosts:  # a hypothesis speaks for its intruder
             level, chosen = turns.fold(level, k), np.where(chosen >= 0, chosen % k, -1)
-        return Decision(out, self.state.avoiding.copy(), level, chosen, self.state.decider())
+            wc_level = turns.fold(wc_level, k)
+        return Decision(out, self.state.avoiding.copy(), level, chosen, self.state.decider(),
+                        wc_level.astype(np.int8), self.state.layer())  # fmt: skip
 
-    def _resolve(self, sit: Situation) -> tuple[Command, np.ndarray]:
-        """The raw resolution per ownship (N,) and the threat it answers (-1 none)."""
-        vol, k_h, floor = self.detector.ra, self.gains.k_h, self.cfg.min_alt_m
+    def _well_clear(self, own_pos, own_vel, desired_vel, dz, equipped, int_pos, int_vel,
+                    seen, from_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+        """The well-clear alert level per pair (N, K'), and the pairs the layer
+        resolves this cycle (N, K'): those at corrective level, and while avoiding those
+        whose desired command would still alert preventively, until resolved against
+        the well-clear volume (as an RA is held, ``threats.threat_pairs``). ``from_s``
+        (K',): when each column's line begins to count (``turns.column_times``)."""
+        wcfg = self.cfg.well_clear
+        if not (wcfg.enabled and self.cfg.logic == "fis" and self.cfg.escape == "vertical"):
+            return np.zeros(seen.shape, np.int8), np.zeros(seen.shape, bool)
+        wc_level = np.where(seen, wellclear.level(own_pos[:, None], own_vel[:, None], int_pos,
+                                                  int_vel, wcfg, from_s), 0)  # fmt: skip
+        # An intruder that turns alerts correctively only where every hypothesis of its
+        # turn agrees, and a hypothesis alone preventively: aircraft turning at the end
+        # of their leg, 1.5 km away, alerted 18 of the 5,000 set's 546 non-conflicts.
+        # The hypotheses still count in the resolution, and in the RA.
+        k = int((from_s == 0).sum())
+        if k < from_s.size:
+            every = np.where(seen, wc_level, wellclear.CORRECTIVE).reshape(seen.shape[0], -1, k)
+            wc_level[:, :k] = np.minimum(wc_level[:, :k], every.min(1))
+            wc_level[:, k:] = np.minimum(wc_level[:, k:], wellclear.PREVENTIVE)
+        holding = self.state.avoiding[:, None] & seen
+        r, c = np.nonzero(holding)
+        holding[r, c] = wellclear.time_to_loss(own_pos[r], desired_vel[r], int_pos[r, c],
+                                               int_vel[r, c], wcfg.dthr_m, wcfg.preventive_zthr_m,
+                                               wcfg.tthr_s, from_s[c]) <= wcfg.alert_s  # fmt: skip
+        alert = (wc_level == wellclear.CORRECTIVE) | holding
+        pairs = alert & equipped[:, None]
+        r, c = np.nonzero(pairs)
+        # Held until the pair passes its closest approach, not only until the desired
+        # command would keep well clear: returned to its level early, the UAV met the
+        # dark aircraft converging on the same point (14 NMACs on the 5,000 set).
+        d = int_pos[r, c] - own_pos[r]
+        opening = (d[:, :2] * (int_vel[r, c] - desired_vel[r])[:, :2]).sum(-1) > 0
+        pairs[r, c] = ~(opening & resolved(own_pos[r], desired_vel[r], int_pos[r, c],
+                                           int_vel[r, c], wcfg.volume, dz[r]))  # fmt: skip
+        return wc_level, pairs
+
+    def _resolve(self, sit: Situation, vol: Volume) -> tuple[Command, np.ndarray]:
+        """The raw resolution per ownship (N,) and the threat it answers (-1 none),
+        judged against ``vol``: the RA's, or the well clear's (no urgent escape: that
+        is collision avoidance's, when time is short)."""
+        k_h, floor = self.gains.k_h, self.cfg.min_alt_m
         if self.cfg.logic == "geometric":
             return geometric(sit, vol, k_h, floor)
         rows, cols = np.nonzero(sit.ra)
@@ -143,11 +196,15 @@ class Avoidance:
         raw, chosen = choose(sit, cand, self.cfg.multi_threat, vol, k_h, floor)
         if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
             st, r = self.state, np.nonzero(sit.ra.any(-1))[0]
+            collision = vol == self.detector.ra
             raw, st.escape_sense[r], st.escape_turn[r] = vertical_escape(
-                sit, raw, chosen, st.escape_sense, st.escape_turn, vol, k_h, floor
-            )
-            raw, st.urgent_turn[r], st.urgent_heading[r], st.escape_sense[r] = urgent_escape(
-                sit, raw, chosen, st.escape_sense, st.urgent_turn, st.urgent_heading, vol, k_h, floor)  # fmt: skip
+                sit, raw, chosen, st.escape_sense, st.escape_turn, vol, k_h, floor,
+                None if collision else self.cfg.well_clear.step_m)  # fmt: skip
+            if collision:
+                raw, st.urgent_turn[r], st.urgent_heading[r], st.escape_sense[r] = urgent_escape(
+                    sit, raw, chosen, st.escape_sense, st.urgent_turn, st.urgent_heading, vol, k_h, floor)  # fmt: skip
+            else:  # an urgent escape ends with its RA
+                st.urgent_turn[r] = 0.0
         return raw, np.where(sit.ra.any(-1), chosen, -1)
 
 

@@ -8,6 +8,7 @@ import numpy as np
 
 from fisra_companion.core.dynamics import COMMAND_FIELDS, Command
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
+from fisra_companion.core.wellclear import WellClear
 
 ESCAPES = ("vertical", "none")
 
@@ -31,6 +32,8 @@ class AvoidanceConfig:
     )
     radar: RadarConfig = field(default_factory=RadarConfig)
     adsb: AdsbConfig = field(default_factory=AdsbConfig)
+    # The well-clear layer in front of the RA (core.wellclear), for ``logic: fis``.
+    well_clear: WellClear = field(default_factory=WellClear)
 
 
 # What set the command of an ownship that avoids (``Decision.decider``, 1-based; 0 is
@@ -43,16 +46,22 @@ DECIDERS = (
 )
 
 
+# Which layer an ownship that avoids answers (``Decision.layer``, 1-based; 0 none):
+LAYERS = ("well-clear", "collision")  # the corrective well-clear alert's; the RA's
+
+
 @dataclass
 class Decision:
     command: Command  # what to fly, (N,)
     avoiding: np.ndarray  # (N,) bool
-    level: np.ndarray  # (N, K) alert level per intruder
+    level: np.ndarray  # (N, K) alert level per intruder (core.detection: TA, RA)
     threat: np.ndarray  # (N,) index of the threat whose command is flown, -1 none
     decider: np.ndarray  # (N,) int8: 1 + the DECIDERS index of what set the command, 0 none
+    well_clear: np.ndarray  # (N, K) int8 well-clear alert level (core.wellclear)
+    layer: np.ndarray  # (N,) int8: 1 + the LAYERS index of what it avoids for, 0 none
 
     def take(self, index: np.ndarray) -> Decision:
         """The decision of the ownships at ``index``: row k is row ``index[k]``."""
         cmd = Command(*(getattr(self.command, f)[index] for f in COMMAND_FIELDS))
         return Decision(cmd, self.avoiding[index], self.level[index], self.threat[index],
-                        self.decider[index])  # fmt: skip
+                        self.decider[index], self.well_clear[index], self.layer[index])  # fmt: skip

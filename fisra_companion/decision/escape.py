@@ -49,16 +49,26 @@ URGENT_BELOW = 0.3
 # 300 recorded encounters the median extra path went 6.2 % -> 1.1 % with no NMAC
 # more (docs/evaluation.md, release 16).
 TURN_BETTER_BY = 0.1
+# In the well-clear layer a turn must buy more: 610 m of horizontal miss costs a
+# long detour, 76 m of height little path (docs/avoidance.md, the well-clear layer).
+WC_TURN_BETTER_BY = 0.5
 TURN_AWAY_RAD = np.pi / 2  # the urgent escape's turn, from the heading flown [rad]
 
 
 def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense: np.ndarray,
-                    held_turn: np.ndarray, ra: Volume, k_h: float,
-                    floor_m: float) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
+                    held_turn: np.ndarray, ra: Volume, k_h: float, floor_m: float,
+                    wc_step_m: float | None = None) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
     """The command with the escape where it applies, (N,), and each threatened
     ownship's escape sense (+1 climb, -1 descend, 0 none) and whether the escape
     keeps the FIS's turn (1, else 0), indexed like ``np.nonzero(sit.ra.any(-1))``.
-    ``held_sense`` and ``held_turn`` (N,) are those held so far."""
+    ``held_sense`` and ``held_turn`` (N,) are those held so far.
+
+    ``wc_step_m``: the well-clear layer's resolution (``ra`` is then the well-clear
+    volume), vertical first and bounded: a climb or descent that levels off this far
+    from the desired height [m], on the desired course, flown wherever it is
+    predicted to keep well clear; the FIS's turn is kept only where it is better by
+    WC_TURN_BETTER_BY. None: the RA's escape."""
+    well_clear = wc_step_m is not None
     r = np.nonzero(sit.ra.any(-1))[0]
     c = chosen[r]
     held = held_sense[r]
@@ -70,7 +80,10 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     # are made opposite below.
     wanted = Command(fis.psi_c, sit.desired.h_c[r], fis.va_c)
     plain = Command(sit.desired.psi_c[r], sit.desired.h_c[r], sit.desired.va_c[r])
-    senses = [baselines.vertical_command(cmd, h, s, floor_m) for cmd in (wanted, plain)
+    # The RA climbs on from where it is; the well-clear layer to a height it holds.
+    base_h = wanted.h_c if well_clear else h
+    step = wc_step_m if well_clear else baselines.VERTICAL_STEP_M
+    senses = [baselines.vertical_command(cmd, base_h, s, floor_m, step) for cmd in (wanted, plain)
               for s in (1.0, -1.0)]  # fmt: skip
     fis_miss, up, down, plain_up, plain_down = worst_misses(sit, r, [fis, *senses], ra, k_h,
                                                             floor_m)  # fmt: skip
@@ -92,14 +105,16 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     sense = np.where(held == 0, onset, np.where(flip, -held, held))
     vert_miss = np.where(sense > 0, up, down)
     e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
+    plain_miss = np.where(sense > 0, plain_up, plain_down)
+    if well_clear:
+        e |= plain_miss >= ESCAPE_BELOW
     # Once kept, the turn is held: chosen anew each cycle, the heading commanded
     # switched between the FIS's and the desired one up to 26 times an encounter.
-    turn = (held_turn[r] > 0) | (
-        np.where(sense > 0, up - plain_up, down - plain_down) > TURN_BETTER_BY
-    )
+    better_by = WC_TURN_BETTER_BY if well_clear else TURN_BETTER_BY
+    turn = (held_turn[r] > 0) | (vert_miss - plain_miss > better_by)
     vert = baselines.vertical_command(
         Command(np.where(turn, wanted.psi_c, plain.psi_c), wanted.h_c,
-                np.where(turn, wanted.va_c, plain.va_c)), h, sense, floor_m)  # fmt: skip
+                np.where(turn, wanted.va_c, plain.va_c)), base_h, sense, floor_m, step)  # fmt: skip
     out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
     for f in COMMAND_FIELDS:
         getattr(out, f)[r] = np.where(e, getattr(vert, f), getattr(fis, f))

@@ -28,6 +28,8 @@ class ResolutionState:
         # The urgent escape's turn (+1 right, -1 left, 0 none) and heading [rad], held.
         self.urgent_turn = np.zeros(n)
         self.urgent_heading = np.zeros(n)
+        # 1 once an RA was answered in this avoidance: collision avoidance holds it.
+        self.collision = np.zeros(n)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
 
     # The per-ownship arrays, (N,) each; the rest are the parameters.
@@ -38,6 +40,7 @@ class ResolutionState:
         "escape_turn",
         "urgent_turn",
         "urgent_heading",
+        "collision",
     )
 
     def rows(self) -> list[np.ndarray]:
@@ -55,6 +58,11 @@ class ResolutionState:
                         np.where(self.escape_sense != 0, np.where(self.escape_turn > 0, 2, 3), 1))  # fmt: skip
         return np.where(self.avoiding, code, 0).astype(np.int8)
 
+    def layer(self) -> np.ndarray:
+        """(N,) int8: what each ownship avoids for (``config.LAYERS``, 1-based; 0 not
+        avoiding): collision avoidance from its first RA until clear, else well clear."""
+        return np.where(self.avoiding, np.where(self.collision > 0, 2, 1), 0).astype(np.int8)
+
     def take(self, index: np.ndarray) -> ResolutionState:
         """The state of the ownships at ``index``, a copy: row k is row ``index[k]``."""
         out = copy.copy(self)
@@ -63,15 +71,17 @@ class ResolutionState:
         out.filtered = Command(*(getattr(self.filtered, f)[index] for f in COMMAND_FIELDS))
         return out
 
-    def step(
-        self, threatened: np.ndarray, raw: Command, desired: Command, limits: Limits
-    ) -> Command:
+    def step(self, threatened: np.ndarray, raw: Command, desired: Command, limits: Limits,
+             collision: np.ndarray | None = None) -> Command:  # fmt: skip
         """Advance one decision period with ``threatened`` (N,) and the raw
         resolution ``raw``; the command to fly, (N,): the filtered resolution while
-        avoiding (never below ``min_alt_m``), else ``desired``; airspeed within limits."""
+        avoiding (never below ``min_alt_m``), else ``desired``; airspeed within limits.
+        ``collision`` (N,): where the threat is an RA's (default: every threat)."""
         onset = threatened & ~self.avoiding
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.dt_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.clear_s)
+        ra = threatened if collision is None else collision
+        self.collision = np.where(self.avoiding, np.maximum(self.collision, ra), 0.0)
         self.escape_sense = np.where(self.avoiding, self.escape_sense, 0.0)
         self.escape_turn = np.where(self.avoiding, self.escape_turn, 0.0)
         urgent = self.urgent_turn != 0  # full performance: no smoothing

@@ -19,6 +19,7 @@ import numpy as np
 
 from fisra_companion.core.detection import detector
 from fisra_companion.core.sensing import RadarConfig
+from fisra_companion.core.wellclear import WellClear
 from fisra_companion.decision.config import AvoidanceConfig
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime import metrics, simulate
@@ -89,11 +90,12 @@ class Logic:
     label: str = ""
     escape: str = AvoidanceConfig.escape
     radar: RadarConfig = RadarConfig()
+    well_clear: WellClear = WellClear()  # for ``fis`` with the vertical escape
 
     @property
     def config(self) -> AvoidanceConfig:
         if self.name == "fis":
-            return AvoidanceConfig(escape=self.escape, radar=self.radar)
+            return AvoidanceConfig(escape=self.escape, radar=self.radar, well_clear=self.well_clear)
         return AvoidanceConfig(logic=self.name if self.name != "none" else "fis", radar=self.radar)
 
     def factory(self, seed, config: Callable | None = None,

@@ -20,11 +20,12 @@ import numpy as np
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mav
 
+from fisra_companion.core import wellclear
 from fisra_companion.core.detection import RA
 from fisra_companion.core.dynamics import Command, Limits
 from fisra_companion.core.geo import geodetic_to_ned
 from fisra_companion.decision.avoidance import Avoidance
-from fisra_companion.decision.config import DECIDERS, AvoidanceConfig
+from fisra_companion.decision.config import DECIDERS, LAYERS, AvoidanceConfig
 from fisra_companion.fis import FIS
 from fisra_companion.formats.adsb import Report
 from fisra_companion.service.config import ServiceConfig
@@ -82,7 +83,8 @@ class Service:
         acfg = AvoidanceConfig(thresholds=cfg.thresholds, decision_period_s=1.0 / cfg.decision_rate_hz,
                                clear_s=cfg.clear_s, smoothing_s=cfg.smoothing_s,
                                min_alt_m=cfg.min_alt_m + cfg.min_alt_margin_m,
-                               track_timeout_s=cfg.track_timeout_s, escape=cfg.escape)  # fmt: skip
+                               track_timeout_s=cfg.track_timeout_s, escape=cfg.escape,
+                               well_clear=cfg.well_clear_config)  # fmt: skip
         self.avoidance = Avoidance(fis, 1, acfg)
         self.limits = Limits(
             v_min_mps=cfg.v_min_mps, v_max_mps=cfg.v_max_mps, climb_max_mps=cfg.climb_max_mps
@@ -92,6 +94,7 @@ class Service:
         self.next_decision_s = -math.inf
         self.avoiding = False
         self.deciders: list[str] = []  # what set the command during this RA, in turn (DECIDERS)
+        self.layer: str | None = None  # what this RA answers (LAYERS), None not avoiding
         self.telemetry_lost = False
         self.streams = Streams(self.send, lambda: self.target)
         self.stream_seen: dict[str, float] = {}
@@ -336,24 +339,35 @@ class Service:
                    "alt_m": round(float(d.command.h_c[0]), 1),
                    "airspeed_mps": round(float(d.command.va_c[0]), 2)}  # fmt: skip
         decider = DECIDERS[d.decider[0] - 1] if avoiding else None
+        layer = LAYERS[d.layer[0] - 1] if avoiding else None
         if avoiding != self.avoiding:
-            n = int((d.level[0] == RA).sum())
+            n = int(((d.level[0] == RA) | (d.well_clear[0] == wellclear.CORRECTIVE)).sum())
             if avoiding:
                 k = int(d.threat[0])
                 name = track_name(keys[k]) if k >= 0 else str(n)
                 self.deciders = [decider]
-                self.report("ra", f"RA: {name} ({n} threat(s))", mav.MAV_SEVERITY_ALERT,
+                why = "well clear" if layer == "well-clear" else f"{n} threat(s)"
+                self.report("ra", f"RA: {name} ({why})", mav.MAV_SEVERITY_ALERT,
                             threat=threat_id(keys[k]) if k >= 0 else None, command=command,
-                            decider=decider)  # fmt: skip
+                            decider=decider, layer=layer)  # fmt: skip
             else:
                 self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE, command=command,
-                            deciders=self.deciders)  # fmt: skip
+                            deciders=self.deciders, layer=self.layer)  # fmt: skip
             self.avoiding = avoiding
-        elif avoiding and decider != self.deciders[-1]:
+        elif avoiding and layer != self.layer:
+            # The well-clear resolution could not keep well clear: the RA takes over.
+            k = int(d.threat[0])
+            name = track_name(keys[k]) if k >= 0 else "?"
+            self.report("collision", f"RA: {name} (collision avoidance)", mav.MAV_SEVERITY_ALERT,
+                        threat=threat_id(keys[k]) if k >= 0 else None, command=command,
+                        decider=decider)  # fmt: skip
+        if avoiding and decider != self.deciders[-1]:
             # The log, not the GCS: the pilot needs the RA and its clear, not each hand-over.
             log.warning("RA: now decided by %s (%s)", decider, command)
             self.deciders.append(decider)
-        self.threat_reports.update(keys, pos, vel, d.level[0], own, self.advisory, now)
+        self.layer = layer
+        self.threat_reports.update(keys, pos, vel, d.level[0], own, self.advisory, now,
+                                   d.well_clear[0])  # fmt: skip
         res = Resolution(
             float(d.command.psi_c[0]), float(d.command.h_c[0]), float(d.command.va_c[0])
         )

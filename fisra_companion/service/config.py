@@ -10,6 +10,7 @@ from pathlib import Path
 from fisra_companion.core.detection import DETECTORS
 from fisra_companion.core.sensing import RadarConfig
 from fisra_companion.core.units import DEG
+from fisra_companion.core.wellclear import WellClear
 from fisra_companion.decision.config import ESCAPES
 from fisra_companion.formats.schema import Node, load_yaml
 from fisra_companion.service.receivers import parse_source
@@ -19,6 +20,10 @@ from fisra_companion.service.receivers import parse_source
 class ServiceConfig:
     thresholds: str = "paper"  # detection thresholds (fisra_companion.core.detection)
     escape: str = "vertical"  # vertical | none: the FIS's vertical escape (docs/avoidance.md)
+    # The well-clear layer (core.wellclear, docs/avoidance.md): ASTM F3442's 2000 ft and
+    # 250 ft, resolved from a corrective alert within well_clear_alert_s; false: RAs only.
+    well_clear: bool = True
+    well_clear_alert_s: float = 55.0
     decision_rate_hz: float = 10.0  # decision cycle, in vehicle time
     profile: str = "arduplane"  # arduplane | px4
     command_rate_hz: float = 5.0  # most commands per second per kind
@@ -70,6 +75,10 @@ class ServiceConfig:
     receivers: tuple[str, ...] = ()
     guided_mode: int = 15  # ArduPlane GUIDED
     px4_offboard_mode: int = 6 << 16  # PX4 custom mode (HEARTBEAT encoding): main mode OFFBOARD
+
+    @property
+    def well_clear_config(self) -> WellClear:
+        return WellClear(enabled=self.well_clear, alert_s=self.well_clear_alert_s)
 
     @cached_property  # read for every radar message: built once
     def radar(self) -> RadarConfig:

@@ -18,6 +18,7 @@ from pymavlink.dialects.v20 import ardupilotmega as mav
 
 from fisra_companion.core.detection import RA, TA
 from fisra_companion.core.geometry import relative
+from fisra_companion.core.wellclear import PREVENTIVE
 from fisra_companion.service.ownship import Ownship
 
 log = logging.getLogger("fisra_companion.service")
@@ -114,19 +115,30 @@ class Reporter:
 
 
 class ThreatReports:
-    """A TA event when a track reaches TA level, and a COLLISION message per track
-    at TA level or above, at most once a second each."""
+    """A ``preventive`` event when a track first alerts for well clear, a TA event
+    when it reaches TA level, and a COLLISION message per track at TA level or
+    above, at most once a second each."""
 
     def __init__(self, report: Callable, send: Callable):
         self.report, self.send = report, send
         self.last_collision_report: dict = {}
         self.last_levels: dict = {}
+        self.last_wc: dict = {}
 
-    def update(self, keys, pos, vel, levels, own: Ownship, advisory: bool, now: float) -> None:
+    def update(self, keys, pos, vel, levels, own: Ownship, advisory: bool, now: float,
+               wc_levels=None) -> None:  # fmt: skip
         """``keys`` (K,) track keys, ``pos``/``vel`` (1, K, 3) NED [m, m/s] and
-        ``levels`` (K,) their alert levels, against the ownship ``own``."""
+        ``levels`` (K,) their alert levels, ``wc_levels`` (K,) their well-clear alert
+        levels (``core.wellclear``), against the ownship ``own``."""
         if not keys:
             return
+        if wc_levels is not None:
+            prev_wc, self.last_wc = self.last_wc, {}
+            for key, wc in zip(keys, wc_levels, strict=True):
+                self.last_wc[key] = int(wc)
+                if wc >= PREVENTIVE and prev_wc.get(key, 0) < PREVENTIVE:
+                    self.report("preventive", f"WC: {track_name(key)} preventive",
+                                mav.MAV_SEVERITY_WARNING, threat=threat_id(key))  # fmt: skip
         own_pos, own_vel = own.position_ned(), np.array(own.vel_ned)
         rel = None
         # Only the live tracks' levels are kept, so churning addresses cannot grow memory.
