@@ -260,6 +260,27 @@ def test_hard_encounters_no_nmac(tmp_path, scenario, speedup):
         check=no_nmac_and_every_companion_resolved)  # fmt: skip
 
 
+def passes_well_clear(truth, events):
+    """No NMAC, an RA from every companion, and every pair passes at 250 ft vertical or
+    2000 ft horizontal at its closest approach (ASTM F3442's well clear, issue 37)."""
+    no_nmac_and_every_companion_resolved(truth, events)
+    ids = list(truth)
+    for i in range(len(ids)):
+        for j in range(i + 1, len(ids)):
+            h, v = metrics.track_separation(truth[ids[i]], truth[ids[j]])
+            k = int(np.argmin(np.hypot(h, v)))
+            assert not metrics.WELL_CLEAR.contains(h[k], v[k]), (ids[i], ids[j], h[k], v[k])
+
+
+# The library's head-ons (ADS-B, in a crosswind, and both on radar) and a recorded
+# track, on the fitted ArduPlane profile: the well-clear layer's margin over MAVLink.
+@pytest.mark.parametrize("scenario", ["adsb-head-on", "crosswind-head-on", "head-on",
+                                      "recorded/recorded-00000"])  # fmt: skip
+def test_arduplane_head_ons_pass_well_clear(tmp_path, scenario):
+    fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=10, sitl_args=("--aircraft", "arduplane"),
+        check=passes_well_clear)  # fmt: skip
+
+
 def test_a_manoeuvring_recorded_glider_on_the_arduplane_profile_ends_clear(tmp_path):
     """A real glider's circling track (configs/scenarios/recorded), flown over
     MAVLink in the SITL with the UAV answering as the fitted ArduPlane does."""

@@ -29,6 +29,10 @@ from fisra_companion.core.detection import Volume
 from fisra_companion.core.units import FT
 
 NONE, PREVENTIVE, CORRECTIVE = 0, 1, 2
+# ASTM F3442's small-UAS well clear, the "hockey puck" [m]: what the layer keeps, and
+# what ``fasttime.metrics`` counts a loss of.
+F3442_HORIZONTAL_M = 2000 * FT
+F3442_VERTICAL_M = 250 * FT
 LEVEL_NAMES = ("none", "preventive", "corrective")
 
 
@@ -37,8 +41,8 @@ class WellClear:
     """The well-clear layer's thresholds (SI; docs/config.md ``well_clear``)."""
 
     enabled: bool = True
-    dthr_m: float = 2000 * FT  # F3442's horizontal well clear
-    zthr_m: float = 250 * FT  # ... and vertical: the margin the layer aims for
+    dthr_m: float = F3442_HORIZONTAL_M
+    zthr_m: float = F3442_VERTICAL_M  # the vertical margin the layer aims for
     tthr_s: float = 15.0  # modified tau threshold, DAIDALUS DWC's TTHR
     preventive_zthr_m: float = 450 * FT  # the preventive alert's vertical threshold
     alert_s: float = 55.0  # alerting time of both alerts (DO-365's 55 s)

@@ -9,7 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fisra_companion.core.units import FT, NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
+from fisra_companion.core.units import NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
+from fisra_companion.core.wellclear import F3442_HORIZONTAL_M, F3442_VERTICAL_M
 from fisra_companion.decision.config import DECIDERS
 from fisra_companion.fasttime.simulate import Run
 
@@ -28,7 +29,7 @@ class Volume:
 
 NMAC = Volume(NMAC_HORIZONTAL_M, NMAC_VERTICAL_M)
 # The small-UAS well-clear volume, ASTM F3442's "hockey puck": 2000 ft, 250 ft.
-WELL_CLEAR = Volume(2000 * FT, 250 * FT)
+WELL_CLEAR = Volume(F3442_HORIZONTAL_M, F3442_VERTICAL_M)
 
 # The per-encounter keys that describe separation alone (the no-avoidance ``baseline``).
 SEPARATION_KEYS = (
