@@ -157,7 +157,8 @@ class Avoidance:
                                                   int_vel, wcfg, from_s), 0)  # fmt: skip
         # An intruder that turns alerts correctively only where every hypothesis of its
         # turn agrees, and a hypothesis alone preventively: aircraft turning at the end
-        # of their leg, 1.5 km away, alerted 14 of the 5,000 set's 546 non-conflicts (4 with these rules).
+        # of their leg, 1.5 km away, alerted 14 of the 5,000 set's 546 non-conflicts
+        # (4 with these rules).
         # The hypotheses still count in the resolution, and in the RA.
         k = int((from_s == 0).sum())
         if k < from_s.size:
