@@ -4,11 +4,14 @@ real ArduPlane's course and ground speed in an 8 m/s wind."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from conftest import DATA, SCENARIOS
 
 from fisra_companion.core import dynamics
+from fisra_companion.core.angles import wrap_pi
 from fisra_companion.core.dynamics import Command, Gains, Limits, State
 from fisra_companion.core.resolution import command_velocity
 from fisra_companion.core.sensing import AdsbConfig, RadarConfig
@@ -98,13 +101,19 @@ def test_the_generator_draws_wind_on_its_own_stream_and_keeps_its_conflicts(tmp_
     scs = [load_scenario(p) for p in windy]
     speeds = [s.wind.speed_mps for s in scs]
     assert min(speeds) >= 0.0 and max(speeds) <= 12.0 and np.std(speeds) > 2.0
-    # The same encounters: class, equipage and headings as in calm.
+    # The same encounters: class, equipage and courses as in calm, each aircraft
+    # started on the heading that holds its course in its wind (crabbing into it).
+    crabbed = 0
     for c, w in zip(calm, windy, strict=True):
         cd, wd = (load_scenario(p) for p in (c, w))
         assert cd.description == wd.description
-        assert [a.start_heading_rad for a in cd.aircraft] == [
-            a.start_heading_rad for a in wd.aircraft
-        ]
+        w_ne = wd.wind and wind_ne(wd.wind.speed_mps, wd.wind.from_deg)
+        for a, b in zip(cd.aircraft, wd.aircraft, strict=True):
+            want = generate.crab_heading(a.start_airspeed_mps, a.start_heading_rad, w_ne)
+            # The file rounds headings and airspeeds to 1e-3.
+            assert abs(wrap_pi(b.start_heading_rad - want)) < math.radians(0.01)
+            crabbed += abs(wrap_pi(b.start_heading_rad - a.start_heading_rad)) > math.radians(1)
+    assert crabbed > 10
     # Stretched along their courses, they still meet: nearly every one an NMAC unavoided.
     miss = {}
     for name, paths in (("calm", calm), ("windy", windy)):

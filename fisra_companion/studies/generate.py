@@ -170,10 +170,25 @@ def wind_stretch(v0: float, course: float, wind=None) -> float:
     then decays at the calm rate)."""
     if wind is None or not np.any(wind):
         return 1.0
-    u = np.array([math.cos(course), math.sin(course)])
-    along = float(np.dot(wind, u))
-    cross = float(wind[1] * u[0] - wind[0] * u[1])
+    along, cross = _along_cross(course, wind)
     return (math.sqrt(max(v0 * v0 - cross * cross, 0.0)) + along) / v0
+
+
+def crab_heading(v0: float, course: float, wind=None) -> float:
+    """The heading [rad] that holds ``course`` [rad] over the ground at airspeed ``v0``
+    [m/s] in ``wind`` (north, east) [m/s]: into the crosswind; ``course`` in calm. A
+    generated aircraft starts on it, as it would fly: started on its course, it
+    drifts while its guidance sets the crab, and its first seconds' straight line
+    predicted losses of well clear 800-1400 m wide of what it then flew."""
+    if wind is None or not np.any(wind):
+        return course
+    return course - math.asin(max(-1.0, min(1.0, _along_cross(course, wind)[1] / v0)))
+
+
+def _along_cross(course: float, wind) -> tuple[float, float]:
+    """``wind``'s components along ``course`` [rad] and to its right [m/s]."""
+    u = np.array([math.cos(course), math.sin(course)])
+    return float(np.dot(wind, u)), float(wind[1] * u[0] - wind[0] * u[1])
 
 
 def draw_wind(rng: np.random.Generator, max_mps: float) -> dict | None:
@@ -209,7 +224,7 @@ def _aircraft(
         "id": ident,
         "start": {"north_m": round(float(start[0]), 2), "east_m": round(float(start[1]), 2),
                   "alt_m": round(float(start_alt), 2), "airspeed_mps": round(v0, 3),
-                  "heading_deg": round(math.degrees(heading) % 360, 3)},
+                  "heading_deg": round(math.degrees(crab_heading(v0, heading, wind)) % 360, 3)},
         "target": {"north_m": round(float(target[0]), 2), "east_m": round(float(target[1]), 2),
                    "alt_m": round(float(target_alt if target_alt is not None else cpa_alt), 2)},
     }  # fmt: skip

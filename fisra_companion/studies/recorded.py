@@ -34,7 +34,13 @@ from fisra_companion.core.units import DEG
 from fisra_companion.core.wind import wind_ne
 from fisra_companion.formats.recordings import Recorded
 from fisra_companion.formats.scenario import FORMAT
-from fisra_companion.studies.generate import WIND_STREAM, _start_for, draw_wind, wind_stretch
+from fisra_companion.studies.generate import (
+    WIND_STREAM,
+    _start_for,
+    crab_heading,
+    draw_wind,
+    wind_stretch,
+)
 
 MAX_GAP_S = 20.0  # a longer silence splits a track [s]: a circling glider turns 180 deg in 20 s
 SMOOTH_S = 7.5  # 1-sigma of the offsets' Gaussian smoothing [s]: "about 15 s"
@@ -179,7 +185,8 @@ def encounter_doc(
             {"id": "uav",
              "start": {"north_m": round(float(start[0]), 2), "east_m": round(float(start[1]), 2),
                        "alt_m": UAV_HEIGHT_M, "airspeed_mps": UAV_SPEED_MPS,
-                       "heading_deg": round(math.degrees(bearing), 3)},
+                       "heading_deg": round(math.degrees(crab_heading(UAV_SPEED_MPS, bearing,
+                                                                      w_ne)), 3)},
              "target": {"north_m": round(float(target[0]), 2), "east_m": round(float(target[1]), 2),
                         "alt_m": UAV_HEIGHT_M},
              "sensors": ["radar", "adsb"]},
