@@ -15,7 +15,7 @@ import pytest
 from conftest import DATA, HANG_GUARD_S, SCENARIOS
 from mav import free_base_port, mav, mavutil, start, wait_bound
 
-from fisra_companion.decision.config import DECIDERS
+from fisra_companion.decision.config import DECIDERS, LAYERS
 from fisra_companion.fasttime import metrics
 from fisra_companion.formats import trajectory
 from fisra_companion.formats.scenario import load_scenario
@@ -262,8 +262,13 @@ def test_hard_encounters_no_nmac(tmp_path, scenario, speedup):
 
 def passes_well_clear(truth, events):
     """No NMAC, an RA from every companion, and every pair passes at 250 ft vertical or
-    2000 ft horizontal at its closest approach (ASTM F3442's well clear, issue 37)."""
+    2000 ft horizontal at its closest approach (ASTM F3442's well clear, issue 37).
+    Every resolution names its layer, and the aircraft is back on its mission after."""
     no_nmac_and_every_companion_resolved(truth, events)
+    for ev in events.values():
+        kinds = [e["event"] for e in ev]
+        assert all(e["layer"] in LAYERS for e in ev if e["event"] == "ra"), ev
+        assert "restored" in kinds[kinds.index("clear") :], kinds
     ids = list(truth)
     for i in range(len(ids)):
         for j in range(i + 1, len(ids)):
