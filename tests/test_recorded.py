@@ -170,3 +170,16 @@ def test_the_recorded_library_ends_without_an_nmac(tmp_path):
         assert len(results) == 12 and all(x["nmac"] == want for x in results), [
             (x["scenario"], x["min_slant_m"]) for x in results
         ]
+
+
+def test_training_refuses_a_recording_in_both_training_and_validation(tmp_path):
+    """Issue 36: no recording feeds two splits. Library encounters 00000 and 00003 are
+    both cut from oxford_cambridge; 00001 from munich, and paper-head-on from none."""
+    lib = SCENARIOS / "recorded"
+    assert recorded.source_recording(lib / "recorded-00001.yaml") == "munich.json.gz"
+    assert recorded.source_recording(SCENARIOS / "paper-head-on.yaml") is None
+    res = run_cli("fisra", "train", "--scenarios", lib / "recorded-00000.yaml", "--validation",
+                  lib / "recorded-00003.yaml", "--out", tmp_path / "x.yaml")  # fmt: skip
+    assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1, res.stderr
+    assert "oxford_cambridge.json.gz" in res.stderr and "one split" in res.stderr
+    assert not (tmp_path / "x.yaml").exists()

@@ -22,6 +22,13 @@ def scenario_files(items: list[str], what: str) -> list[Path]:
     return paths
 
 
+def _recordings(paths: list[Path]) -> set[str]:
+    """The recordings that ``fisra generate --from-recordings`` cut these from."""
+    from fisra_companion.studies.recorded import source_recording
+
+    return {r for p in paths if (r := source_recording(p)) is not None}
+
+
 def _train(args: argparse.Namespace) -> int:
     from deap import __version__ as deap_version
 
@@ -42,6 +49,11 @@ def _train(args: argparse.Namespace) -> int:
         raise UsageError(
             f"--validation shares {len(overlap)} files with --scenarios; keep them apart"
         )
+    shared = _recordings(train_paths) & _recordings(val_paths)
+    if shared:
+        raise UsageError(f"--validation and --scenarios have encounters cut from the same "
+                         f"recordings ({', '.join(sorted(shared))}); keep each recording in "
+                         f"one split")  # fmt: skip
     train_sc = [load_scenario(p) for p in train_paths]
     val_sc = [load_scenario(p) for p in val_paths]
     alone_paths = (

@@ -22,6 +22,7 @@ Pure but for ``generate``, which writes the files. The same seed gives the same 
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -198,6 +199,17 @@ def encounter_doc(
             f"from {Path(piece.source).name}\n")  # fmt: skip
     rows = np.column_stack([t, ned[:, 0], ned[:, 1], -ned[:, 2]])
     return doc | {"_note": note}, rows
+
+
+_SOURCE = re.compile(r"^# .* from (\S+)$")
+
+
+def source_recording(path: Path) -> str | None:
+    """The recording (file name) an encounter of ``generate`` was cut from, read from
+    its first line; None for any other scenario file."""
+    with open(path) as f:
+        m = _SOURCE.match(f.readline().rstrip("\n"))
+    return m.group(1) if m else None
 
 
 def generate(paths: list[str | Path], count: int, seed: int, out: Path, prefix: str = "rec",
