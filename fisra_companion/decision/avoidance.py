@@ -132,7 +132,8 @@ class Avoidance:
                 raw, chosen = self._resolve(sit, self.detector.ra)
             if wc.any():
                 w = wc.any(-1)
-                wc_raw, wc_chosen = self._resolve(replace(sit, ra=wc), self.cfg.well_clear.volume)
+                wcfg = self.cfg.well_clear
+                wc_raw, wc_chosen = self._resolve(replace(sit, ra=wc), wcfg.volume, wcfg.step_m)
                 raw = Command(*(np.where(w, getattr(wc_raw, f), getattr(raw, f))
                                 for f in COMMAND_FIELDS))  # fmt: skip
                 chosen = np.where(w, wc_chosen, chosen)
@@ -182,10 +183,12 @@ class Avoidance:
                                            int_vel[r, c], wcfg.volume, dz[r]))  # fmt: skip
         return wc_level, pairs
 
-    def _resolve(self, sit: Situation, vol: Volume) -> tuple[Command, np.ndarray]:
+    def _resolve(self, sit: Situation, vol: Volume,
+                 wc_step_m: float | None = None) -> tuple[Command, np.ndarray]:  # fmt: skip
         """The raw resolution per ownship (N,) and the threat it answers (-1 none),
-        judged against ``vol``: the RA's, or the well clear's (no urgent escape: that
-        is collision avoidance's, when time is short)."""
+        judged against ``vol``: the RA's, or with ``wc_step_m`` the well clear's (its
+        bounded step, ``vertical_escape``, and no urgent escape: that is collision
+        avoidance's, when time is short)."""
         k_h, floor = self.gains.k_h, self.cfg.min_alt_m
         if self.cfg.logic == "geometric":
             return geometric(sit, vol, k_h, floor)
@@ -197,11 +200,10 @@ class Avoidance:
         raw, chosen = choose(sit, cand, self.cfg.multi_threat, vol, k_h, floor)
         if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
             st, r = self.state, np.nonzero(sit.ra.any(-1))[0]
-            collision = vol == self.detector.ra
             raw, st.escape_sense[r], st.escape_turn[r] = vertical_escape(
-                sit, raw, chosen, st.escape_sense, st.escape_turn, vol, k_h, floor,
-                None if collision else self.cfg.well_clear.step_m)  # fmt: skip
-            if collision:
+                sit, raw, chosen, st.escape_sense, st.escape_turn, vol, k_h, floor, wc_step_m
+            )
+            if wc_step_m is None:
                 raw, st.urgent_turn[r], st.urgent_heading[r], st.escape_sense[r] = urgent_escape(
                     sit, raw, chosen, st.escape_sense, st.urgent_turn, st.urgent_heading, vol, k_h, floor)  # fmt: skip
             else:  # an urgent escape ends with its RA

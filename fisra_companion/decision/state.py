@@ -72,16 +72,15 @@ class ResolutionState:
         return out
 
     def step(self, threatened: np.ndarray, raw: Command, desired: Command, limits: Limits,
-             collision: np.ndarray | None = None) -> Command:  # fmt: skip
+             collision: np.ndarray) -> Command:  # fmt: skip
         """Advance one decision period with ``threatened`` (N,) and the raw
         resolution ``raw``; the command to fly, (N,): the filtered resolution while
         avoiding (never below ``min_alt_m``), else ``desired``; airspeed within limits.
-        ``collision`` (N,): where the threat is an RA's (default: every threat)."""
+        ``collision`` (N,): where the threat is an RA's."""
         onset = threatened & ~self.avoiding
         self.clear_timer = np.where(threatened, 0.0, self.clear_timer + self.dt_s)
         self.avoiding = (self.avoiding | threatened) & (self.clear_timer < self.clear_s)
-        ra = threatened if collision is None else collision
-        self.collision = np.where(self.avoiding, np.maximum(self.collision, ra), 0.0)
+        self.collision = np.where(self.avoiding, np.maximum(self.collision, collision), 0.0)
         self.escape_sense = np.where(self.avoiding, self.escape_sense, 0.0)
         self.escape_turn = np.where(self.avoiding, self.escape_turn, 0.0)
         urgent = self.urgent_turn != 0  # full performance: no smoothing

@@ -340,27 +340,25 @@ class Service:
                    "airspeed_mps": round(float(d.command.va_c[0]), 2)}  # fmt: skip
         decider = DECIDERS[d.decider[0] - 1] if avoiding else None
         layer = LAYERS[d.layer[0] - 1] if avoiding else None
+        k = int(d.threat[0])
+        threat = threat_id(keys[k]) if k >= 0 else None
         if avoiding != self.avoiding:
             n = int(((d.level[0] == RA) | (d.well_clear[0] == wellclear.CORRECTIVE)).sum())
             if avoiding:
-                k = int(d.threat[0])
                 name = track_name(keys[k]) if k >= 0 else str(n)
                 self.deciders = [decider]
                 why = "well clear" if layer == "well-clear" else f"{n} threat(s)"
-                self.report("ra", f"RA: {name} ({why})", mav.MAV_SEVERITY_ALERT,
-                            threat=threat_id(keys[k]) if k >= 0 else None, command=command,
-                            decider=decider, layer=layer)  # fmt: skip
+                self.report("ra", f"RA: {name} ({why})", mav.MAV_SEVERITY_ALERT, threat=threat,
+                            command=command, decider=decider, layer=layer)  # fmt: skip
             else:
                 self.report("clear", "clear of conflict", mav.MAV_SEVERITY_NOTICE, command=command,
                             deciders=self.deciders, layer=self.layer)  # fmt: skip
             self.avoiding = avoiding
         elif avoiding and layer != self.layer:
             # The well-clear resolution could not keep well clear: the RA takes over.
-            k = int(d.threat[0])
             name = track_name(keys[k]) if k >= 0 else "?"
             self.report("collision", f"RA: {name} (collision avoidance)", mav.MAV_SEVERITY_ALERT,
-                        threat=threat_id(keys[k]) if k >= 0 else None, command=command,
-                        decider=decider)  # fmt: skip
+                        threat=threat, command=command, decider=decider)  # fmt: skip
         if avoiding and decider != self.deciders[-1]:
             # The log, not the GCS: the pilot needs the RA and its clear, not each hand-over.
             log.warning("RA: now decided by %s (%s)", decider, command)
