@@ -35,6 +35,12 @@ from fisra_companion.decision.state import ResolutionState
 from fisra_companion.decision.threats import Situation, choose, resolved, threat_pairs
 from fisra_companion.fis import FIS
 
+# A well-clear resolution holds while returning would lose well clear within the
+# alerting time and this much more [s]: hysteresis, as DAIDALUS's alerting has. The
+# prediction moves by a tenth of a second a cycle with speed and track noise, and
+# at the alerting time's edge the resolution started and stopped with it.
+HOLD_MARGIN_S = 5.0
+
 
 class Avoidance:
     """Stateful decision logic for N ownships. ``fis`` may carry per-lane
@@ -118,8 +124,13 @@ class Avoidance:
         dz = np.abs(desired.h_c - own.h)  # the desired climb levels off there
         ra = threat_pairs(level, self.state.avoiding, equipped, own_pos, desired_vel, dz, int_pos,
                           int_vel, self.detector.ra)  # fmt: skip
-        wc_level, wc = self._well_clear(own_pos, own_vel, desired_vel, dz, equipped, int_pos,
-                                        int_vel, seen, turns.column_times(k, ghosts))  # fmt: skip
+        # Where the desired command levels off, flying it level: what returning to it
+        # would meet, for holding the well-clear resolution.
+        level_pos = np.concatenate([own_pos[:, :2], -desired.h_c[:, None]], -1)
+        level_vel = command_velocity(desired, desired.h_c, self.gains.k_h, climb_max, offset)
+        wc_level, wc = self._well_clear(own_pos, own_vel, desired_vel, dz, (level_pos, level_vel),
+                                        equipped, int_pos, int_vel, seen,
+                                        turns.column_times(k, ghosts))  # fmt: skip
         collision = ra.any(-1)
         wc &= ~collision[:, None]  # an RA is collision avoidance's: it takes over
         threatened = collision | wc.any(-1)
@@ -144,13 +155,15 @@ class Avoidance:
         return Decision(out, self.state.avoiding.copy(), level, chosen, self.state.decider(),
                         wc_level.astype(np.int8), self.state.layer())  # fmt: skip
 
-    def _well_clear(self, own_pos, own_vel, desired_vel, dz, equipped, int_pos, int_vel,
-                    seen, from_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    def _well_clear(self, own_pos, own_vel, desired_vel, dz, level, equipped, int_pos,
+                    int_vel, seen, from_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
         """The well-clear alert level per pair (N, K'), and the pairs the layer
         resolves this cycle (N, K'): those at corrective level, and while avoiding those
-        whose desired command would still alert preventively, until resolved against
-        the well-clear volume (as an RA is held, ``threats.threat_pairs``). ``from_s``
-        (K',): when each column's line begins to count (``turns.column_times``)."""
+        whose desired command, flown level at its height (``level``: position and
+        velocity, (N, 3) each), would alert preventively within the alerting time and
+        ``HOLD_MARGIN_S``, until resolved against the well-clear volume (as an RA is
+        held, ``threats.threat_pairs``). ``from_s`` (K',): when each column's line
+        begins to count (``turns.column_times``)."""
         wcfg = self.cfg.well_clear
         if not (wcfg.enabled and self.cfg.logic == "fis" and self.cfg.escape == "vertical"):
             return np.zeros(seen.shape, np.int8), np.zeros(seen.shape, bool)
@@ -168,9 +181,13 @@ class Avoidance:
             wc_level[:, k:] = np.minimum(wc_level[:, k:], wellclear.PREVENTIVE)
         holding = self.state.avoiding[:, None] & seen
         r, c = np.nonzero(holding)
-        holding[r, c] = wellclear.time_to_loss(own_pos[r], desired_vel[r], int_pos[r, c],
+        # Judged level at the desired height, not along the climb back to it: that line
+        # crosses the intruder's level and goes on past it, and once it did so 0.5 s
+        # into the alert, a crosswind head-on was called clear after 5 s, alerted again
+        # 0.4 s later, and so on, four times in 16 s (the service test's flight).
+        holding[r, c] = wellclear.time_to_loss(level[0][r], level[1][r], int_pos[r, c],
                                                int_vel[r, c], wcfg.dthr_m, wcfg.preventive_zthr_m,
-                                               wcfg.tthr_s, from_s[c]) <= wcfg.alert_s  # fmt: skip
+                                               wcfg.tthr_s, from_s[c]) <= wcfg.alert_s + HOLD_MARGIN_S  # fmt: skip
         alert = (wc_level == wellclear.CORRECTIVE) | holding
         pairs = alert & equipped[:, None]
         r, c = np.nonzero(pairs)

@@ -12,7 +12,8 @@ A mode is asked for with DO_SET_MODE encoded as the autopilot reads it
 the pilot is told ("could not take control: ..." or "could not restore ...")
 and it is retried after a back-off. Nothing is reported that did not happen.
 If the pilot changes the mode during a resolution, the profile stops and does
-not take control again in that conflict.
+not take control again in that conflict. A new RA while its own restore is in
+flight takes control again; the restore shown late is not the pilot's.
 
 - ArduPlane: GUIDED, then COMMAND_INT 43002 course over the ground / 43001
   altitude / 43000 airspeed when they change enough (and as a keep-alive), with their ACKs
@@ -86,6 +87,7 @@ class Profile:
     state: str = "idle"  # idle | taking | active | restoring | overridden
     remembered_mode: int | None = None
     request: _ModeRequest | None = None
+    restore_asked_s: float | None = None  # our DO_SET_MODE back, not yet shown
     last: dict = field(default_factory=dict)  # kind -> (value, wall time)
     pending: dict = field(default_factory=dict)  # kind -> wall time sent
     failures: dict = field(default_factory=dict)
@@ -113,6 +115,17 @@ class Profile:
     def _ask(self, mode: int, now: float) -> None:
         self.request = _ModeRequest(mode, now)
         self._set_mode(mode)
+
+    def _restore(self, now: float) -> None:
+        self.state, self.restore_asked_s = "restoring", now
+        self._ask(self.remembered_mode, now)
+
+    def _own_restore(self, mode: int | None, now: float) -> bool:
+        """Whether ``mode`` is the restore this profile asked for, shown only now: a
+        new RA came between the ask and the HEARTBEAT (the restore took effect after it)."""
+        r = self.restore_asked_s
+        window = self.cfg.mode_timeout_s * self.cfg.command_retries
+        return r is not None and mode == self.remembered_mode and now - r <= window
 
     def _set_mode(self, mode: int) -> None:
         p1, p2, p3 = self.modes.set_mode_params(mode)
@@ -157,24 +170,29 @@ class Profile:
             return
         if self.state == "taking":
             self._feed_setpoint(res)
+            if mode == self.remembered_mode:
+                self.restore_asked_s = None  # shown: a later change to it is the pilot's
             if mode == control:
                 self.state, self.request = "active", None
                 self.last.clear()  # ArduPlane loiters on entry: send everything now
                 self.report("control", f"in control: {name(control)}", mav.MAV_SEVERITY_NOTICE)
             elif not avoiding:  # over before the mode came: make sure it is not left ours
                 self.request = None
-                self.state = "idle" if mode == self.remembered_mode else "restoring"
-                if self.state == "restoring":
-                    self._ask(self.remembered_mode, now)
+                if mode == self.remembered_mode:
+                    self.state = "idle"
+                else:
+                    self._restore(now)
             else:
                 self._insist(now, "could not take control: {}")
             return
         if self.state == "restoring":
             if mode == self.remembered_mode:
-                self.state, self.request = "idle", None
+                self.state, self.request, self.restore_asked_s = "idle", None, None
                 self.report("restored", f"clear: {name(mode)} restored", mav.MAV_SEVERITY_NOTICE)
             elif avoiding and mode == control:
-                self.state, self.request = "active", None
+                # Still ours, but the restore may yet take effect: ask for control again.
+                self.state = "taking"
+                self._ask(control, now)
             elif mode != control:
                 self._overridden(mode)
             else:
@@ -182,11 +200,17 @@ class Profile:
             return
         # active
         if mode != control:
-            self._overridden(mode)
+            if self._own_restore(mode, now):
+                self.state, self.restore_asked_s = "taking", None
+                self._ask(control, now)
+                self.report("take", f"RA: {name(mode)} -> {name(control)}",
+                            detail=f"RA: our restore of {name(mode)} came after a new RA: "
+                                   f"switching to {name(control)} again")  # fmt: skip
+            else:
+                self._overridden(mode)
             return
         if not avoiding:
-            self.state = "restoring"
-            self._ask(self.remembered_mode, now)
+            self._restore(now)
             return
         self._feed(res, now)
 
