@@ -56,8 +56,11 @@ def test_a_dark_intruder_just_above_is_escaped_below_it(tmp_path):
 def test_the_escape_keeps_the_desired_course_unless_the_turn_is_clearly_better(tmp_path):
     """Recorded enc-00135: a calibration aircraft head-on at 75 m/s, seen by ADS-B.
     The FIS's turn (120 deg away and back, with the escape's climb) added 9.2 % to the
-    UAV's path. The escape now climbs on the desired course until the turn predicts
-    a clearly larger miss, 11 s in, and passes 129 m apart for 1.9 %."""
+    UAV's path. The escape now changes height on the desired course until the turn
+    predicts a clearly larger miss. Since the well-clear hold judges the desired
+    command level at its height (release 18), the layer's descent away from the
+    climbing intruder holds to the pass, 142 m apart (106 m under it) for 2.1 %; it
+    had been let go, and the RA climbed past it 129 m apart for 1.9 %."""
     r, uav = _fly(tmp_path, "recorded-adsb-head-on")
     assert r["baseline"]["nmac"] and not r["nmac"], r["min_slant_m"]
     avoiding = uav["avoiding"] > 0
@@ -65,5 +68,5 @@ def test_the_escape_keeps_the_desired_course_unless_the_turn_is_clearly_better(t
     early = avoiding & (uav["t_s"] < first + 10.0)
     heading = np.unwrap(np.radians(uav["heading_deg"][early]))
     assert np.degrees(np.ptp(heading)) < 5.0  # the desired course, no turn yet
-    assert uav["alt_m"][avoiding].max() > 150.0 + 60.0  # the escape climbed
+    assert np.abs(uav["alt_m"][avoiding] - 150.0).max() > 60.0  # the escape climbed or descended
     assert r["extra_path_pct"]["uav"] < 2.5, r["extra_path_pct"]

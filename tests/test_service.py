@@ -298,8 +298,14 @@ def test_a_manoeuvring_recorded_glider_on_the_arduplane_profile_ends_clear(tmp_p
 
 @pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])
 def test_faulted_link_still_no_nmac(tmp_path, scenario):
-    """20 % loss each way, 300 ms latency, 30 % ADS-B dropout."""
-    fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=5,
+    """20 % loss each way, 300 ms latency, 30 % ADS-B dropout. The companion asks for a
+    mode again after ``mode_timeout_s`` of wall time: 2 s, 10 s of flight at 5x. Scaled
+    to the speed-up, so that the flight sees the 2 s it would: unscaled, two lost
+    DO_SET_MODE in a row (4 % of runs) took 23 s of flight to take control, and the
+    paper's head-on met at 5 m."""
+    cfg = tmp_path / "companion.yaml"
+    cfg.write_text("mode_timeout_s: 0.4\n")
+    fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=5, extra=("--config", cfg),
         sitl_args=("--loss", "0.2", "--latency", "300", "--adsb-dropout", "0.3"),
         check=no_nmac_and_every_companion_resolved)  # fmt: skip
 
