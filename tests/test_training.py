@@ -115,3 +115,40 @@ def test_a_missing_alone_file_is_a_one_line_error(tmp_path):
     assert res.returncode == 2
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and "--alone" in lines[0] and "nowhere.yaml" in lines[0]
+
+
+def test_escape_overrides_are_charged_by_their_share_of_avoiding_time():
+    """``override_weight`` adds, per aircraft that avoided, that weight x the share of
+    its avoiding time decided by an escape: computed from the flight's own
+    ``time_deciding_s``, 0 at weight 0. With ``well_clear_fis_first`` the layer lets
+    the FIS's own command fly where it keeps well clear, and the share falls."""
+    import numpy as np
+
+    from fisra_companion.core.wellclear import WellClear
+    from fisra_companion.decision.config import DECIDERS, AvoidanceConfig
+    from fisra_companion.fis import FIS, load_model
+    from fisra_companion.formats.scenario import load_scenario
+    from fisra_companion.studies import training
+
+    model = load_model(CONFIGS / "fis" / "trained.yaml")
+    r0, i0 = FIS(model).parameter_vectors()
+    genes = np.array([[*r0, *i0]], dtype=float)
+    scenarios = [load_scenario(CONFIGS / "scenarios" / "crossing-90.yaml")]
+    baseline = training.baseline_results(scenarios)
+
+    def flown(cfg):
+        (result,) = training.simulate_population(model, genes, scenarios, cfg)[0]
+        cost = [training.population_fitness(model, genes, scenarios, baseline, "normalised",
+                                            cfg, (), 0.0, w)[0] for w in (0.0, 3.0)]  # fmt: skip
+        return result, cost
+
+    result, (plain, charged) = flown(AvoidanceConfig())
+    parts = result["time_deciding_s"]
+    expected = sum(
+        1.0 - p[DECIDERS[0]] / sum(p.values()) for p in parts.values() if sum(p.values())
+    )
+    assert expected > 0.5  # both aircraft avoid, mostly on the escape
+    assert np.isclose(training.override_share(result), expected)
+    assert np.isclose(charged - plain, 3.0 * expected)
+    first, _ = flown(AvoidanceConfig(well_clear=WellClear(fis_first=True)))
+    assert training.override_share(first) < expected - 0.3, (first["time_deciding_s"], parts)

@@ -80,3 +80,12 @@ def aircraft_profile(text: str | None):
         return load_aircraft(text)
     except (FileFormatError, OSError) as exc:
         raise UsageError(f"--aircraft: {exc}") from None
+
+
+def from_config(config: str | None) -> dict:
+    """What fast time takes of a fisra-companion config file, as the service reads
+    it: the radar (its radar_* keys) and the well-clear layer (well_clear*)."""
+    from fisra_companion.service.config import load_config
+
+    cfg = load_config(config)
+    return {"radar": cfg.radar, "well_clear": cfg.well_clear_config}

@@ -10,7 +10,13 @@ from pathlib import Path
 
 from fisra_companion import __version__
 from fisra_companion.cli import detect_cmd, fis_cmd, train_cmd
-from fisra_companion.cli.common import Parser, add_aircraft_option, aircraft_profile, run_cli
+from fisra_companion.cli.common import (
+    Parser,
+    add_aircraft_option,
+    aircraft_profile,
+    from_config,
+    run_cli,
+)
 from fisra_companion.decision.config import ESCAPES
 from fisra_companion.errors import UsageError
 from fisra_companion.fasttime.evaluate import LOGICS
@@ -29,15 +35,6 @@ def _floats(flag: str, text: str, low: float, high: float) -> tuple[float, ...]:
     return values
 
 
-def _from_config(config: str | None) -> dict:
-    """What fast time takes of a fisra-companion config file, as the service reads
-    it: the radar (its radar_* keys) and the well-clear layer (well_clear*)."""
-    from fisra_companion.service.config import load_config
-
-    cfg = load_config(config)
-    return {"radar": cfg.radar, "well_clear": cfg.well_clear_config}
-
-
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from fisra_companion.fasttime import evaluate
     from fisra_companion.fasttime.distributed import dask_client
@@ -48,7 +45,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
                        _floats("--azimuths", args.azimuths, 1.0, 180.0),
                        _floats("--elevations", args.elevations, 1.0, 90.0))  # fmt: skip
     names = args.logic or ["fis"]
-    extra = _from_config(args.config)
+    extra = from_config(args.config)
     logics = [replace(evaluate.resolve_logic(n, args.fis if n == "fis" else None,
                                              args.escape if n == "fis" else None), **extra)
               for n in names]  # fmt: skip
@@ -69,9 +66,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from fisra_companion.fasttime.distributed import dask_client
 
     name = "none" if args.no_avoidance else (args.logic or "fis")
-    logic = replace(
-        evaluate.resolve_logic(name, args.fis, args.escape), **_from_config(args.config)
-    )
+    logic = replace(evaluate.resolve_logic(name, args.fis, args.escape), **from_config(args.config))
     with dask_client(args.workers, args.dask) as client:
         # A missing file is left to the scenario loader's one-line error.
         paths = expand_folders(args.scenarios, "*.yaml")

@@ -8,7 +8,7 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from fisra_companion.cli.common import add_aircraft_option, aircraft_profile
+from fisra_companion.cli.common import add_aircraft_option, aircraft_profile, from_config
 from fisra_companion.errors import UsageError
 from fisra_companion.formats.files import expand_folders
 
@@ -32,6 +32,7 @@ def _recordings(paths: list[Path]) -> set[str]:
 def _train(args: argparse.Namespace) -> int:
     from deap import __version__ as deap_version
 
+    from fisra_companion.decision.config import AvoidanceConfig
     from fisra_companion.fasttime.distributed import dask_client, n_workers
     from fisra_companion.fis import load_model, save_model
     from fisra_companion.formats.resources import config_path
@@ -66,11 +67,13 @@ def _train(args: argparse.Namespace) -> int:
         train_sc, val_sc, alone_sc = (
             [sc.with_aircraft(profile) for sc in group] for group in (train_sc, val_sc, alone_sc)
         )
+    cfg = AvoidanceConfig(**from_config(args.config))
     settings = training.GaSettings(
         population=args.population,
         generations=args.generations,
         fitness=args.fitness,
         alone_weight=args.alone_weight,
+        override_weight=args.override_weight,
     )
     out = Path(args.out)
     checkpoint = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
@@ -86,7 +89,7 @@ def _train(args: argparse.Namespace) -> int:
 
         state = training.train(start, train_sc, val_sc, settings, args.seed, checkpoint,
                                resume=args.resume and Path(args.resume), evaluator_factory=factory,
-                               log=lambda m: print(m, file=sys.stderr), alone=alone_sc)  # fmt: skip
+                               log=lambda m: print(m, file=sys.stderr), alone=alone_sc, cfg=cfg)  # fmt: skip
     provenance = {
         "kind": "trained",
         "started_from": start_path.name,
@@ -200,7 +203,13 @@ def add_parsers(sub) -> None:
                         "training scenario; none with no files)")  # fmt: skip
     t.add_argument("--alone-weight", type=float, default=training_defaults("alone_weight"),
                    metavar="W", help="weight of that flight in the fitness (normalised only)")  # fmt: skip
+    t.add_argument("--override-weight", type=float, default=training_defaults("override_weight"),
+                   metavar="W", help="charge per encounter for the share of RA time an escape, "
+                                     "not the FIS, decided (normalised only; default 0)")  # fmt: skip
     add_aircraft_option(t)
+    t.add_argument("--config", metavar="FILE",
+                   help="a fisra-companion config whose radar_* and well_clear* keys the "
+                        "trained logic flies with (docs/config.md)")  # fmt: skip
     t.add_argument("--start", metavar="FIS", help="initial FIS (default configs/fis/manual.yaml)")
     t.add_argument("--resume", metavar="CHECKPOINT", help="continue a run from its checkpoint")
     t.add_argument("--checkpoint", metavar="FILE", help="checkpoint path (default: OUT with .ckpt)")

@@ -50,6 +50,10 @@ class WellClear:
     # desired height [m]: 2 x ZTHR, enough for the margin without the RA's
     # unbounded climb.
     step_m: float = 500 * FT
+    # Whether the FIS's own command flies wherever it is predicted to keep well clear,
+    # the bounded step only where it is not (as the RA's escape); False: the step
+    # wherever it keeps well clear, the FIS's turn only where clearly better.
+    fis_first: bool = False
 
     @property
     def volume(self) -> Volume:

@@ -218,7 +218,16 @@ class Avoidance:
         if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
             st, r = self.state, np.nonzero(sit.ra.any(-1))[0]
             raw, st.escape_sense[r], st.escape_turn[r] = vertical_escape(
-                sit, raw, chosen, st.escape_sense, st.escape_turn, vol, k_h, floor, wc_step_m
+                sit,
+                raw,
+                chosen,
+                st.escape_sense,
+                st.escape_turn,
+                vol,
+                k_h,
+                floor,
+                wc_step_m,
+                self.cfg.well_clear.fis_first,
             )
             if wc_step_m is None:
                 raw, st.urgent_turn[r], st.urgent_heading[r], st.escape_sense[r] = urgent_escape(

@@ -57,7 +57,8 @@ TURN_AWAY_RAD = np.pi / 2  # the urgent escape's turn, from the heading flown [r
 
 def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense: np.ndarray,
                     held_turn: np.ndarray, ra: Volume, k_h: float, floor_m: float,
-                    wc_step_m: float | None = None) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
+                    wc_step_m: float | None = None,
+                    fis_first: bool = False) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
     """The command with the escape where it applies, (N,), and each threatened
     ownship's escape sense (+1 climb, -1 descend, 0 none) and whether the escape
     keeps the FIS's turn (1, else 0), indexed like ``np.nonzero(sit.ra.any(-1))``.
@@ -67,7 +68,9 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     volume), vertical first and bounded: a climb or descent that levels off this far
     from the desired height [m], on the desired course, flown wherever it is
     predicted to keep well clear; the FIS's turn is kept only where it is better by
-    WC_TURN_BETTER_BY. None: the RA's escape."""
+    WC_TURN_BETTER_BY. None: the RA's escape. ``fis_first``: in the well-clear layer,
+    the FIS's own command wherever it is predicted to keep well clear, as in the RA's
+    escape (``WellClear.fis_first``)."""
     well_clear = wc_step_m is not None
     r = np.nonzero(sit.ra.any(-1))[0]
     c = chosen[r]
@@ -106,7 +109,7 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     vert_miss = np.where(sense > 0, up, down)
     e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
     plain_miss = np.where(sense > 0, plain_up, plain_down)
-    if well_clear:
+    if well_clear and not fis_first:
         e |= plain_miss >= ESCAPE_BELOW
     # Once kept, the turn is held: chosen anew each cycle, the heading commanded
     # switched between the FIS's and the desired one up to 26 times an encounter.

@@ -24,6 +24,8 @@ class ServiceConfig:
     # 250 ft, resolved from a corrective alert within well_clear_alert_s; false: RAs only.
     well_clear: bool = True
     well_clear_alert_s: float = 55.0
+    # The FIS's own command flies the well-clear resolution wherever it keeps well clear.
+    well_clear_fis_first: bool = WellClear.fis_first
     decision_rate_hz: float = 10.0  # decision cycle, in vehicle time
     profile: str = "arduplane"  # arduplane | px4
     command_rate_hz: float = 5.0  # most commands per second per kind
@@ -78,7 +80,11 @@ class ServiceConfig:
 
     @property
     def well_clear_config(self) -> WellClear:
-        return WellClear(enabled=self.well_clear, alert_s=self.well_clear_alert_s)
+        return WellClear(
+            enabled=self.well_clear,
+            alert_s=self.well_clear_alert_s,
+            fis_first=self.well_clear_fis_first,
+        )
 
     @cached_property  # read for every radar message: built once
     def radar(self) -> RadarConfig:

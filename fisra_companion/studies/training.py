@@ -18,7 +18,10 @@ population at once (each individual is a parameter lane of one FIS):
   therefore costs more than any detour. Each individual also flies the ``alone``
   encounters (by default the paper's own training scenario, its head-on) without
   the escape, and ``alone_weight`` x the mean of that flight's safety terms (NMACs,
-  collisions, shortfall; not its path) is added;
+  collisions, shortfall; not its path) is added. With ``override_weight``, each
+  aircraft that avoided also costs that much x the share of its avoiding time that an
+  escape, not the FIS's own command, decided (``DECIDERS``): the charge that makes
+  the FIS resolve, not the escape behind it (issue 36);
 - ``paper``: eq. 30-31 as printed, sum of path lengths [m] + 30 / d_CPA [m].
 
 Separations, NMACs and collisions are those of the pairs with an aircraft that
@@ -48,7 +51,7 @@ from pathlib import Path
 import numpy as np
 
 from fisra_companion.core.detection import detector
-from fisra_companion.decision.config import AvoidanceConfig
+from fisra_companion.decision.config import DECIDERS, AvoidanceConfig
 from fisra_companion.fasttime import metrics, simulate
 from fisra_companion.fasttime.encounter_controller import EncounterController
 from fisra_companion.fis import FIS
@@ -86,6 +89,9 @@ class GaSettings:
     # (release 5), or the 19 exact ones (release 7), drove the validation median path
     # to 30-36 %: a FIS that resolves those alone turns hard everywhere.
     alone_weight: float = 1.0
+    # Weight of the escape-override charge (``normalised`` only): 1 costs an encounter
+    # flown on the escape throughout as much as a 20 % detour.
+    override_weight: float = 0.0
 
 
 # --- genome -----------------------------------------------------------------------------
@@ -184,7 +190,9 @@ def model_with_genes(model: FisModel, reals: np.ndarray, ints: np.ndarray) -> Fi
 # --- fitness ----------------------------------------------------------------------------
 
 
-def encounter_cost(result: dict, baseline: dict, fitness: str) -> float:
+def encounter_cost(
+    result: dict, baseline: dict, fitness: str, override_weight: float = 0.0
+) -> float:
     if fitness == "paper":  # eq. 30-31 as printed: path lengths [m] + rho_x / d_CPA
         slant = result["min_slant_equipped_m"]
         slant = math.inf if slant is None else slant
@@ -193,7 +201,19 @@ def encounter_cost(result: dict, baseline: dict, fitness: str) -> float:
     for a, c in result["path_cost_m"].items():
         b = baseline["path_cost_m"][a]
         detour += (c - b) / b if b > 0 else 0.0
-    return min(DETOUR_WEIGHT * max(detour, 0.0), DETOUR_CAP) + safety_cost(result)
+    cost = min(DETOUR_WEIGHT * max(detour, 0.0), DETOUR_CAP) + safety_cost(result)
+    return cost + override_weight * override_share(result) if override_weight else cost
+
+
+def override_share(result: dict) -> float:
+    """Summed over the aircraft that avoided: the share of each one's avoiding time
+    decided by an escape (every ``DECIDERS`` entry but the logic's own command)."""
+    share = 0.0
+    for parts in result.get("time_deciding_s", {}).values():
+        total = sum(parts.values())
+        if total > 0:
+            share += 1.0 - parts.get(DECIDERS[0], 0.0) / total
+    return share
 
 
 def safety_cost(result: dict) -> float:
@@ -224,21 +244,22 @@ def simulate_population(
 
 
 def population_fitness(
-    model, genes, scenarios, baseline, fitness, cfg, alone=(), alone_weight: float = 0.0
-) -> np.ndarray:
+    model, genes, scenarios, baseline, fitness, cfg, alone=(), alone_weight: float = 0.0,
+    override_weight: float = 0.0,
+) -> np.ndarray:  # fmt: skip
     """Mean encounter cost per individual, plus ``alone_cost``; a pure function (safe
     to distribute)."""
     genes = np.asarray(genes, dtype=float)
     results = simulate_population(model, genes, scenarios, cfg)
-    cost = np.array([mean_cost(rs, baseline, fitness) for rs in results])
+    cost = np.array([mean_cost(rs, baseline, fitness, override_weight) for rs in results])
     return cost + alone_cost(model, genes, alone, fitness, cfg, alone_weight)
 
 
-def mean_cost(results: list[dict], baseline: list[dict], fitness: str) -> float:
+def mean_cost(results: list[dict], baseline: list[dict], fitness: str,
+              override_weight: float = 0.0) -> float:  # fmt: skip
     """Mean ``encounter_cost`` of one individual's results."""
-    return float(
-        np.mean([encounter_cost(r, b, fitness) for r, b in zip(results, baseline, strict=True)])
-    )
+    pairs = zip(results, baseline, strict=True)
+    return float(np.mean([encounter_cost(r, b, fitness, override_weight) for r, b in pairs]))
 
 
 def alone_cost(model, genes, alone, fitness, cfg, alone_weight: float) -> np.ndarray:
@@ -290,9 +311,10 @@ class Evaluator:
 
     def __init__(
         self, model, scenarios, baseline, fitness, cfg, alone=(), alone_weight=0.0,
-        client=None, chunks=1,
+        override_weight=0.0, client=None, chunks=1,
     ):  # fmt: skip
-        self.args = (model, scenarios, baseline, fitness, cfg, alone, alone_weight)
+        self.args = (model, scenarios, baseline, fitness, cfg, alone, alone_weight,
+                     override_weight)  # fmt: skip
         self.client = client
         self.chunks = chunks
         if client is not None:
@@ -302,9 +324,9 @@ class Evaluator:
         if self.client is None:
             return population_fitness(self.args[0], genes, *self.args[1:])
         parts = np.array_split(np.arange(len(genes)), min(self.chunks, len(genes)))
-        m, s, b, f, c, a, w = self.remote
+        m, s, b, f, c, a, w, o = self.remote
         futures = [
-            self.client.submit(population_fitness, m, genes[p], s, b, f, c, a, w, pure=False)
+            self.client.submit(population_fitness, m, genes[p], s, b, f, c, a, w, o, pure=False)
             for p in parts
             if p.size
         ]
@@ -359,10 +381,12 @@ def train(
     evaluator_factory=None,
     log=print,
     alone: list[Scenario] = (),
+    cfg: AvoidanceConfig = AvoidanceConfig(),
 ) -> dict:
     """Run the GA; returns the state dict (best genes, logbook, validation history).
     ``alone`` are flown without the escape as well, in the fitness and in the
-    validation fitness that selects the result (``GaSettings.alone_weight``)."""
+    validation fitness that selects the result (``GaSettings.alone_weight``). ``cfg``:
+    the logic every individual flies with (its radar, its well-clear layer)."""
     rng = random.Random(seed)
     with _deap_random(rng):
         from deap import base, creator, tools
@@ -372,12 +396,12 @@ def train(
             creator.create("FisraIndividual", list, fitness=creator.FisraFitness)
         fis0 = FIS(start)
         genome = Genome.of(fis0, settings.sigma_frac)
-        cfg = AvoidanceConfig()
         baseline = baseline_results(train_scenarios)
         val_baseline = baseline_results(validation) if validation else []
         evaluate = (evaluator_factory or Evaluator)(
-            start, train_scenarios, baseline, settings.fitness, cfg, alone, settings.alone_weight
-        )
+            start, train_scenarios, baseline, settings.fitness, cfg, alone, settings.alone_weight,
+            settings.override_weight,
+        )  # fmt: skip
 
         toolbox = base.Toolbox()
         toolbox.register("mate", tools.cxUniform, indpb=0.5)
@@ -452,7 +476,8 @@ def train(
                 best = tools.selBest(pop, 1)[0]
                 res = simulate_population(start, np.array([best], dtype=float), validation, cfg)[0]
                 v = {"generation": gen, **summary(res, val_baseline)}
-                v["fitness"] = mean_cost(res, val_baseline, settings.fitness) + float(
+                v["fitness"] = mean_cost(res, val_baseline, settings.fitness,
+                                         settings.override_weight) + float(
                     alone_cost(start, np.array([best], dtype=float), alone, settings.fitness, cfg,
                                settings.alone_weight)[0])  # fmt: skip
                 state["validation"].append(v)
