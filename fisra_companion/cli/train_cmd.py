@@ -107,6 +107,12 @@ def _train(args: argparse.Namespace) -> int:
             "sha256": training.scenarios_hash(train_paths),
         },
         "alone_scenarios": sorted(p.name for p in alone_paths),
+        # The logic it was trained to fly with: the service needs the same keys.
+        "config": {
+            "file": Path(args.config).name if args.config else None,
+            "well_clear": cfg.well_clear.enabled,
+            "well_clear_fis_first": cfg.well_clear.fis_first,
+        },
         "validation": next(  # the selected individual's validation figures
             (v for v in state["validation"] if v["generation"] == state["selected_generation"]),
             None,
