@@ -201,8 +201,8 @@ def encounter_cost(
     for a, c in result["path_cost_m"].items():
         b = baseline["path_cost_m"][a]
         detour += (c - b) / b if b > 0 else 0.0
-    cost = min(DETOUR_WEIGHT * max(detour, 0.0), DETOUR_CAP) + safety_cost(result)
-    return cost + override_weight * override_share(result) if override_weight else cost
+    detour_cost = min(DETOUR_WEIGHT * max(detour, 0.0), DETOUR_CAP)
+    return detour_cost + safety_cost(result) + override_weight * override_share(result)
 
 
 def override_share(result: dict) -> float:
