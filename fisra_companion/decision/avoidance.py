@@ -124,13 +124,9 @@ class Avoidance:
         dz = np.abs(desired.h_c - own.h)  # the desired climb levels off there
         ra = threat_pairs(level, self.state.avoiding, equipped, own_pos, desired_vel, dz, int_pos,
                           int_vel, self.detector.ra)  # fmt: skip
-        # Where the desired command levels off, flying it level: what returning to it
-        # would meet, for holding the well-clear resolution.
-        level_pos = np.concatenate([own_pos[:, :2], -desired.h_c[:, None]], -1)
-        level_vel = command_velocity(desired, desired.h_c, self.gains.k_h, climb_max, offset)
-        wc_level, wc = self._well_clear(own_pos, own_vel, desired_vel, dz, (level_pos, level_vel),
-                                        equipped, int_pos, int_vel, seen,
-                                        turns.column_times(k, ghosts))  # fmt: skip
+        wc_level, wc = self._well_clear(own_pos, own_vel, desired_vel, dz,
+                                        (desired, climb_max, offset), equipped, int_pos,
+                                        int_vel, seen, turns.column_times(k, ghosts))  # fmt: skip
         collision = ra.any(-1)
         wc &= ~collision[:, None]  # an RA is collision avoidance's: it takes over
         threatened = collision | wc.any(-1)
@@ -159,8 +155,8 @@ class Avoidance:
                     int_vel, seen, from_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
         """The well-clear alert level per pair (N, K'), and the pairs the layer
         resolves this cycle (N, K'): those at corrective level, and while avoiding those
-        whose desired command, flown level at its height (``level``: position and
-        velocity, (N, 3) each), would alert preventively within the alerting time and
+        whose desired command, flown level at its height (``level``: the desired
+        command, the flyable climb and the wind offset), would alert preventively within the alerting time and
         ``HOLD_MARGIN_S``, until resolved against the well-clear volume (as an RA is
         held, ``threats.threat_pairs``). ``from_s`` (K',): when each column's line
         begins to count (``turns.column_times``)."""
@@ -181,11 +177,15 @@ class Avoidance:
             wc_level[:, k:] = np.minimum(wc_level[:, k:], wellclear.PREVENTIVE)
         holding = self.state.avoiding[:, None] & seen
         r, c = np.nonzero(holding)
+        # Where the desired command levels off, flying it level: what returning to it meets.
+        desired, climb_max, offset = level
+        level_pos = np.concatenate([own_pos[:, :2], -desired.h_c[:, None]], -1)
+        level_vel = command_velocity(desired, desired.h_c, self.gains.k_h, climb_max, offset)
         # Judged level at the desired height, not along the climb back to it: that line
         # crosses the intruder's level and goes on past it, and once it did so 0.5 s
         # into the alert, a crosswind head-on was called clear after 5 s, alerted again
         # 0.4 s later, and so on, four times in 16 s (the service test's flight).
-        holding[r, c] = wellclear.time_to_loss(level[0][r], level[1][r], int_pos[r, c],
+        holding[r, c] = wellclear.time_to_loss(level_pos[r], level_vel[r], int_pos[r, c],
                                                int_vel[r, c], wcfg.dthr_m, wcfg.preventive_zthr_m,
                                                wcfg.tthr_s, from_s[c]) <= wcfg.alert_s + HOLD_MARGIN_S  # fmt: skip
         alert = (wc_level == wellclear.CORRECTIVE) | holding
