@@ -153,3 +153,43 @@ def test_escape_overrides_are_charged_by_their_share_of_avoiding_time():
     assert np.isclose(charged - plain, 3.0 * expected)
     first, _ = flown(AvoidanceConfig(well_clear=WellClear(fis_first=True)))
     assert training.override_share(first) < expected - 0.3, (first["time_deciding_s"], parts)
+
+
+def test_batches_walk_through_the_set_in_seeded_passes():
+    """``batch_indices``: every pass over the set flies each encounter once, the
+    batches straddle passes, the order is a pure function of seed and generation,
+    and a batch of 0 or of the whole set is every encounter (None)."""
+    import numpy as np
+
+    from fisra_companion.studies.training import batch_indices
+
+    n, size = 10, 4
+    flown = np.concatenate([batch_indices(n, size, 3, g) for g in range(5)])  # 2 passes
+    assert np.array_equal(np.sort(flown), np.repeat(np.arange(n), 2))
+    assert all(np.unique(batch_indices(n, size, 3, g)).size == size for g in range(9))
+    assert np.array_equal(batch_indices(n, size, 3, 7), batch_indices(n, size, 3, 7))
+    assert any(
+        not np.array_equal(batch_indices(n, size, 3, g), batch_indices(n, size, 4, g))
+        for g in range(3)
+    )
+    assert batch_indices(n, 0, 3, 1) is None and batch_indices(n, n, 3, 1) is None
+
+
+def test_batched_training_is_deterministic_and_resumes_exactly(tmp_path):
+    """With ``--batch`` each generation flies its own batch: a resumed run flies the
+    batches the whole run would have, and ends in the same file."""
+    full = train(tmp_path, "batched", "--batch", 2, generations=2)
+    prov = yaml.safe_load(full.read_text())["provenance"]
+    assert prov["ga"]["batch"] == 2
+    part = train(tmp_path, "batched-part", "--batch", 2, generations=1)
+    res = run_cli(
+        "fisra", "train", "--scenarios", *TRAIN, "--validation", *VAL, "--out", tmp_path / "resumed.yaml",
+        "--seed", 7, "--generations", 2, "--population", 4, "--batch", 2,
+        "--resume", part.with_suffix(".ckpt"),
+    )  # fmt: skip
+    assert res.returncode == 0, res.stderr
+    strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731
+    assert strip(tmp_path / "resumed.yaml") == strip(full)
+    bad = run_cli("fisra", "train", "--scenarios", *TRAIN, "--out", tmp_path / "x.yaml",
+                  "--batch", -1)  # fmt: skip
+    assert bad.returncode == 2 and "--batch" in bad.stderr.strip().splitlines()[-1]

@@ -41,6 +41,8 @@ def _train(args: argparse.Namespace) -> int:
 
     if args.population < 4 or args.generations < 1:
         raise UsageError("--population must be >= 4 and --generations >= 1")
+    if args.batch < 0:
+        raise UsageError(f"--batch: expected a count >= 0 (0: every encounter), got {args.batch}")
     start_path = Path(args.start) if args.start else config_path("fis/manual.yaml")
     start = load_model(start_path)
     train_paths = scenario_files(args.scenarios, "--scenarios")
@@ -74,6 +76,7 @@ def _train(args: argparse.Namespace) -> int:
         fitness=args.fitness,
         alone_weight=args.alone_weight,
         override_weight=args.override_weight,
+        batch=args.batch,
     )
     out = Path(args.out)
     checkpoint = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
@@ -213,6 +216,9 @@ def add_parsers(sub) -> None:
                    metavar="W", help="charge per encounter for the share of RA time an escape, "
                                      "not the FIS, decided (normalised only; default 0)")  # fmt: skip
     add_aircraft_option(t)
+    t.add_argument("--batch", type=int, default=training_defaults("batch"), metavar="N",
+                   help="encounters each generation flies, in a seeded rotation through the "
+                        "training set (default 0: all of them; docs/training.md)")  # fmt: skip
     t.add_argument("--config", metavar="FILE",
                    help="a fisra-companion config whose radar_* and well_clear* keys the "
                         "trained logic flies with (docs/config.md)")  # fmt: skip

@@ -92,6 +92,12 @@ class GaSettings:
     # Weight of the escape-override charge (``normalised`` only): 1 costs an encounter
     # flown on the escape throughout as much as a 20 % detour.
     override_weight: float = 0.0
+    # Encounters each generation flies (0: every one). Every individual, the elites too,
+    # is flown on the same batch, and the batches walk through the training set in a
+    # seeded order, one shuffled pass after another (``batch_indices``): a set of
+    # 500 costs a generation what 60 do, and the GA cannot fit the noise of one
+    # fixed small set (Gathercole and Ross's subset selection, without its weights).
+    batch: int = 0
 
 
 # --- genome -----------------------------------------------------------------------------
@@ -245,11 +251,13 @@ def simulate_population(
 
 def population_fitness(
     model, genes, scenarios, baseline, fitness, cfg, alone=(), alone_weight: float = 0.0,
-    override_weight: float = 0.0,
+    override_weight: float = 0.0, batch=None,
 ) -> np.ndarray:  # fmt: skip
     """Mean encounter cost per individual, plus ``alone_cost``; a pure function (safe
-    to distribute)."""
+    to distribute). ``batch``: the indices of the scenarios flown (None: all)."""
     genes = np.asarray(genes, dtype=float)
+    if batch is not None:
+        scenarios, baseline = [scenarios[i] for i in batch], [baseline[i] for i in batch]
     results = simulate_population(model, genes, scenarios, cfg)
     cost = np.array([mean_cost(rs, baseline, fitness, override_weight) for rs in results])
     return cost + alone_cost(model, genes, alone, fitness, cfg, alone_weight)
@@ -269,6 +277,20 @@ def alone_cost(model, genes, alone, fitness, cfg, alone_weight: float) -> np.nda
         return np.zeros(len(genes))
     res = simulate_population(model, genes, list(alone), replace(cfg, escape="none"))
     return alone_weight * np.array([np.mean([safety_cost(r) for r in rs]) for rs in res])
+
+
+def batch_indices(n: int, size: int, seed: int, generation: int) -> np.ndarray | None:
+    """The training scenarios generation ``generation`` flies (None: all ``n``): the
+    slice of ``size`` at ``generation * size`` of one endless sequence of shuffled
+    passes over the set, pass ``p`` shuffled by ``default_rng([seed, p])``. A pure
+    function of its arguments, so a resumed run flies the batches it would have."""
+    if not 0 < size < n:
+        return None
+    start = generation * size
+    passes = range(start // n, (start + size - 1) // n + 1)
+    order = np.concatenate([np.random.default_rng([seed, p]).permutation(n) for p in passes])
+    first = start - passes[0] * n
+    return np.sort(order[first : first + size])
 
 
 def baseline_results(scenarios: list[Scenario]) -> list[dict]:
@@ -320,13 +342,16 @@ class Evaluator:
         if client is not None:
             self.remote = client.scatter(list(self.args), broadcast=True)
 
-    def __call__(self, genes: np.ndarray) -> np.ndarray:
+    def __call__(self, genes: np.ndarray, batch: np.ndarray | None = None) -> np.ndarray:
+        """Fitness per row of ``genes``, on the training scenarios ``batch`` (None: all)."""
         if self.client is None:
-            return population_fitness(self.args[0], genes, *self.args[1:])
+            return population_fitness(self.args[0], genes, *self.args[1:], batch=batch)
         parts = np.array_split(np.arange(len(genes)), min(self.chunks, len(genes)))
         m, s, b, f, c, a, w, o = self.remote
         futures = [
-            self.client.submit(population_fitness, m, genes[p], s, b, f, c, a, w, o, pure=False)
+            self.client.submit(
+                population_fitness, m, genes[p], s, b, f, c, a, w, o, batch, pure=False
+            )
             for p in parts
             if p.size
         ]
@@ -419,13 +444,21 @@ def train(
             )[0]
             ind[:] = [*reals, *map(float, ints)]
 
-        def assign(pop):
-            # Fitness is a pure function of the genes, so each distinct genome is flown
-            # once: a converged population holds many copies.
+        n_train = len(train_scenarios)
+
+        def assign(pop, gen):
+            # Fitness is a pure function of the genes and the batch, so each distinct
+            # genome is flown once: a converged population holds many copies.
+            batch = batch_indices(n_train, settings.batch, seed, gen)
+            if batch is not None:  # a new batch: every individual is flown on it
+                for ind in pop:
+                    if ind.fitness.valid:
+                        del ind.fitness.values
             todo = [ind for ind in pop if not ind.fitness.valid]
             unique = list(dict.fromkeys(tuple(ind) for ind in todo))
             if unique:
-                found = dict(zip(unique, evaluate(np.array(unique, dtype=float)), strict=True))
+                genes = np.array(unique, dtype=float)
+                found = dict(zip(unique, evaluate(genes, batch), strict=True))
                 for ind in todo:
                     ind.fitness.values = (float(found[tuple(ind)]),)
 
@@ -449,7 +482,7 @@ def train(
                 mutate(ind)
                 genome.repair(ind)
                 pop.append(ind)
-            assign(pop)
+            assign(pop, 0)
             state = {"logbook": [], "validation": [], "settings": settings.__dict__, "seed": seed}
             first_gen = 1
             state["logbook"].append(_log_entry(0, pop))
@@ -468,8 +501,8 @@ def train(
                 genome.repair(ind)
                 if list(ind) != genes:  # a selected copy left unchanged keeps its fitness
                     del ind.fitness.values
-            assign(offspring)
             pop = elite + offspring
+            assign(pop, gen)
             entry = _log_entry(gen, pop)
             state["logbook"].append(entry)
             if validation and (gen % settings.validate_every == 0 or gen == settings.generations):
@@ -507,8 +540,14 @@ def train(
         else:
             state["selected_generation"] = settings.generations
         state["best_genes"] = list(best)
-        state["best_fitness"] = _train_fitness(best, evaluate)
-        state["start_fitness"] = state["logbook"][0]["start"]
+        if batch_indices(n_train, settings.batch, seed, 0) is None:
+            state["best_fitness"] = _train_fitness(best, evaluate)
+            state["start_fitness"] = state["logbook"][0]["start"]
+        else:  # each generation's figures are its batch's: these two are the whole set's
+            both = evaluate(
+                np.array([seed_genes(fis0, settings.seed_output)[0], best], dtype=float)
+            )
+            state["start_fitness"], state["best_fitness"] = map(float, both)
         state["genome"] = genome
         return state
 
