@@ -183,3 +183,21 @@ def test_training_refuses_a_recording_in_both_training_and_validation(tmp_path):
     assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1, res.stderr
     assert "oxford_cambridge.json.gz" in res.stderr and "one split" in res.stderr
     assert not (tmp_path / "x.yaml").exists()
+
+
+def test_generate_names_the_aircraft_profile_of_the_aircraft_that_avoids(tmp_path):
+    """``fisra generate --aircraft``: the UAV flies the named profile, the recorded
+    intruder its track; the source note is kept, and a bad profile writes nothing."""
+    out = tmp_path / "ap"
+    args = ("--from-recordings", RECORDED / "gliders", "--count", "2", "--seed", "3")
+    r = run_cli("fisra", "generate", *args, "--aircraft", "arduplane", "--out", out)
+    assert r.returncode == 0, r.stderr
+    for p in sorted(out.glob("*.yaml")):
+        sc = load_scenario(p)
+        uav, intruder = sc.aircraft
+        assert uav.profile == "arduplane" and not intruder.profile, p
+        assert recorded.source_recording(p) is not None
+    bad = run_cli("fisra", "generate", "--count", "1", "--seed", "1", "--aircraft", "nowhere",
+                  "--out", tmp_path / "bad")  # fmt: skip
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
+    assert "--aircraft" in bad.stderr and not (tmp_path / "bad").exists()

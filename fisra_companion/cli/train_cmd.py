@@ -132,6 +132,7 @@ def _train(args: argparse.Namespace) -> int:
 def _generate(args: argparse.Namespace) -> int:
     from fisra_companion.studies.generate import CLASSES, EQUIPAGE, MAX_WIND_MPS, Mix, generate
 
+    aircraft_profile(args.aircraft)  # a bad --aircraft fails before anything is written
     for flag, value in (("--no-conflict", args.no_conflict), ("--symmetric", args.symmetric)):
         if not 0.0 <= value <= 1.0:
             raise UsageError(f"{flag}: expected a fraction in [0, 1], got {value}")
@@ -167,6 +168,18 @@ def _generate(args: argparse.Namespace) -> int:
     if args.from_recordings:
         return _from_recordings(args)
     paths = generate(args.count, args.seed, Path(args.out), args.prefix, mix, args.stratified)
+    return _written(paths, args)
+
+
+def _written(paths: list[Path], args: argparse.Namespace) -> int:
+    """Name ``--aircraft``'s profile in the files written, and say where they are."""
+    from fisra_companion.formats.scenario import name_profile
+
+    if args.aircraft:  # a file is named by its absolute path: the scenarios live elsewhere
+        is_file = Path(args.aircraft).suffix in (".yaml", ".yml")
+        name = str(Path(args.aircraft).resolve()) if is_file else args.aircraft
+        for p in paths:
+            name_profile(p, name)
     print(f"{len(paths)} scenarios in {args.out}")
     return 0
 
@@ -183,8 +196,7 @@ def _from_recordings(args: argparse.Namespace) -> int:
                                   adsb_out=args.adsb_out, wind_mps=args.wind)  # fmt: skip
     except ValueError as exc:
         raise UsageError(f"--from-recordings: {exc}") from None
-    print(f"{len(paths)} scenarios in {args.out}")
-    return 0
+    return _written(paths, args)
 
 
 def add_parsers(sub) -> None:
@@ -260,6 +272,7 @@ def add_parsers(sub) -> None:
     gen.add_argument("--wind", type=float, default=0.0, metavar="MAX_MPS",
                      help="draw each encounter's wind: speed uniform in [0, MAX_MPS] m/s, from "
                           "any direction (default 0: calm; at most 14, below the UAVs' 15 m/s)")  # fmt: skip
+    add_aircraft_option(gen)
     gen.set_defaults(func=_generate)
 
 

@@ -326,3 +326,21 @@ def load_scenario(path: str | Path) -> Scenario:
 
 __all__ = ["FORMAT", "AircraftSpec", "FileFormatError", "Origin", "Scenario", "Wind",
            "load_scenario"]  # fmt: skip
+
+
+def name_profile(path: Path, profile: str) -> None:
+    """Rewrite scenario file ``path`` so that every aircraft that avoids, flies no
+    recorded track and names no profile of its own, names ``profile`` (a shipped
+    name or an absolute file path; ``fisra generate --aircraft``). Leading comment
+    lines are kept: they say where a recorded encounter was cut from."""
+    import yaml
+
+    text = path.read_text()
+    lines = text.splitlines(keepends=True)
+    note = "".join(line for line in lines[: next((i for i, s in enumerate(lines)
+                                                 if not s.startswith("#")), len(lines))])  # fmt: skip
+    doc = yaml.safe_load(text)
+    for a in doc["aircraft"]:
+        if a.get("avoidance", True) and "track" not in a and "aircraft_profile" not in a:
+            a["aircraft_profile"] = profile
+    path.write_text(note + yaml.safe_dump(doc, sort_keys=False, width=110))
