@@ -1,0 +1,25 @@
+# manoeuvring gliders D-KWFW (3ed6a0) from alpi_italiane.json.gz
+format: fisra-scenario/1
+name: rec-00184
+description: 'recorded: gliders, radar+adsb vs adsb-out, conflict'
+duration_s: 120.0
+aircraft:
+- id: uav
+  start:
+    north_m: -18.97
+    east_m: -1013.68
+    alt_m: 150.0
+    airspeed_mps: 22.0
+    heading_deg: 88.928
+  target:
+    north_m: 37.43
+    east_m: 1999.65
+    alt_m: 150.0
+  sensors:
+  - radar
+  - adsb
+- id: D-KWFW
+  track:
+    file: rec-00184.csv
+  avoidance: false
+  adsb_out: true

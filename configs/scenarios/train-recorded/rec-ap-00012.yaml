@@ -1,0 +1,26 @@
+# manoeuvring gliders D-KWFW (3ed6a0) from alpi_italiane.json.gz
+format: fisra-scenario/1
+name: rec-ap-00012
+description: 'recorded: gliders, radar+adsb vs dark, conflict'
+duration_s: 120.0
+aircraft:
+- id: uav
+  start:
+    north_m: 949.39
+    east_m: 750.35
+    alt_m: 150.0
+    airspeed_mps: 22.0
+    heading_deg: 218.321
+  target:
+    north_m: -1569.09
+    east_m: -1240.14
+    alt_m: 150.0
+  sensors:
+  - radar
+  - adsb
+  aircraft_profile: arduplane
+- id: D-KWFW
+  track:
+    file: rec-ap-00012.csv
+  avoidance: false
+  adsb_out: false
