@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
-from conftest import DATA, run_cli
+from conftest import DATA, SCENARIOS, run_cli
 
 from fisra_companion.decision.escape import time_to_nmac
 from fisra_companion.formats import trajectory
@@ -70,3 +70,25 @@ def test_the_escape_keeps_the_desired_course_unless_the_turn_is_clearly_better(t
     assert np.degrees(np.ptp(heading)) < 5.0  # the desired course, no turn yet
     assert np.abs(uav["alt_m"][avoiding] - 150.0).max() > 60.0  # the escape climbed or descended
     assert r["extra_path_pct"]["uav"] < 2.5, r["extra_path_pct"]
+
+
+def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
+    """``fis_first: true`` (issue 36): an escape is held only until the FIS's own
+    command is predicted to resolve again. On the library's head-on, the layer's
+    FIS-first alone (``well_clear_fis_first``) still holds its escape to clear of
+    conflict; with the give-back most of that time is flown on the FIS's own command,
+    and the pair still passes well clear of the NMAC cylinder."""
+
+    def fly(key: str) -> dict:
+        cfg = tmp_path / f"{key}.yaml"
+        cfg.write_text(f"{key}: true\n")
+        out = tmp_path / f"{key}.json"
+        p = run_cli("fisra", "eval", SCENARIOS / "head-on.yaml", "--config", cfg, "--json", out)
+        assert p.returncode == 0, p.stderr
+        (r,) = json.loads(out.read_text())["results"]
+        assert not r["nmac"] and r["min_slant_m"] > 200.0, r["min_slant_m"]
+        return r["time_deciding_s"]["uav1"]
+
+    held, given = fly("well_clear_fis_first"), fly("fis_first")
+    assert given["escape"] < 0.5 * held["escape"], (held, given)
+    assert given["own"] > 2 * held["own"] and given["own"] > given["escape"], (held, given)

@@ -194,11 +194,16 @@ def test_symmetric_conflicts_are_exact():
 @pytest.mark.parametrize(("folder", "command"), [
     ("train", "--count 60 --seed 1 --symmetric 0.3 --stratified --prefix train"),
     ("validation", "--count 100 --seed 2 --prefix val"),
+    ("train-mixed", "--count 120 --seed 13 --stratified --prefix mix ; "
+                    "--count 40 --seed 14 --stratified --prefix mix-ap --aircraft arduplane"),
 ])  # fmt: skip
 def test_shipped_sets_are_what_their_documented_commands_make(tmp_path, folder, command):
+    """The generated sets (the recorded ones need recordings not in tests/data:
+    docs/training.md has their commands); commands apart by " ; " write one folder."""
     shipped = SCENARIOS / folder
-    res = run_cli("fisra", "generate", *command.split(), "--out", tmp_path)
-    assert res.returncode == 0, res.stderr
+    for part in command.split(" ; "):
+        res = run_cli("fisra", "generate", *part.split(), "--out", tmp_path)
+        assert res.returncode == 0, res.stderr
     made = sorted(tmp_path.glob("*.yaml"))
     assert [p.name for p in made] == sorted(p.name for p in shipped.glob("*.yaml"))
     assert all(p.read_text() == (shipped / p.name).read_text() for p in made)

@@ -47,7 +47,12 @@ def test_short_run_improves_on_manual_and_records_provenance(runs):
     )
     assert prov["validation"]["encounters"] == 2
     assert prov["alone_scenarios"] == ["paper-head-on.yaml"]  # the default --alone
-    assert prov["config"] == {"file": None, "well_clear": True, "well_clear_fis_first": False}
+    assert prov["config"] == {
+        "file": None,
+        "well_clear": True,
+        "well_clear_fis_first": False,
+        "fis_first": False,
+    }
     assert (out.parent / "full-report" / "fitness.png").exists()
     # The file is a valid FIS that the evaluator can fly.
     assert run_cli("fisra", "eval", VAL[0], "--fis", out).returncode == 0

@@ -115,6 +115,7 @@ def _train(args: argparse.Namespace) -> int:
             "file": Path(args.config).name if args.config else None,
             "well_clear": cfg.well_clear.enabled,
             "well_clear_fis_first": cfg.well_clear.fis_first,
+            "fis_first": cfg.fis_first,
         },
         "validation": next(  # the selected individual's validation figures
             (v for v in state["validation"] if v["generation"] == state["selected_generation"]),

@@ -217,9 +217,10 @@ class Avoidance:
         raw, chosen = choose(sit, cand, self.cfg.multi_threat, vol, k_h, floor)
         if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
             st, r = self.state, np.nonzero(sit.ra.any(-1))[0]
+            first = self.cfg.fis_first
             raw, st.escape_sense[r], st.escape_turn[r] = vertical_escape(
                 sit, raw, chosen, st.escape_sense, st.escape_turn, vol, k_h, floor, wc_step_m,
-                self.cfg.well_clear.fis_first)  # fmt: skip
+                first or self.cfg.well_clear.fis_first, give_back=first)  # fmt: skip
             if wc_step_m is None:
                 raw, st.urgent_turn[r], st.urgent_heading[r], st.escape_sense[r] = urgent_escape(
                     sit, raw, chosen, st.escape_sense, st.urgent_turn, st.urgent_heading, vol, k_h, floor)  # fmt: skip

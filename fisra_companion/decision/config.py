@@ -34,6 +34,9 @@ class AvoidanceConfig:
     adsb: AdsbConfig = field(default_factory=AdsbConfig)
     # The well-clear layer in front of the RA (core.wellclear), for ``logic: fis``.
     well_clear: WellClear = field(default_factory=WellClear)
+    # Both layers fly the FIS's own command wherever it is predicted to resolve, and
+    # an escape only until it is again (decision.escape, ``give_back``; issue 36).
+    fis_first: bool = False
 
 
 # What set the command of an ownship that avoids (``Decision.decider``, 1-based; 0 is

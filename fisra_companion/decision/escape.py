@@ -53,12 +53,16 @@ TURN_BETTER_BY = 0.1
 # long detour, 76 m of height little path (docs/avoidance.md, the well-clear layer).
 WC_TURN_BETTER_BY = 0.5
 TURN_AWAY_RAD = np.pi / 2  # the urgent escape's turn, from the heading flown [rad]
+# With ``fis_first`` a held escape gives the command back to the FIS once the FIS's
+# own command is predicted to miss by ESCAPE_BELOW and this much more (normalised):
+# hysteresis, so that the command does not switch with each cycle's noise.
+FIS_RETURN_BY = 0.2
 
 
 def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense: np.ndarray,
                     held_turn: np.ndarray, ra: Volume, k_h: float, floor_m: float,
-                    wc_step_m: float | None = None,
-                    fis_first: bool = False) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
+                    wc_step_m: float | None = None, fis_first: bool = False,
+                    give_back: bool = False) -> tuple[Command, np.ndarray, np.ndarray]:  # fmt: skip
     """The command with the escape where it applies, (N,), and each threatened
     ownship's escape sense (+1 climb, -1 descend, 0 none) and whether the escape
     keeps the FIS's turn (1, else 0), indexed like ``np.nonzero(sit.ra.any(-1))``.
@@ -70,7 +74,9 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     predicted to keep well clear; the FIS's turn is kept only where it is better by
     WC_TURN_BETTER_BY. None: the RA's escape. ``fis_first``: in the well-clear layer,
     the FIS's own command wherever it is predicted to keep well clear, as in the RA's
-    escape (``WellClear.fis_first``)."""
+    escape (``WellClear.fis_first``). ``give_back``: an escape is held only until the
+    FIS's own command is predicted to resolve by FIS_RETURN_BY more
+    (``AvoidanceConfig.fis_first``); else until clear of conflict."""
     well_clear = wc_step_m is not None
     r = np.nonzero(sit.ra.any(-1))[0]
     c = chosen[r]
@@ -107,7 +113,10 @@ def vertical_escape(sit: Situation, raw: Command, chosen: np.ndarray, held_sense
     flip = (held != 0) & worse & coordinated
     sense = np.where(held == 0, onset, np.where(flip, -held, held))
     vert_miss = np.where(sense > 0, up, down)
-    e = (held != 0) | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
+    hold = held != 0
+    if give_back:
+        hold &= fis_miss < ESCAPE_BELOW + FIS_RETURN_BY
+    e = hold | ((fis_miss < ESCAPE_BELOW) & (vert_miss > fis_miss))
     plain_miss = np.where(sense > 0, plain_up, plain_down)
     if well_clear and not fis_first:
         e |= plain_miss >= ESCAPE_BELOW

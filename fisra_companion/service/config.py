@@ -26,6 +26,9 @@ class ServiceConfig:
     well_clear_alert_s: float = 55.0
     # The FIS's own command flies the well-clear resolution wherever it keeps well clear.
     well_clear_fis_first: bool = WellClear.fis_first
+    # Both layers: the FIS's own command wherever it is predicted to resolve; an escape
+    # only until it is again (implies well_clear_fis_first; docs/avoidance.md).
+    fis_first: bool = False
     decision_rate_hz: float = 10.0  # decision cycle, in vehicle time
     profile: str = "arduplane"  # arduplane | px4
     command_rate_hz: float = 5.0  # most commands per second per kind
