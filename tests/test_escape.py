@@ -74,21 +74,23 @@ def test_the_escape_keeps_the_desired_course_unless_the_turn_is_clearly_better(t
 
 def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
     """``fis_first: true`` (issue 36): an escape is held only until the FIS's own
-    command is predicted to resolve again. On the library's head-on, the layer's
-    FIS-first alone (``well_clear_fis_first``) still holds its escape to clear of
-    conflict; with the give-back most of that time is flown on the FIS's own command,
-    and the pair still passes well clear of the NMAC cylinder."""
+    command is predicted to resolve again. On the library's 135-degree crossing,
+    the layer's FIS-first alone (``well_clear_fis_first``) holds uav2's escape to
+    clear of conflict (84 s); with the give-back most of that time is flown on the
+    FIS's own command, and the pair still passes clear of the NMAC cylinder."""
 
     def fly(key: str) -> dict:
         cfg = tmp_path / f"{key}.yaml"
         cfg.write_text(f"{key}: true\n")
         out = tmp_path / f"{key}.json"
-        p = run_cli("fisra", "eval", SCENARIOS / "head-on.yaml", "--config", cfg, "--json", out)
+        p = run_cli(
+            "fisra", "eval", SCENARIOS / "crossing-135.yaml", "--config", cfg, "--json", out
+        )
         assert p.returncode == 0, p.stderr
         (r,) = json.loads(out.read_text())["results"]
         assert not r["nmac"] and r["min_slant_m"] > 200.0, r["min_slant_m"]
-        return r["time_deciding_s"]["uav1"]
+        return r["time_deciding_s"]["uav2"]
 
     held, given = fly("well_clear_fis_first"), fly("fis_first")
-    assert given["escape"] < 0.5 * held["escape"], (held, given)
+    assert held["escape"] > 60.0 and given["escape"] < 0.5 * held["escape"], (held, given)
     assert given["own"] > 2 * held["own"] and given["own"] > given["escape"], (held, given)
