@@ -8,6 +8,7 @@ heights are up positive; the loaded dataclasses are SI and radians.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, replace
+from itertools import takewhile
 from pathlib import Path
 
 import numpy as np
@@ -324,10 +325,6 @@ def load_scenario(path: str | Path) -> Scenario:
     return parse_scenario(load_yaml(path))
 
 
-__all__ = ["FORMAT", "AircraftSpec", "FileFormatError", "Origin", "Scenario", "Wind",
-           "load_scenario"]  # fmt: skip
-
-
 def name_profile(path: Path, profile: str) -> None:
     """Rewrite scenario file ``path`` so that every aircraft that avoids, flies no
     recorded track and names no profile of its own, names ``profile`` (a shipped
@@ -336,11 +333,13 @@ def name_profile(path: Path, profile: str) -> None:
     import yaml
 
     text = path.read_text()
-    lines = text.splitlines(keepends=True)
-    note = "".join(line for line in lines[: next((i for i, s in enumerate(lines)
-                                                 if not s.startswith("#")), len(lines))])  # fmt: skip
+    note = "".join(takewhile(lambda line: line.startswith("#"), text.splitlines(keepends=True)))
     doc = yaml.safe_load(text)
     for a in doc["aircraft"]:
         if a.get("avoidance", True) and "track" not in a and "aircraft_profile" not in a:
             a["aircraft_profile"] = profile
     path.write_text(note + yaml.safe_dump(doc, sort_keys=False, width=110))
+
+
+__all__ = ["FORMAT", "AircraftSpec", "FileFormatError", "Origin", "Scenario", "Wind",
+           "load_scenario", "name_profile"]  # fmt: skip
