@@ -10,6 +10,11 @@ TRAIN = sorted((CONFIGS / "scenarios" / "train").glob("*.yaml"))[:3]
 VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))[:2]
 
 
+def without_provenance(path) -> dict:
+    """A FIS file's content but its provenance (which names its own --out path)."""
+    return {k: v for k, v in yaml.safe_load(path.read_text()).items() if k != "provenance"}
+
+
 def train(tmp_path, name, *extra, generations=3):
     out = tmp_path / f"{name}.yaml"
     res = run_cli(
@@ -73,15 +78,13 @@ def test_same_seed_same_file_and_resume_is_exact(runs, tmp_path):
         "--seed", 7, "--generations", 3, "--population", 4, "--resume", part.with_suffix(".ckpt"),
     )  # fmt: skip
     assert res.returncode == 0, res.stderr
-    strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731
-    assert strip(tmp_path / "resumed.yaml") == strip(full)
+    assert without_provenance(tmp_path / "resumed.yaml") == without_provenance(full)
 
 
 def test_dask_local_cluster_equals_in_process(runs, tmp_path):
     local = runs("part", generations=2)
     dask = train(tmp_path, "dask", "--workers", 2, generations=2)
-    strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731
-    assert strip(local) == strip(dask)
+    assert without_provenance(local) == without_provenance(dask)
 
 
 def test_fis_alone_flight_is_charged_for_safety_only():
@@ -193,8 +196,7 @@ def test_batched_training_is_deterministic_and_resumes_exactly(tmp_path):
         "--resume", part.with_suffix(".ckpt"),
     )  # fmt: skip
     assert res.returncode == 0, res.stderr
-    strip = lambda p: {k: v for k, v in yaml.safe_load(p.read_text()).items() if k != "provenance"}  # noqa: E731
-    assert strip(tmp_path / "resumed.yaml") == strip(full)
+    assert without_provenance(tmp_path / "resumed.yaml") == without_provenance(full)
     bad = run_cli("fisra", "train", "--scenarios", *TRAIN, "--out", tmp_path / "x.yaml",
                   "--batch", -1)  # fmt: skip
     assert bad.returncode == 2 and "--batch" in bad.stderr.strip().splitlines()[-1]

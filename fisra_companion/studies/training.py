@@ -445,12 +445,13 @@ def train(
             ind[:] = [*reals, *map(float, ints)]
 
         n_train = len(train_scenarios)
+        batched = batch_indices(n_train, settings.batch, seed, 0) is not None
 
         def assign(pop, gen):
             # Fitness is a pure function of the genes and the batch, so each distinct
             # genome is flown once: a converged population holds many copies.
             batch = batch_indices(n_train, settings.batch, seed, gen)
-            if batch is not None:  # a new batch: every individual is flown on it
+            if batched:  # a new batch: every individual is flown on it
                 for ind in pop:
                     if ind.fitness.valid:
                         del ind.fitness.values
@@ -540,7 +541,7 @@ def train(
         else:
             state["selected_generation"] = settings.generations
         state["best_genes"] = list(best)
-        if batch_indices(n_train, settings.batch, seed, 0) is None:
+        if not batched:
             state["best_fitness"] = _train_fitness(best, evaluate)
             state["start_fitness"] = state["logbook"][0]["start"]
         else:  # each generation's figures are its batch's: these two are the whole set's
