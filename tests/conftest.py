@@ -49,8 +49,8 @@ def run_cli(name: str, *args, input: str | None = None, timeout: float = HANG_GU
 # pyproject) they run one at a time on one worker, and the in-process tests on
 # another, whose priority is lowered so that it takes only what the live ones leave
 # (measured: at equal priority the companions lost pace at 10x and at 5x).
-_LIVE = {"test_cli", "test_fit", "test_hardening", "test_px4", "test_receivers", "test_replay",
-         "test_service", "test_sitl", "test_tracks"}  # fmt: skip
+_LIVE = {"test_cli", "test_fit", "test_hardening", "test_pipeline", "test_px4", "test_receivers",
+         "test_replay", "test_service", "test_sitl", "test_tracks"}  # fmt: skip
 
 
 def _live(item) -> bool:
@@ -62,12 +62,12 @@ def pytest_collection_modifyitems(config, items):
         item.add_marker(pytest.mark.xdist_group("live" if _live(item) else "in-process"))
 
 
-_niced = []
+NICED = []  # non-empty once this worker runs at low priority
 
 
 @pytest.fixture(autouse=True)
 def _in_process_tests_yield_the_cpu(request):
-    if "PYTEST_XDIST_WORKER" in os.environ and not _live(request.node) and not _niced:
+    if "PYTEST_XDIST_WORKER" in os.environ and not _live(request.node) and not NICED:
         os.nice(19)  # for good: this worker runs only the in-process group
-        _niced.append(True)
+        NICED.append(True)
     yield

@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import DATA, HANG_GUARD_S, SCENARIOS
+from conftest import DATA, HANG_GUARD_S, NICED, SCENARIOS
 from mav import free_base_port, mav, mavutil, start, wait_bound
 
 from fisra_companion.decision.config import DECIDERS, LAYERS
@@ -59,6 +59,8 @@ def fly(scenario, tmp_path, speedup=10, companions=True, extra=(), proxy_for=Non
 
 
 def _fly_once(scenario, tmp_path, speedup, companions, extra, proxy_for, sitl_args):
+    if NICED:  # the in-process worker's children would lose pace to the live worker's
+        pytest.fail("this test flies the SITL: add its module to conftest.py's _LIVE")
     sc = load_scenario(scenario)
     tmp_path.mkdir(parents=True, exist_ok=True)
     base = free_base_port(2 * sc.n_aircraft)
