@@ -41,6 +41,22 @@ def test_a_radar_intruder_seen_late_is_escaped_at_full_performance(tmp_path):
     assert first < 26.0  # alerted within a second of the first return (25.1 s)
 
 
+def test_the_urgent_escape_climbs_at_the_speed_of_its_fastest_climb(tmp_path):
+    """Recorded enc-00190 of the held-out split: a calibration aircraft without ADS-B
+    Out, first seen by the radar 11 s before the NMAC. The urgent escape kept the
+    cruise speed, 22 m/s, at which the generic model climbs at 22 sin 15 deg = 5.7
+    m/s, not its 8: an NMAC at 39 m slant. At the speed of the fastest climb
+    (8 / sin 15 deg = 30.9 m/s) it misses, as only the maximum-speed climbs and
+    descents of ``fisra eval``'s avoidability grid did."""
+    r, uav = _fly(tmp_path, "recorded-dark-late-climb")
+    assert r["baseline"]["nmac"] and not r["nmac"], r["min_slant_m"]
+    assert r["time_deciding_s"]["uav"]["urgent"] > 5.0, r["time_deciding_s"]
+    urgent = uav["avoiding"] > 0
+    assert uav["airspeed_mps"][urgent].max() > 30.0, uav["airspeed_mps"][urgent].max()
+    rate = np.diff(uav["alt_m"][urgent]) / np.diff(uav["t_s"][urgent])
+    assert np.abs(rate).max() > 7.5, np.abs(rate).max()  # near the 8 m/s limit, not 5.7
+
+
 def test_a_dark_intruder_just_above_is_escaped_below_it(tmp_path):
     """Recorded enc-00240: a calibration aircraft without ADS-B Out, 8 m above the UAV
     when the radar first sees it. The descent away from it predicts a miss 0.04 (7 m

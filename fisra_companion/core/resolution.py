@@ -109,6 +109,17 @@ def flyable_climb(v_air_mps, limits: Limits) -> np.ndarray:
     return np.minimum(limits.climb_max_mps, v_air_mps * np.sin(limits.gamma_max_rad))
 
 
+def climb_speed(v_mps, limits: Limits, offset_mps=0.0) -> np.ndarray:
+    """The airspeed [m/s] at which an aircraft flying at ``v_mps`` climbs or descends
+    fastest without slowing down: the speed at which the flight-path-angle limit
+    stops binding, V sin(gamma_max) = climb_max (``flyable_climb``), within
+    [``v_mps``, v_max]. Faster than that buys no climb; where the climb limit already
+    binds it is ``v_mps`` itself. ``offset_mps``: speeds and the limits' speed bounds
+    are in a frame this much above the air's (``core.wind.ground_frame``)."""
+    best = np.asarray(limits.climb_max_mps) / np.sin(limits.gamma_max_rad) + offset_mps
+    return np.minimum(np.maximum(best, v_mps), limits.v_max_mps)
+
+
 def command_velocity(cmd: Command, own_h, k_h: float, climb_max_mps, offset_mps=0.0) -> np.ndarray:
     """The NED velocity a command asks for, for CPA prediction: airspeed along
     psi^c and the climb rate of eq. 11 toward h^c, within +-``climb_max_mps`` (the

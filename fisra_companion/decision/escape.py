@@ -174,7 +174,12 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
                                     sit.offset[r])  # fmt: skip
     vs = np.where(sense != 0, sense, best)
     up_or_down = np.maximum(h + vs * baselines.VERTICAL_STEP_M, floor_m)
-    side = [Command(own.psi[r] + s * TURN_AWAY_RAD, up_or_down, now.va_c) for s in (1.0, -1.0)]
+    # At full performance: no slower than the speed of the fastest climb. At cruise the
+    # flight-path angle, not the climb limit, binds on the generic model (22 m/s x
+    # sin 15 deg = 5.7 of its 8 m/s). On the 300 held-out recorded encounters the
+    # losses a manoeuvre could have avoided went 10 -> 1 (docs/avoidance.md).
+    fast = np.maximum(now.va_c, sit.climb_speed[r])
+    side = [Command(own.psi[r] + s * TURN_AWAY_RAD, up_or_down, fast) for s in (1.0, -1.0)]
     right, left, now_miss = worst_misses(sit, r, [*side, now], ra, k_h, floor_m)
     turn = np.where(held != 0, held, np.where(right >= left, 1.0, -1.0))
     miss = np.where(turn > 0, right, left)
@@ -183,6 +188,7 @@ def urgent_escape(sit: Situation, raw: Command, chosen: np.ndarray, sense: np.nd
     out = Command(raw.psi_c.copy(), raw.h_c.copy(), raw.va_c.copy())
     out.psi_c[r] = np.where(urgent, heading, now.psi_c)
     out.h_c[r] = np.where(urgent, up_or_down, now.h_c)
+    out.va_c[r] = np.where(urgent, fast, now.va_c)
     turn_all[pick], heading_all[pick] = np.where(urgent, turn, 0.0), heading
     # Held as the escape's sense: else, with none yet, the vertical escape's onset
     # (judged on the FIS's turn, not this one) could take the other sense next cycle.

@@ -25,7 +25,12 @@ import numpy as np
 from fisra_companion.core.detection import RA, TA, Volume
 from fisra_companion.core.dynamics import COMMAND_FIELDS, Command, Limits, State
 from fisra_companion.core.geometry import Relative
-from fisra_companion.core.resolution import command_miss, flyable_climb, predicted_miss
+from fisra_companion.core.resolution import (
+    climb_speed,
+    command_miss,
+    flyable_climb,
+    predicted_miss,
+)
 from fisra_companion.core.units import NMAC_HORIZONTAL_M
 
 
@@ -55,6 +60,13 @@ class Situation:
         (``flyable_climb``), what every prediction of its commands climbs at."""
         air = self.own.v_a - self.offset
         return np.broadcast_to(flyable_climb(air, self.limits), self.own.p_n.shape)
+
+    @property
+    def climb_speed(self) -> np.ndarray:
+        """(N,) the airspeed command [m/s, in the decision's frame] at which each
+        ownship climbs or descends fastest without slowing down (``climb_speed``)."""
+        best = climb_speed(self.own.v_a, self.limits, self.offset)
+        return np.broadcast_to(best, self.own.p_n.shape)
 
     @property
     def offset(self) -> np.ndarray:
