@@ -6,7 +6,7 @@ provenance:
   started_from: release4.yaml
   seed: 1
   generations: 40
-  selected_generation: 25
+  selected_generation: 35
   ga:
     library: deap 1.4
     population: 24
@@ -23,7 +23,7 @@ provenance:
     alone_weight: 1.0
     override_weight: 0.0
     batch: 32
-  fitness: {name: normalised, start: 26.369698, best: 8.155461}
+  fitness: {name: normalised, start: 25.902587, best: 7.642333}
   training_scenarios: {count: 560, sha256: c3e2bd63587c5fe700df487ca652c8dfe30c6934390620cacb6f61241f721d64}
   alone_scenarios: [alone-00000.yaml, alone-00001.yaml, alone-00002.yaml, alone-00003.yaml, alone-00004.yaml, alone-00005.yaml,
     alone-00006.yaml, alone-00007.yaml, alone-00008.yaml, alone-00009.yaml, alone-00010.yaml, alone-00011.yaml, alone-00012.yaml,
@@ -33,19 +33,20 @@ provenance:
     file: null
     well_clear: true
     well_clear_fis_first: false
+    fis_first: false
   validation:
-    generation: 25
+    generation: 35
     encounters: 150
     nmac: 21
     nmac_without: 150
     risk_ratio: 0.14
     induced_nmac: 0
     collisions: 23
-    median_extra_path_pct: 2.8250175037771275
-    fitness: 4.665815776336066
+    median_extra_path_pct: 2.211091412341486
+    fitness: 4.630464411006912
   command: fisra train --scenarios configs/scenarios/train configs/scenarios/train-mixed configs/scenarios/train-recorded
     --validation configs/scenarios/validation configs/scenarios/validation-recorded --alone configs/scenarios/paper-head-on.yaml
-    configs/scenarios/train-alone --start configs/fis/release4.yaml --seed 1 --generations 40 --population 24 --batch 32 --workers
+    configs/scenarios/train-alone --start configs/fis/release4.yaml --batch 32 --seed 1 --generations 40 --population 24 --workers
     2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
 inputs:
@@ -69,26 +70,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-153.84162947132836, -153.84162947132836, -43.54680575505631, 61.335910102901664]
+      params: [-180.88882531459294, -144.23603850128956, -21.903031707940748, 5.013577831440212]
     - name: Ahead
       type: triangle
-      params: [-40.6291240078031, 0, 64.71856800850908]
+      params: [-52.279544222444116, 5.101419252352619, 26.18566482263873]
     - name: Right
       type: trapezoid
-      params: [13.566874322539869, 60, 140.74449001052102, 224.80714994342935]
+      params: [13.566874322539869, 26.0531181469521, 192.49909398122193, 224.80714994342935]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-174.93355289124565, -137.53572012035679, -55.15610560808968, -24.781249131215628]
+      params: [-174.93355289124565, -137.11673095388863, -55.15610560808968, -3.5813202289682096]
     - name: Zero
       type: triangle
-      params: [-90.33220095335993, 64.1928604648588, 121.05499617810547]
+      params: [-136.33553813021456, 59.7622182409599, 116.62755498062475]
     - name: Positive
       type: trapezoid
-      params: [-46.095432630696344, 77.05083332574071, 161.57851227796706, 162.5310104122875]
+      params: [-68.43663445182207, 67.9475732032513, 161.57851227796706, 201.43228309478422]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -96,20 +97,20 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-0.8940460506757286, -0.8034683759189317, -0.5, 0]
+      params: [-0.9880203451135916, -0.8034683759189317, -0.5, 0.038924975315158]
     - name: Zero
       type: triangle
-      params: [-0.45153307993167224, 0, 0.7346485870538499]
+      params: [-0.45153307993167224, 0, 0.48093272157579625]
     - name: Right
       type: trapezoid
-      params: [0, 0.315828498589887, 1.080013172635078, 1.1556414707208256]
+      params: [0, 0.1438897458192995, 1.080013172635078, 1.1556414707208256]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
@@ -119,7 +120,7 @@ systems:
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
     then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
@@ -133,26 +134,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-252.47612626646156, -180, -106.65571614084817, 9.60206965141902]
+      params: [-252.47612626646156, -180, -102.23629095936009, 9.102401684208628]
     - name: Zero
       type: triangle
-      params: [-90, -20.457718732119982, 67.2390600635615]
+      params: [-90, -20.457718732119982, 5.17276997017661]
     - name: Positive
       type: trapezoid
-      params: [-38.648258442341, 101.59786867146495, 180, 222.1670215729347]
+      params: [-58.046142731202465, 99.74015922248006, 180, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [1.969628452707357, 1.969628452707357, 209.5815887079002, 688.0352162961299]
+      params: [-20.045907762734146, 27.186318119475715, 347.5439774870407, 658.6244008867433]
     - name: Medium
       type: triangle
-      params: [370.6556038236088, 652.0468530109355, 1019.9801720984927]
+      params: [370.6556038236088, 652.0468530109355, 926.0956722778104]
     - name: High
       type: trapezoid
-      params: [595.2091382006557, 818.1907621844925, 832.5131477578846, 1068.8496527729458]
+      params: [595.2091382006557, 958.1134964072196, 991.9430147856197, 1068.8496527729458]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -160,18 +161,18 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.11237770614063045, 0.01861005809826425, 0.25, 0.5]
+      params: [-0.11237770614063045, 0.01861005809826425, 0.3124265876586546, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25038218354018876, 0.4687065982819063, 0.75]
+      params: [0.34805502994340365, 0.4687065982819063, 0.8634414657530038]
     - name: High
       type: trapezoid
-      params: [0.39699661451849005, 0.6834377054270022, 0.9874860061345165, 1.1622297950076026]
+      params: [0.39699661451849005, 0.7639739618149501, 0.9874860061345165, 1.174743788873086]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {rel_heading_deg: Negative, d_h_m: Low}
-    then: {a_threat: Medium}
+    then: {a_threat: High}
   - if: {rel_heading_deg: Negative, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Negative, d_h_m: High}
@@ -183,7 +184,7 @@ systems:
   - if: {rel_heading_deg: Zero, d_h_m: High}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
-    then: {a_threat: High}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Positive, d_h_m: High}
@@ -196,26 +197,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1383723974548676, -0.8052442261415393, -0.6724028823077881, -0.09865880691634257]
+      params: [-1.1383723974548676, -1, -0.9417133751490484, -0.034051061136456694]
     - name: Zero
       type: triangle
-      params: [-0.3678399058851557, 0.22961884192025273, 0.4467858758862679]
+      params: [-0.5, 0.20143923602436842, 0.3642387962233151]
     - name: Right
       type: trapezoid
-      params: [0.12102069471820837, 0.6287653953154919, 0.8622654953209843, 1.0230613752048934]
+      params: [-0.12977912485552479, 0.6287653953154919, 1.0230613752048934, 1.0230613752048934]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-226.2151478778161, -180, -110.92303905133579, 18.5437871512296]
+      params: [-226.2151478778161, -180, -156.44726250432126, 15.544852564656903]
     - name: Zero
       type: triangle
-      params: [-59.966397204927304, 3.91802430737254, 95.06055317963126]
+      params: [-59.966397204927304, 3.91802430737254, 130.50926523368526]
     - name: Positive
       type: trapezoid
-      params: [-104.30682762021058, 76.11866456413246, 169.2363739374898, 180.64507200631337]
+      params: [-90.31747094994651, 95.02359591733043, 169.2363739374898, 189.88346480567603]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -223,13 +224,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -0.983931119018944, -0.5, -0.06287431848057251]
+      params: [-1.142011271169584, -1, -0.5, 0.14338318551542398]
     - name: Zero
       type: triangle
-      params: [-0.5, 0, 0.6048783037659171]
+      params: [-0.4482393272202089, 0, 0.5637586196576052]
     - name: Right
       type: trapezoid
-      params: [0.0025918495541890803, 0.5402834181605268, 1, 1.123166713142429]
+      params: [0.0025918495541890803, 0.7071298982014143, 1.1487799994769503, 1.1835854700148225]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -242,7 +243,7 @@ systems:
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
-    then: {a_sense: Right}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
@@ -262,23 +263,23 @@ systems:
       params: [-1.0664938510616906, -1, -0.5682844511317287, -0.0550617169304949]
     - name: Zero
       type: triangle
-      params: [-0.7094368849824895, -0.10836077633168945, 0.2712153786952355]
+      params: [-0.7690283090097414, -0.11521065020247526, 0.10399610786740118]
     - name: Right
       type: trapezoid
-      params: [-0.09795756605162322, 0.5893276655932969, 0.7490842929489412, 1]
+      params: [0.1551702641265651, 0.34332732819859646, 0.7490842929489412, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-10.5229154716558, 30.60155763324135, 171.9667013386833, 740.3306333958968]
+      params: [19.301384039641185, 135.14639390046966, 324.74157234930277, 740.3306333958968]
     - name: Medium
       type: triangle
-      params: [300, 706.9130965228914, 816.8089450507724]
+      params: [374.3243724670764, 641.5817399224807, 816.8089450507724]
     - name: High
       type: trapezoid
-      params: [600, 992.5233859426314, 1086.6998056097011, 1211.0413288983218]
+      params: [562.0690228462389, 954.478800608919, 1200, 1211.0413288983218]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -287,13 +288,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-98.96917012654652, -92.20515734544882, -64.2222097871431, 0]
+      params: [-98.50110466842877, -88.99190492120717, -64.2222097871431, 0]
     - name: Zero
       type: triangle
-      params: [-50.35014617689477, 5.560309411864652, 61.10691262413753]
+      params: [-50.35014617689477, -14.174932407373973, 59.77595308159489]
     - name: Right
       type: trapezoid
-      params: [0, 63.18026945356441, 82.65419203194526, 100.76465320529707]
+      params: [0, 49.91112160060083, 82.65419203194526, 100.76465320529707]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -306,11 +307,11 @@ systems:
   - if: {a_sense: Zero, d_h_m: Low}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: Medium}
-    then: {dpsi_ca_deg: Left}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: Low}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Right, d_h_m: Medium}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
@@ -323,26 +324,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.03459030054127421, 0.11286649813919467, 0.23901515948132368, 0.5334402350161027]
+      params: [0, 0.17402395206819513, 0.1883934734538809, 0.5759963115052507]
     - name: Medium
       type: triangle
-      params: [0.25, 0.3750945323269588, 0.7954532821682359]
+      params: [0.2607639027522346, 0.4286291795206653, 0.8642628983357151]
     - name: High
       type: trapezoid
-      params: [0.4394103848627865, 0.75, 1, 1.0619393894588445]
+      params: [0.4394103848627865, 0.75, 0.9360746101329972, 1]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-66.0661797534457, -62.55371384964761, -33.89550183441433, -12.849319387992884]
+      params: [-79.5959541420544, -62.55371384964761, -25.65097742287045, -12.849319387992884]
     - name: Zero
       type: triangle
-      params: [-24.88389679675633, 3.50063892797499, 20]
+      params: [-10.192863386979566, 1.2863161331073507, 2.5312666853021346]
     - name: Positive
       type: trapezoid
-      params: [-3.230935086521755, 10.066749119173732, 43.716559119838685, 51.72807592708969]
+      params: [-3.230935086521755, 10.066749119173732, 49.32402766082793, 51.72807592708969]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -351,13 +352,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-11.502559112498782, -8.412452327746188, -3.2739841128076423, -0.9308002829606109]
+      params: [-11.266571382585877, -10.143732147894859, -3.2739841128076423, -0.42699567762250257]
     - name: Zero
       type: triangle
-      params: [-5, -0.06683952346437952, 5.865765966160913]
+      params: [-5.8475296437039805, 1.5997977457957155, 7.548764082690914]
     - name: Increase
       type: trapezoid
-      params: [0.5028609534069389, 5, 10.241374102481021, 10.413210817786595]
+      params: [0.5028609534069389, 5, 9.78522822479151, 10.413210817786595]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -376,9 +377,9 @@ systems:
   - if: {a_threat: High, v_x_mps: Negative}
     then: {dvx_ca_mps: Increase}
   - if: {a_threat: High, v_x_mps: Zero}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Increase}
   - if: {a_threat: High, v_x_mps: Positive}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
 - name: B1
   description: move away vertically; co-altitude follows the target's side
   inputs:
@@ -388,26 +389,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-373.2584277116449, -300, -60, 119.00333926310529]
+      params: [-353.62860731804415, -300, -85.95289191434892, 119.00333926310529]
     - name: Level
       type: triangle
-      params: [-178.8949566943138, 0, 152.69312627279461]
+      params: [-130.717319919361, 0, 72.33798350342886]
     - name: Below
       type: trapezoid
-      params: [16.14095295837283, 66.28396849292227, 300.5433708866464, 303.23362969423465]
+      params: [16.14095295837283, 66.28396849292227, 300, 350.7563169508124]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-223.24324616653735, -221.67944385356594, -68.62651161540624, 0]
+      params: [-241.23862666179915, -224.11085342727375, -40.4265811969355, 0]
     - name: Zero
       type: triangle
-      params: [-46.888395227037066, -46.888395227037066, 46.218149215569994]
+      params: [-159.33350610785055, -44.18930297926658, 46.218149215569994]
     - name: Positive
       type: trapezoid
-      params: [8.201396796076025, 50, 184.71229757446636, 216.46347924273329]
+      params: [8.201396796076025, 50, 194.53319401099705, 216.46347924273329]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -415,28 +416,28 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.133031955285971, -1.133031955285971, -0.5, -0.0896376553995629]
+      params: [-1.2967274327852458, -1, -0.5, -0.08980290566921852]
     - name: Zero
       type: triangle
-      params: [-0.6674101905902834, 0.1389247057649503, 0.5886177890336609]
+      params: [-0.7852814244478805, 0.332090551944904, 0.7317883661823503]
     - name: Climb
       type: trapezoid
-      params: [-0.10101995973673449, 0.4767131954311886, 0.6444616189023451, 1.0875412234859425]
+      params: [-0.2139615058435569, 0.4432113355602039, 0.6434761757770867, 1.0875412234859425]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_v_m: Above, dh_target_m: Negative}
-    then: {b_sense: Descend}
-  - if: {d_v_m: Above, dh_target_m: Zero}
     then: {b_sense: Zero}
+  - if: {d_v_m: Above, dh_target_m: Zero}
+    then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Negative}
-    then: {b_sense: Climb}
+    then: {b_sense: Descend}
   - if: {d_v_m: Level, dh_target_m: Zero}
-    then: {b_sense: Climb}
-  - if: {d_v_m: Level, dh_target_m: Positive}
     then: {b_sense: Zero}
+  - if: {d_v_m: Level, dh_target_m: Positive}
+    then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Negative}
     then: {b_sense: Zero}
   - if: {d_v_m: Below, dh_target_m: Zero}
@@ -452,26 +453,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-25.978625035256847, 15.445054772153053, 22.151517812579335, 175.5239281773132]
+      params: [-1.3008543416325562, 24.89856376604959, 45.399376395584355, 150]
     - name: Medium
       type: triangle
-      params: [79.96970855290147, 107.54230878444056, 225]
+      params: [79.96970855290147, 163.68526056768886, 225]
     - name: High
       type: trapezoid
-      params: [170.06662158657085, 207.94873328481575, 299.74272073955956, 319.665814108131]
+      params: [163.2057731942211, 233.0470291010007, 288.3749342459556, 300]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.703981189964203, -10.703981189964203, -2.309461521189792, -0.450849087427234]
+      params: [-10.703981189964203, -10.703981189964203, -2.309461521189792, -0.15503603233908422]
     - name: Zero
       type: triangle
-      params: [-3, 2.8406307845799965, 2.8667521611840123]
+      params: [-3, -0.9308839680732933, 2.681261569159993]
     - name: Positive
       type: trapezoid
-      params: [1.1018685565441424, 2.4671499247486564, 7.891843801252273, 15.278060507058115]
+      params: [2.213277620559355, 2.4579205895103238, 8.557101366616234, 14.20844069999295]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -479,26 +480,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.07479142060941629, 0.2716959193557722, 0.5222690255907948]
+      params: [0, 0.08147928103776059, 0.4406847296321158, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.511903516732653, 0.7215046396080917]
+      params: [0.25, 0.5253128551256644, 0.8846510590405048]
     - name: High
       type: trapezoid
-      params: [0.40862071172480274, 0.7361874631648861, 1.051481345687514, 1.2209732343435022]
+      params: [0.4012866791982298, 0.7361874631648861, 0.9562884060953992, 1.0936819032282195]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
-    then: {b_threat: Low}
+    then: {b_threat: High}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
-    then: {b_threat: Medium}
+    then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
@@ -506,7 +507,7 @@ systems:
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {b_threat: High}
+    then: {b_threat: Medium}
 - name: B3
   description: 'altitude change: the sense, scaled by the threat'
   inputs:
@@ -515,25 +516,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.0705609349567144, -1, -0.37843955582984545, -0.22685497197688573]
+      params: [-1.032771806325188, -1, -0.37843955582984545, -0.22685497197688573]
     - name: Zero
       type: triangle
-      params: [-0.6480527018997911, -0.03754561811715096, 0.4545400584105134]
+      params: [-0.27335705519284015, 0.00118383835696486, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [0.22933683251390907, 0.40528823069967324, 0.6548353749421405, 0.865815442893105]
+      params: [0.22933683251390907, 0.4950857859100042, 0.4950857859100042, 0.8416515609819232]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.12436691429198535, -0.0891898382581084, 0.31149284157810814, 0.4176937163055794]
+      params: [-0.13479376472868262, 0.008130292728341551, 0.2688660511085428, 0.48928331919658963]
     - name: Medium
       type: triangle
-      params: [0.041887624903420184, 0.5, 0.6064323816076487]
+      params: [0.15645551208631875, 0.5, 0.5628410650322848]
     - name: High
       type: trapezoid
-      params: [0.3389457629740624, 0.7414002703189153, 0.8131434954553132, 1.1225946671063691]
+      params: [0.4194728814870312, 0.8226022368442153, 0.8226022368442153, 1.1225946671063691]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -542,13 +543,13 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-160.90274735685944, -131.3252395155116, -57.99839566833629, -7.863461978185518]
+      params: [-148.39322100606162, -146.31492642644844, -66.8881640065939, -7.863461978185518]
     - name: Zero
       type: triangle
-      params: [-75, 44.38816233133795, 90.42691691008449]
+      params: [-75, 44.38816233133795, 79.52463497680331]
     - name: Up
       type: trapezoid
-      params: [19.344881074384556, 88.34344152755396, 154.89028855113688, 194.46054517751057]
+      params: [49.900481599187685, 88.34344152755396, 133.71281096562913, 163.86415451817678]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -567,7 +568,7 @@ systems:
   - if: {b_sense: Climb, b_threat: Low}
     then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: High}
     then: {dh_ca_m: Down}
 - name: B4
@@ -578,26 +579,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.14272298254694887, -0.01616384213494955, 0.21489975523186045, 0.44678771654771215]
+      params: [-0.2387297621655698, 0.01130553354396618, 0.21489975523186045, 0.44678771654771215]
     - name: Medium
       type: triangle
-      params: [0.1906794470959728, 0.5569394708939492, 0.75]
+      params: [0.1906794470959728, 0.5569394708939492, 0.7892291896535879]
     - name: High
       type: trapezoid
-      params: [0.48781816859519106, 0.746417130649714, 1.0173819554112373, 1.0688174656996605]
+      params: [0.5663841247108929, 0.7371747996471083, 0.9865164686590912, 1.076979918279658]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-13.084791334066933, -10.379775646944001, -4.61509177436659, 0.03821096385117682]
+      params: [-11.736441314248372, -11.528419155345478, -5.564063059203537, 0]
     - name: Zero
       type: triangle
-      params: [-5.422228412009896, 2.853993161975948, 3.8208493710540736]
+      params: [-5.422228412009896, -0.7833439089881211, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [0, 3.2226457823583594, 10.888933493176637, 14.609039416671509]
+      params: [0, 0, 11.045925009440673, 13.306306928258099]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -606,32 +607,32 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-4.056717924548383, -2.619988843959823, -2.443297411169893, 0]
+      params: [-3.5688175151847656, -2.997296415538737, -2.5, 0]
     - name: Zero
       type: triangle
-      params: [-3.0107951254367022, -0.38554565994244366, 2.682285058704841]
+      params: [-2.2085278319785555, -0.38554565994244366, 2.4082714645500523]
     - name: Increase
       type: trapezoid
-      params: [0.7634411946608805, 2.8441895256600325, 5.389459406311369, 5.389459406311369]
+      params: [0.7634411946608805, 2.8441895256600325, 5.16032129589139, 5.389459406311369]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_threat: Low, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Negative}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Negative}
     then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Zero}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
 - name: C1
@@ -643,26 +644,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-263.5257547557079, 74.43467925928215, 398.8662403601273, 600]
+      params: [-105.87879410141718, 6.169729853157812, 310.493559392417, 648.5458488073236]
     - name: Medium
       type: triangle
-      params: [328.221032996592, 791.1543128423922, 954.8731625495184]
+      params: [328.221032996592, 810.5368204025013, 877.4155736133529]
     - name: High
       type: trapezoid
-      params: [619.4037788507062, 828.3414944036205, 1131.7954988530157, 1356.675543809999]
+      params: [615.2260188266459, 828.3414944036205, 1178.6265383159543, 1283.6406893292665]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-74.01909980845491, -60, -19.074031821531904, 31.598242531234742]
+      params: [-76.70480010314822, -60, -19.074031821531904, 45.36622950391288]
     - name: Zero
       type: triangle
-      params: [-8.558614935140458, 1.9426827509441111, 32.242479799524254]
+      params: [-8.558614935140458, 1.7289445566842652, 36.71649104246512]
     - name: Positive
       type: trapezoid
-      params: [0.6685940750782908, 11.024941226560092, 59.66077916182632, 60]
+      params: [-10.077443714173, 10.980798012223374, 59.66077916182632, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -670,13 +671,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.04216254206841468, -0.0035793831778634325, 0.16980282174293404, 0.48578252737536565]
+      params: [-0.0017896915889317163, 0.10551802035720534, 0.29434819781004845, 0.6280752483249411]
     - name: Medium
       type: triangle
-      params: [0.2638968360015306, 0.5, 0.75]
+      params: [0.27923828681488727, 0.4537460951031347, 0.722789678666166]
     - name: High
       type: trapezoid
-      params: [0.6324748713208695, 0.6922110732022134, 0.8411708859826413, 1.1541663397795188]
+      params: [0.6030903015980256, 0.6433493931823362, 0.9743058175013969, 1.1541663397795188]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -693,7 +694,7 @@ systems:
   - if: {d_h_m: Medium, v_x_mps: Positive}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Negative}
-    then: {c_h_urgency: Low}
+    then: {c_h_urgency: Medium}
   - if: {d_h_m: High, v_x_mps: Zero}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Positive}
@@ -707,26 +708,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 25.327341231686287, 68.85324857643593, 173.43427083500737]
+      params: [0, 0, 72.51270742109192, 173.43427083500737]
     - name: Medium
       type: triangle
-      params: [95.2047394485708, 150, 206.2919025705132]
+      params: [24.457939597422815, 150, 215.86957646862587]
     - name: High
       type: trapezoid
-      params: [213.33805116294394, 225, 250.21366878274046, 296.20235380487134]
+      params: [204.54863153631283, 225, 250.21366878274046, 321.3255227839652]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.414845483863013, -9.183808973820225, -9.18346867440494, -1.2016139881512484]
+      params: [-10.03959472331884, -10.03959472331884, -8.11614641393473, -0.9576107254592814]
     - name: Zero
       type: triangle
-      params: [-4.740328963245457, 0.340374837642608, 1.626477144611945]
+      params: [-4.740328963245457, 1.626477144611945, 1.7402016258217485]
     - name: Positive
       type: trapezoid
-      params: [0, 3.815463245378842, 9.690834706631396, 11.173863856418457]
+      params: [0, 3.815463245378842, 10, 11.173863856418457]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -734,22 +735,22 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07640267043392315, 0.031704592288412534, 0.42268325149881847, 0.4483790665852321]
+      params: [-0.07640267043392315, 0.0012116601412660332, 0.3845652204710752, 0.5]
     - name: Medium
       type: triangle
-      params: [0.20731077422487582, 0.6235346230647764, 0.7331037579494337]
+      params: [0.2192179349831229, 0.5571297186983362, 0.7264858193038025]
     - name: High
       type: trapezoid
-      params: [0.47496561049168146, 0.7429023138455733, 0.8739080190005446, 1.0480414638464668]
+      params: [0.47333302778748954, 0.7429023138455733, 0.8861101751951383, 1.0480414638464668]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
-    then: {c_v_dominance: Medium}
-  - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {c_v_dominance: Low}
+  - if: {abs_d_v_m: Low, v_z_mps: Positive}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
@@ -761,7 +762,7 @@ systems:
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: Low}
 - name: C3
   description: W_h, the horizontal weight; W_v = 1 - W_h
   inputs:
@@ -770,25 +771,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10648429820890049, -0.023922829391963385, 0.331746734121248, 0.6480992591423212]
+      params: [-0.10165359637356383, -0.03871946667738812, 0.331746734121248, 0.5569352214780351]
     - name: Medium
       type: triangle
-      params: [0.2237148484935003, 0.5154073019885567, 0.8889331408565437]
+      params: [0.20580100209860225, 0.5067528459829994, 0.8889331408565437]
     - name: High
       type: trapezoid
-      params: [0.5192380998295791, 0.75, 0.9338363711930652, 1.4232225123426987]
+      params: [0.5192380998295791, 0.7880345052241969, 1, 1.4259945718281202]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.02774479738212647, 0.037901687840144735, 0.22500861067790184, 0.4600856779389678]
+      params: [-0.019364375893109582, 0.07776037099764005, 0.2590714430546025, 0.4538368311910377]
     - name: Medium
       type: triangle
-      params: [0.3364936555610938, 0.44991525723523784, 0.7521304148667013]
+      params: [0.43052502475875315, 0.48620882816064587, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.4859722496738809, 0.6076618833534703, 0.8547277344101762, 0.8629799618235918]
+      params: [0.4859722496738809, 0.512549101459678, 0.8425505703727169, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -796,13 +797,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10683697200237696, 0.09389728109434278, 0.21565075296832592, 0.45900581907287985]
+      params: [-0.10683697200237696, 0.13325333914697662, 0.25, 0.49847732522925414]
     - name: Medium
       type: triangle
-      params: [0.2901898876935523, 0.4590242637480197, 0.885408299216329]
+      params: [0.2901898876935523, 0.4590242637480197, 0.9414624773994934]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7799557392154812, 1, 1.0218673407552277]
+      params: [0.5711254832310307, 0.7799557392154812, 0.9225025438868608, 1]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
