@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
-from conftest import DATA, SCENARIOS, run_cli
+from conftest import CONFIGS, DATA, SCENARIOS, run_cli
 
 from fisra_companion.decision.escape import time_to_nmac
 from fisra_companion.formats import trajectory
@@ -91,16 +91,26 @@ def test_the_escape_keeps_the_desired_course_unless_the_turn_is_clearly_better(t
 def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
     """``fis_first: true`` (issue 36): an escape is held only until the FIS's own
     command is predicted to resolve again. On the library's 135-degree crossing,
-    the layer's FIS-first alone (``well_clear_fis_first``) holds uav2's escape to
-    clear of conflict (84 s); with the give-back most of that time is flown on the
-    FIS's own command, and the pair still passes clear of the NMAC cylinder."""
+    flown by the paper's ``manual.yaml`` (fixed: a retrain of the shipped file
+    does not move it; release 20's resolves there by itself), the layer's
+    FIS-first alone (``well_clear_fis_first``) holds uav2's escape to clear of
+    conflict (90 s); with the give-back most of that time is flown on the FIS's own
+    command, and the pair still passes clear of the NMAC cylinder."""
 
     def fly(key: str) -> dict:
         cfg = tmp_path / f"{key}.yaml"
         cfg.write_text(f"{key}: true\n")
         out = tmp_path / f"{key}.json"
         p = run_cli(
-            "fisra", "eval", SCENARIOS / "crossing-135.yaml", "--config", cfg, "--json", out
+            "fisra",
+            "eval",
+            SCENARIOS / "crossing-135.yaml",
+            "--config",
+            cfg,
+            "--json",
+            out,
+            "--fis",
+            CONFIGS / "fis" / "manual.yaml",
         )
         assert p.returncode == 0, p.stderr
         (r,) = json.loads(out.read_text())["results"]
