@@ -6,8 +6,11 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 from conftest import CONFIGS, DATA, SCENARIOS, run_cli
 
+from fisra_companion.core.dynamics import Limits
+from fisra_companion.core.resolution import climb_speed
 from fisra_companion.decision.escape import time_to_nmac
 from fisra_companion.formats import trajectory
 
@@ -41,9 +44,21 @@ def test_a_radar_intruder_seen_late_is_escaped_at_full_performance(tmp_path):
     assert first < 26.0  # alerted within a second of the first return (25.1 s)
 
 
+def test_the_speed_of_the_fastest_climb_is_where_the_flight_path_limit_stops_binding():
+    generic = Limits()  # 8 m/s climb, 15 deg, 35 m/s
+    best = 8.0 / np.sin(np.radians(15.0))  # 30.9 m/s
+    assert climb_speed(22.0, generic) == pytest.approx(best)
+    assert climb_speed(33.0, generic) == 33.0  # never slower than flown
+    assert climb_speed(22.0, Limits(v_max_mps=28.0)) == 28.0
+    assert climb_speed(22.0, Limits(climb_max_mps=4.97)) == 22.0  # ArduPlane: the climb binds
+    # Over the ground (wind): the same airspeed, raised by the frame's offset.
+    ground = Limits(v_max_mps=35.0 + 7.0)
+    assert climb_speed(22.0 + 7.0, ground, offset_mps=7.0) == pytest.approx(best + 7.0)
+
+
 def test_the_urgent_escape_climbs_at_the_speed_of_its_fastest_climb(tmp_path):
     """Recorded enc-00190 of the held-out split: a calibration aircraft without ADS-B
-    Out, first seen by the radar 11 s before the NMAC. The urgent escape kept the
+    Out, seen late by the radar (56.5 s into the encounter). The urgent escape kept the
     cruise speed, 22 m/s, at which the generic model climbs at 22 sin 15 deg = 5.7
     m/s, not its 8: an NMAC at 39 m slant. At the speed of the fastest climb
     (8 / sin 15 deg = 30.9 m/s) it misses, as only the maximum-speed climbs and
