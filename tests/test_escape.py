@@ -14,6 +14,8 @@ from fisra_companion.core.resolution import climb_speed
 from fisra_companion.decision.escape import time_to_nmac
 from fisra_companion.formats import trajectory
 
+MANUAL = CONFIGS / "fis" / "manual.yaml"  # the paper's untrained file: no retrain moves it
+
 
 def _fly(tmp_path, name: str, uav: str = "uav") -> tuple[dict, dict]:
     """``fisra eval`` of a test scenario (tests/data/scenarios): its result and the
@@ -116,17 +118,8 @@ def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
         cfg = tmp_path / f"{key}.yaml"
         cfg.write_text(f"{key}: true\n")
         out = tmp_path / f"{key}.json"
-        p = run_cli(
-            "fisra",
-            "eval",
-            SCENARIOS / "crossing-135.yaml",
-            "--config",
-            cfg,
-            "--json",
-            out,
-            "--fis",
-            CONFIGS / "fis" / "manual.yaml",
-        )
+        p = run_cli("fisra", "eval", SCENARIOS / "crossing-135.yaml", "--fis", MANUAL,
+                    "--config", cfg, "--json", out)  # fmt: skip
         assert p.returncode == 0, p.stderr
         (r,) = json.loads(out.read_text())["results"]
         assert not r["nmac"] and r["min_slant_m"] > 200.0, r["min_slant_m"]
