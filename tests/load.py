@@ -61,6 +61,7 @@ def soak(log: Path, duration_s: float, n_adsb: int = 500, n_radar: int = 16,
         send.global_position_int_send(
             t_ms, int(LAT * 1e7), int(LON * 1e7), 884000, 300000, 2500, 0, 0, 0
         )
+        send.attitude_send(t_ms, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)  # body-frame radar needs it
         # A fifth of the targets each tick: every target twice a second.
         cur = pos + vel * now
         for k in range(tick % 5, n_adsb, 5):

@@ -10,12 +10,19 @@ import json
 import numpy as np
 import pytest
 from conftest import SCENARIOS, run_cli
+from mav import mav
 
 from fisra_companion.core.detection import detector
 from fisra_companion.core.dynamics import State
 from fisra_companion.core.geo import Origin
 from fisra_companion.core.resolution import predicted_miss
-from fisra_companion.core.sensing import AdsbConfig, RadarConfig, radar_track_kept
+from fisra_companion.core.sensing import (
+    AdsbConfig,
+    RadarConfig,
+    frd_to_ned,
+    ned_to_frd,
+    radar_track_kept,
+)
 from fisra_companion.decision.threats import resolved
 from fisra_companion.fasttime.perception import SimulatedSensors
 from fisra_companion.service.config import ServiceConfig
@@ -194,3 +201,30 @@ def test_fast_time_reads_the_radar_of_a_service_config(tmp_path):
     cfg.write_text("radar_p_detect: 1.5\n")
     p = run_cli("fisra", "eval", *args, noisy, "--config", cfg)
     assert p.returncode == 2 and "radar_p_detect: expected a probability in [0, 1]" in p.stderr
+
+
+def test_a_radar_track_is_placed_from_the_pose_it_was_measured_in():
+    """A body-frame track parsed late (a companion running behind) is turned and placed
+    with the ownship's fix and ATTITUDE of its own time_boot_ms. From the latest pose
+    it was placed 700 m off, and the tracks circled the turning ownship (the SITL at
+    10x on a loaded machine: an RA cleared before the closest approach, and again)."""
+    own, table = Ownship(), TrafficTable(ServiceConfig())
+    for k in range(31):  # 3 s north at 25 m/s, turning east at 30 deg/s, nose up 5 deg
+        t = 1.0 + 0.1 * k
+        lat = -35.36 + 25.0 * (t - 1.0) / 111_195.0
+        assert own.accept_fix(lat, 149.16, 300.0, (25.0, 0.0, 0.0), t, t, 40.0) is None
+        own.set_attitude(t, 0.3, np.radians(5.0), np.radians(30.0) * (t - 1.0), 0.0)
+    intruder = np.array([700.0, 0.0, -300.0])  # 700 m north of the start, at our height
+    pos, yaw, pitch, roll = own.pose_at(1.5)
+    assert yaw == pytest.approx(np.radians(15.0)) and pos[0] == pytest.approx(12.5, abs=0.1)
+    x, y, z = ned_to_frd(intruder - pos, yaw, pitch, roll)
+    m = mav.MAVLink_obstacle_distance_3d_message(1500, mav.MAV_DISTANCE_SENSOR_RADAR,
+                                                 mav.MAV_FRAME_BODY_FRD, 7, x, y, z, 1.0, 741.0)  # fmt: skip
+    assert table.radar(m, own) is None
+    assert table.tracks[("radar", 7)].pos == pytest.approx(intruder, abs=0.5)
+    latest = own.position_ned() + frd_to_ned(
+        np.array([x, y, z]), own.yaw_rad, own.pitch_rad, own.roll_rad
+    )
+    assert np.linalg.norm(latest - intruder) > 300.0  # what the latest pose would have made of it
+    m.time_boot_ms = 0  # older than the 5 s kept: refused, with the reason
+    assert "not within the last 5 s of fixes and ATTITUDE" in table.radar(m, own)

@@ -239,12 +239,7 @@ class Service:
     def _on_attitude(self, m, now: float) -> None:
         if not all(math.isfinite(x) for x in (m.roll, m.pitch, m.yaw, m.rollspeed)):
             raise ValueError("non-finite attitude")
-        self.own.roll_rad, self.own.pitch_rad, self.own.yaw_rad, self.own.roll_rate = (
-            m.roll,
-            m.pitch,
-            m.yaw,
-            m.rollspeed,
-        )
+        self.own.set_attitude(m.time_boot_ms / 1000.0, m.roll, m.pitch, m.yaw, m.rollspeed)
 
     def _on_vfr_hud(self, m, now: float) -> None:
         if math.isfinite(m.airspeed) and 0 < m.airspeed < 200:

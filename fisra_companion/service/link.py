@@ -21,6 +21,10 @@ log = logging.getLogger("fisra_companion.service")
 _TRAFFIC_IDS = {MSG_IDS["ADSB_VEHICLE"], MSG_IDS["OBSTACLE_DISTANCE_3D"]}
 _BACKLOG_MAX = 5000  # traffic datagrams held at most (10 s of 500 targets at 1 Hz)
 _BATCH = 1000  # messages or datagrams per drain at most: never starve the housekeeping
+# Traffic waits behind ownship messages at most this long [s, wall]. Unbounded, a
+# companion that could not keep up (the SITL at 10x on a loaded machine) parsed its
+# radar tracks 20 s of vehicle time late, and the RA cleared on a track that had vanished.
+TRAFFIC_WAIT_S = 0.05
 
 
 def is_traffic(data: bytes) -> bool:
@@ -36,7 +40,7 @@ class Link:
 
     def __init__(self, conn, counters: Counters, handle: Callable, target: Callable):
         self.conn, self.counters, self.handle, self.target = conn, counters, handle, target
-        self.backlog: deque = deque()  # (datagram, address) of traffic not yet parsed
+        self.backlog: deque = deque()  # (arrival [s], datagram, address) of traffic not yet parsed
         self.target_addrs: set = set()
 
     def drain(self, now: float) -> None:
@@ -67,20 +71,28 @@ class Link:
             except OSError as exc:
                 log.debug("recvfrom: %s", exc)
                 break
+            arrived = time.monotonic()
             if is_traffic(data):
                 if len(self.backlog) >= _BACKLOG_MAX:
                     self.backlog.popleft()
                     self.counters.reject("traffic backlog full: oldest report dropped")
-                self.backlog.append((data, addr))
+                self.backlog.append((arrived, data, addr))
             else:
+                self._overdue(arrived - TRAFFIC_WAIT_S, now)
                 self._parse(data, addr, now)
         # Traffic waits behind ownship and control messages: a burst of hundreds of
         # ADS-B reports (~90 us each) must not delay the decision on a fix that comes
-        # just after it. A slice at a time, while no new datagram is waiting.
+        # just after it. A slice at a time, while no new datagram is waiting, and
+        # never past TRAFFIC_WAIT_S (``_overdue``).
         for k in range(len(self.backlog)):
             if k and k % 16 == 0 and select.select([sock], [], [], 0)[0]:
                 return
-            self._parse(*self.backlog.popleft(), now)
+            self._parse(*self.backlog.popleft()[1:], now)
+
+    def _overdue(self, before: float, now: float) -> None:
+        """Parse the traffic that arrived before ``before`` [s, monotonic], oldest first."""
+        while self.backlog and self.backlog[0][0] < before:
+            self._parse(*self.backlog.popleft()[1:], now)
 
     def _parse(self, data: bytes, addr, now: float) -> None:
         """One datagram, parsed on its own."""

@@ -6,6 +6,7 @@ from NAV_CONTROLLER_OUTPUT while the autopilot flies its mission."""
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -23,6 +24,12 @@ FALLBACK_FIXES = 10
 # Fixes that contradict the reference but agree with each other, this many in a
 # row, replace it: the jump check must never latch onto a bad reference.
 JUMP_CONFIRM = 5
+# The ownship's recent fixes and attitudes are kept this long [s, vehicle time], so
+# that a radar track is placed from the pose it was measured in (``pose_at``).
+POSE_HISTORY_S = 5.0
+# A measurement this much newer than the latest fix is still placed, on the fix
+# extrapolated [s]: the radar's scan may come a step before the fix.
+POSE_AHEAD_S = 0.5
 
 
 @dataclass
@@ -75,6 +82,8 @@ class Ownship:
     streak: int = 0  # consecutive accepted fixes
     resets: int = 0  # references replaced by consistent contradicting fixes
     _contradicting: list = field(default_factory=list)  # (lat, lon, t_s) since the last accepted
+    _fixes: deque = field(default_factory=deque)  # (t_s, north, east, down) [s, m]
+    _attitudes: deque = field(default_factory=deque)  # (t_s, yaw, pitch, roll) [s, rad]
 
     def accept_fix(
         self, lat_deg, lon_deg, rel_alt_m, vel_ned, t_s: float, wall_s: float, v_max_mps: float
@@ -98,13 +107,44 @@ class Ownship:
                 self.resets += 1
                 self.origin = Origin(lat_deg, lon_deg, 0.0)
                 n, e = 0.0, 0.0
+                self._fixes.clear()  # in the old frame
         self._contradicting.clear()
         self.streak += 1
         self.north_m, self.east_m, self.alt_m = float(n), float(e), rel_alt_m
         self.vel_ned = tuple(float(v) for v in vel_ned)
         self.vehicle_time_s = t_s
         self.fix_wall_s = wall_s
+        _remember(self._fixes, (t_s, self.north_m, self.east_m, -rel_alt_m))
         return None
+
+    def set_attitude(
+        self, t_s: float, roll: float, pitch: float, yaw: float, roll_rate: float
+    ) -> None:
+        """From ATTITUDE [s, rad, rad/s]; remembered for ``pose_at``."""
+        self.roll_rad, self.pitch_rad, self.yaw_rad, self.roll_rate = roll, pitch, yaw, roll_rate
+        _remember(self._attitudes, (t_s, yaw, pitch, roll))
+
+    def pose_at(self, t_s: float) -> tuple[np.ndarray, float, float, float] | None:
+        """The ownship's NED position [m] and yaw, pitch, roll [rad] at vehicle time
+        ``t_s``, interpolated between the fixes and attitudes around it; None when it
+        is older than the history or more than POSE_AHEAD_S newer than the latest fix.
+
+        A body-frame measurement must be turned and placed with the pose it was taken
+        in: a companion that ran behind placed radar tracks from its latest pose,
+        and while the ownship turned they circled it at its own turn rate."""
+        if not self._fixes or not self._attitudes:
+            return None
+        fixes, atts = np.array(self._fixes), np.array(self._attitudes)
+        oldest = max(fixes[0, 0], atts[0, 0])
+        if not oldest - 1e-6 <= t_s <= fixes[-1, 0] + POSE_AHEAD_S:
+            return None
+        if t_s > fixes[-1, 0]:  # a little ahead: the latest fix, flown on at its velocity
+            pos = fixes[-1, 1:] + np.array(self.vel_ned) * (t_s - fixes[-1, 0])
+        else:
+            pos = np.array([np.interp(t_s, fixes[:, 0], fixes[:, k]) for k in (1, 2, 3)])
+        yaw = float(np.interp(t_s, atts[:, 0], np.unwrap(atts[:, 1])))
+        pitch, roll = (float(np.interp(t_s, atts[:, 0], atts[:, k])) for k in (2, 3))
+        return pos, yaw, pitch, roll
 
     def _reject(self, reason: str, detail: str) -> tuple[str, str]:
         self.rejected_fixes += 1
@@ -127,6 +167,7 @@ class Ownship:
         """Drop the reference (the autopilot says its position is not valid)."""
         self.origin, self.fix_wall_s, self.streak = None, None, 0
         self._contradicting.clear()
+        self._fixes.clear()
 
     def ground_speed(self) -> float:
         return math.hypot(self.vel_ned[0], self.vel_ned[1])
@@ -157,6 +198,16 @@ class Ownship:
             return None
         lat, lon, _ = ned_to_geodetic(self.origin, self.north_m, self.east_m, 0.0)
         return float(lat), float(lon)
+
+
+def _remember(history: deque, sample: tuple) -> None:
+    """Append ``sample`` (its time first) and drop what is older than POSE_HISTORY_S;
+    a time that goes back (a reboot, a replayed log) starts the history again."""
+    if history and sample[0] < history[-1][0]:
+        history.clear()
+    history.append(sample)
+    while history[0][0] < sample[0] - POSE_HISTORY_S:
+        history.popleft()
 
 
 def _jump_limit(v_max_mps: float, dt_s: float) -> float:

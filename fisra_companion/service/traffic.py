@@ -23,7 +23,7 @@ from fisra_companion.core.sensing import alpha_beta, frd_to_ned, radar_track_kep
 from fisra_companion.core.turns import coast, turn_rate
 from fisra_companion.formats.adsb import Report
 from fisra_companion.service.config import ServiceConfig
-from fisra_companion.service.ownship import Ownship
+from fisra_companion.service.ownship import POSE_HISTORY_S, Ownship
 
 _MAX_SPEED_MPS = 150.0  # no small-UAS encounter involves faster traffic
 # An ADS-B report farther than this from its track's prediction is not that track:
@@ -96,9 +96,14 @@ class TrafficTable:
             return "position not finite or beyond 20 km"
         if own.origin is None:
             return "no ownship fix yet"
-        rel = frd_to_ned(xyz, own.yaw_rad, own.pitch_rad, own.roll_rad)
         t = m.time_boot_ms / 1000.0
-        self._filter(("radar", int(m.obstacle_id)), own.position_ned() + rel, t, None)
+        pose = own.pose_at(t)
+        if pose is None:
+            return f"time_boot_ms not within the last {POSE_HISTORY_S:.0f} s of fixes and ATTITUDE"
+        pos, yaw, pitch, roll = pose
+        self._filter(
+            ("radar", int(m.obstacle_id)), pos + frd_to_ned(xyz, yaw, pitch, roll), t, None
+        )
         self._bound(own)
         return None
 
