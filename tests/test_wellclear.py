@@ -8,9 +8,11 @@ from conftest import REFERENCE, ROOT
 
 from fisra_companion.core import wellclear
 from fisra_companion.core.detection import Detector, Volume
+from fisra_companion.core.dynamics import Command, Limits
 from fisra_companion.core.units import FT, KNOT, NMI
 from fisra_companion.core.wellclear import WellClear, time_to_loss
 from fisra_companion.decision.config import AvoidanceConfig
+from fisra_companion.decision.state import ResolutionState
 from fisra_companion.fasttime.evaluate import fis_controller, run_scenarios
 from fisra_companion.fis import load_fis
 from fisra_companion.formats.resources import shipped_fis
@@ -106,3 +108,50 @@ def test_escape_none_is_the_paper_logic_without_the_layer():
     runs = [run_scenarios([sc], fis_controller(fis, AvoidanceConfig(escape="none", well_clear=WellClear(enabled=e))))[0][0]
             for e in (True, False)]  # fmt: skip
     assert runs[0] == runs[1]
+
+
+def test_a_well_clear_resolution_starts_on_m_of_n_requests():
+    """A request for one cycle (a corrective alert at its 55 s edge, flickering with the
+    traffic's noise) starts nothing: on the held-out split it started a 3 s
+    resolution 0.2 s after a clear of conflict (enc-00030). M of the last N do; an
+    ownship already avoiding resolves at once."""
+    st = ResolutionState(3, 0.1, 3.0, 1.0, 0.0)
+    wc = WellClear()
+    assert (wc.onset_m, wc.onset_n) == (3, 5)
+    wanted = [[1, 1, 0], [0, 1, 0], [0, 1, 0], [1, 0, 0], [1, 0, 0], [0, 0, 0]]
+    got = [st.onset("wc", np.array(w, bool), wc.onset_m, wc.onset_n).tolist() for w in wanted]
+    # Row 0: 1, 0, 0, 1, 1 is three in the last five at the fifth cycle; row 1 three in a row.
+    assert [g[0] for g in got] == [False, False, False, False, True, False]
+    assert [g[1] for g in got] == [False, False, True, False, False, False]
+    st.avoiding[2] = True
+    assert st.onset("wc", np.array([False, False, True]), 3, 5).tolist() == [
+        False,
+        False,
+        True,
+    ]
+
+
+def test_an_ra_just_after_a_clear_of_conflict_starts_on_two_detections():
+    """One unresolved cycle 0.1 s after a clear of conflict started a 3 s RA (held-out
+    split enc-00024): within REALERT_S of a clear, an RA starts on 2 of the last 2
+    detections. A first RA starts on its first."""
+    from fisra_companion.decision.avoidance import REALERT_S
+
+    cfg = AvoidanceConfig()
+    st = ResolutionState(2, 0.1, cfg.clear_s, 1.0, 0.0)
+    assert np.isinf(st.since_clear()).all()
+    desired = Command(np.zeros(2), np.zeros(2), np.full(2, 22.0))
+    limits = Limits()
+
+    def cycle(ra):
+        m = np.where(st.since_clear() < REALERT_S, cfg.ra_onset_m, 1)
+        started = st.onset("ra", np.array(ra), m, cfg.ra_onset_n)
+        st.step(started, desired, desired, limits, started)
+        return started.tolist()
+
+    assert cycle([True, False]) == [True, False]  # a first RA: at once
+    for _ in range(31):  # 3 s and a cycle without a threat: clear of conflict
+        cycle([False, False])
+    assert not st.avoiding[0] and 0.0 <= st.since_clear()[0] < 0.2
+    assert cycle([True, True]) == [False, True]  # row 0 cleared just now: one is not enough
+    assert cycle([True, True]) == [True, True]

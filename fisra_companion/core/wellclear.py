@@ -54,6 +54,11 @@ class WellClear:
     # the bounded step only where it is not (as the RA's escape); False: the step
     # wherever it keeps well clear, the FIS's turn only where clearly better.
     fis_first: bool = False
+    # A resolution starts once the layer has asked for one in M of the last N decision
+    # cycles (DAIDALUS's M-of-N alerting); once started, it holds as before. A
+    # corrective alert at its 55 s edge flickers for a cycle with the traffic's noise.
+    onset_m: int = 3
+    onset_n: int = 5
 
     @property
     def volume(self) -> Volume:

@@ -40,6 +40,12 @@ from fisra_companion.fis import FIS
 # prediction moves by a tenth of a second a cycle with speed and track noise, and
 # at the alerting time's edge the resolution started and stopped with it.
 HOLD_MARGIN_S = 5.0
+# Within this of a clear of conflict an RA starts on M of N detections
+# (``AvoidanceConfig.ra_onset_m``) [s]; elsewhere on the first. The straight-line
+# prediction flickers with the traffic's noise, and one unresolved cycle just after
+# a clear started a 3 s RA: 79 of 137 gaps between two resolutions of one aircraft
+# on the held-out split were under 10 s.
+REALERT_S = 10.0
 
 
 class Avoidance:
@@ -127,8 +133,13 @@ class Avoidance:
         wc_level, wc = self._well_clear(own_pos, own_vel, desired_vel, dz,
                                         (desired, climb_max, offset), equipped, int_pos,
                                         int_vel, seen, turns.column_times(k, ghosts))  # fmt: skip
+        cfg, wcfg = self.cfg, self.cfg.well_clear
+        m, n = (cfg.ra_onset_m, cfg.ra_onset_n) if self._layered else (1, 1)
+        m = np.where(self.state.since_clear() < REALERT_S, m, 1)  # a first RA starts at once
+        ra &= self.state.onset("ra", ra.any(-1), m, n)[:, None]
         collision = ra.any(-1)
         wc &= ~collision[:, None]  # an RA is collision avoidance's: it takes over
+        wc &= self.state.onset("wc", wc.any(-1), wcfg.onset_m, wcfg.onset_n)[:, None]
         threatened = collision | wc.any(-1)
         chosen = np.full(own.p_n.shape, -1)
         raw = desired
@@ -139,7 +150,6 @@ class Avoidance:
                 raw, chosen = self._resolve(sit, self.detector.ra)
             if wc.any():
                 w = wc.any(-1)
-                wcfg = self.cfg.well_clear
                 wc_raw, wc_chosen = self._resolve(replace(sit, ra=wc), wcfg.volume, wcfg.step_m)
                 raw = Command(*(np.where(w, getattr(wc_raw, f), getattr(raw, f))
                                 for f in COMMAND_FIELDS))  # fmt: skip
@@ -161,7 +171,7 @@ class Avoidance:
         held, ``threats.threat_pairs``). ``from_s`` (K',): when each column's line
         begins to count (``turns.column_times``)."""
         wcfg = self.cfg.well_clear
-        if not (wcfg.enabled and self.cfg.logic == "fis" and self.cfg.escape == "vertical"):
+        if not (wcfg.enabled and self._layered):
             return np.zeros(seen.shape, np.int8), np.zeros(seen.shape, bool)
         wc_level = np.where(seen, wellclear.level(own_pos[:, None], own_vel[:, None], int_pos,
                                                   int_vel, wcfg, from_s), 0)  # fmt: skip
@@ -199,6 +209,12 @@ class Avoidance:
         pairs[r, c] = ~(opening & resolved(own_pos[r], desired_vel[r], int_pos[r, c],
                                            int_vel[r, c], wcfg.volume, dz[r]))  # fmt: skip
         return wc_level, pairs
+
+    @property
+    def _layered(self) -> bool:
+        """Whether the FIS flies with its escape: the logic the layers (the well-clear
+        layer, M-of-N onsets) are for; the paper's FIS alone and the baselines are not."""
+        return self.cfg.logic == "fis" and self.cfg.escape == "vertical"
 
     def _resolve(self, sit: Situation, vol: Volume,
                  wc_step_m: float | None = None) -> tuple[Command, np.ndarray]:  # fmt: skip

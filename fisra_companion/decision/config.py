@@ -37,6 +37,11 @@ class AvoidanceConfig:
     # Both layers fly the FIS's own command wherever it is predicted to resolve, and
     # an escape only until it is again (decision.escape, ``give_back``; issue 36).
     fis_first: bool = False
+    # Within ``avoidance.REALERT_S`` of a clear of conflict an RA starts once detected
+    # in M of the last N cycles (the well clear's own onset: ``WellClear.onset_m``), for
+    # the FIS with its escape; the paper's logic and the baselines start on the first.
+    ra_onset_m: int = 2
+    ra_onset_n: int = 2
 
 
 # What set the command of an ownship that avoids (``Decision.decider``, 1-based; 0 is

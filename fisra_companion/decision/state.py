@@ -20,7 +20,7 @@ class ResolutionState:
         self.dt_s, self.clear_s, self.smoothing_s = decision_period_s, clear_s, smoothing_s
         self.min_alt_m = min_alt_m
         self.avoiding = np.zeros(n, bool)
-        self.clear_timer = np.zeros(n)
+        self.clear_timer = np.full(n, np.inf)  # since the last threat [s]; inf: none yet
         # The vertical escape: +1 climb, -1 descend, chosen at onset and held; 0 not escaping.
         self.escape_sense = np.zeros(n)
         # ... 1 where it keeps the FIS's turn and speed: once kept, held until clear.
@@ -30,6 +30,10 @@ class ResolutionState:
         self.urgent_heading = np.zeros(n)
         # 1 once an RA was answered in this avoidance: collision avoidance holds it.
         self.collision = np.zeros(n)
+        # Each layer's requests of the last cycles, one bit each (newest lowest): a
+        # resolution starts on M of N (``onset``).
+        self.ra_requests = np.zeros(n, np.int64)
+        self.wc_requests = np.zeros(n, np.int64)
         self.filtered = Command(np.zeros(n), np.zeros(n), np.zeros(n))
 
     # The per-ownship arrays, (N,) each; the rest are the parameters.
@@ -41,6 +45,8 @@ class ResolutionState:
         "urgent_turn",
         "urgent_heading",
         "collision",
+        "ra_requests",
+        "wc_requests",
     )
 
     def rows(self) -> list[np.ndarray]:
@@ -70,6 +76,20 @@ class ResolutionState:
             setattr(out, f, getattr(self, f)[index])
         out.filtered = Command(*(getattr(self.filtered, f)[index] for f in COMMAND_FIELDS))
         return out
+
+    def onset(self, layer: str, wanted: np.ndarray, m, n: int) -> np.ndarray:
+        """(N,) bool: where ``layer`` (``ra``, ``wc``) resolves this cycle, of ``wanted``
+        (N,), where it asks to: while avoiding at once, else once asked in ``m`` (an int,
+        or (N,)) of the last ``n`` cycles, this one included (DAIDALUS's M-of-N alerting)."""
+        name = f"{layer}_requests"
+        requests = ((getattr(self, name) << 1) | wanted) & ((1 << n) - 1)
+        setattr(self, name, requests)
+        asked = sum((requests >> b) & 1 for b in range(n))
+        return wanted & (self.avoiding | (asked >= m))
+
+    def since_clear(self) -> np.ndarray:
+        """(N,) seconds since the last clear of conflict (inf: none; 0 while avoiding)."""
+        return np.where(self.avoiding, 0.0, self.clear_timer - self.clear_s)
 
     def step(self, threatened: np.ndarray, raw: Command, desired: Command, limits: Limits,
              collision: np.ndarray) -> Command:  # fmt: skip

@@ -80,12 +80,14 @@ class Node:
             raise self.error(f"expected a number >= {minimum}, got {v}")
         return float(v)
 
-    def integer(self, *, minimum: int | None = None) -> int:
+    def integer(self, *, minimum: int | None = None, maximum: int | None = None) -> int:
         v = self.value
         if isinstance(v, bool) or not isinstance(v, int):
             raise self.error(f"expected an integer, got {_kind(v)}")
         if minimum is not None and v < minimum:
             raise self.error(f"expected an integer >= {minimum}, got {v}")
+        if maximum is not None and v > maximum:
+            raise self.error(f"expected an integer <= {maximum}, got {v}")
         return v
 
     def boolean(self) -> bool:

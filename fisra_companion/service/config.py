@@ -26,6 +26,9 @@ class ServiceConfig:
     well_clear_alert_s: float = 55.0
     # The FIS's own command flies the well-clear resolution wherever it keeps well clear.
     well_clear_fis_first: bool = WellClear.fis_first
+    # Its resolution starts once asked for in M of the last N decision cycles.
+    well_clear_onset_m: int = WellClear.onset_m
+    well_clear_onset_n: int = WellClear.onset_n
     # Both layers: the FIS's own command wherever it is predicted to resolve; an escape
     # only until it is again (implies well_clear_fis_first; docs/avoidance.md).
     fis_first: bool = False
@@ -87,6 +90,8 @@ class ServiceConfig:
             enabled=self.well_clear,
             alert_s=self.well_clear_alert_s,
             fis_first=self.well_clear_fis_first,
+            onset_m=self.well_clear_onset_m,
+            onset_n=self.well_clear_onset_n,
         )
 
     @cached_property  # read for every radar message: built once
@@ -119,7 +124,12 @@ def load_config(path: str | Path | None) -> ServiceConfig:
     for key, node in root.items():
         default = names[key].default
         values[key] = _value(node, key, default)
-    return ServiceConfig(**values)
+    cfg = ServiceConfig(**values)
+    if cfg.well_clear_onset_m > cfg.well_clear_onset_n:
+        key = "well_clear_onset_m" if "well_clear_onset_m" in values else "well_clear_onset_n"
+        raise root.get(key).error(f"expected well_clear_onset_m ({cfg.well_clear_onset_m}) at most "
+                                  f"well_clear_onset_n ({cfg.well_clear_onset_n})")  # fmt: skip
+    return cfg
 
 
 def _value(node: Node, key: str, default):
@@ -135,6 +145,8 @@ def _value(node: Node, key: str, default):
         return node.string(_CHOICES[key])
     if isinstance(default, bool):
         return node.boolean()
+    if key.startswith("well_clear_onset_"):
+        return node.integer(minimum=1, maximum=16)
     if isinstance(default, int):
         return node.integer(minimum=-1 if key == "own_icao" else 0)
     if isinstance(default, float):
