@@ -2,6 +2,8 @@
 of well clear against DAIDALUS and against a brute-force search, and the layer in
 fast time: it keeps well clear where the RA alone does not, and hands over."""
 
+import re
+
 import numpy as np
 import pytest
 from conftest import REFERENCE, ROOT
@@ -17,6 +19,8 @@ from fisra_companion.fasttime.evaluate import fis_controller, run_scenarios
 from fisra_companion.fis import load_fis
 from fisra_companion.formats.resources import shipped_fis
 from fisra_companion.formats.scenario import load_scenario
+from fisra_companion.formats.schema import FileFormatError
+from fisra_companion.service.config import load_config
 
 SCENARIOS = ROOT / "configs" / "scenarios"
 
@@ -155,3 +159,17 @@ def test_an_ra_just_after_a_clear_of_conflict_starts_on_two_detections():
     assert not st.avoiding[0] and 0.0 <= st.since_clear()[0] < 0.2
     assert cycle([True, True]) == [False, True]  # row 0 cleared just now: one is not enough
     assert cycle([True, True]) == [True, True]
+
+
+@pytest.mark.parametrize(("text", "error"), [
+    ("well_clear_onset_m: 6\n", "well_clear_onset_m: expected well_clear_onset_m (6) at most well_clear_onset_n (5)"),
+    ("well_clear_onset_n: 17\n", "well_clear_onset_n: expected an integer <= 16, got 17"),
+    ("well_clear_onset_m: 0\n", "well_clear_onset_m: expected an integer >= 1, got 0"),
+])  # fmt: skip
+def test_the_onset_keys_are_checked(tmp_path, text, error):
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(text)
+    with pytest.raises(FileFormatError, match=re.escape(f"{cfg}: {error}")):
+        load_config(cfg)
+    cfg.write_text("well_clear_onset_m: 2\nwell_clear_onset_n: 3\n")
+    assert load_config(cfg).well_clear_config == WellClear(onset_m=2, onset_n=3)
