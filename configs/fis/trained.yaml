@@ -23,7 +23,7 @@ provenance:
     alone_weight: 1.0
     override_weight: 0.0
     batch: 32
-  fitness: {name: normalised, start: 25.902587, best: 7.642333}
+  fitness: {name: normalised, start: 25.941884, best: 7.673796}
   training_scenarios: {count: 560, sha256: c3e2bd63587c5fe700df487ca652c8dfe30c6934390620cacb6f61241f721d64}
   alone_scenarios: [alone-00000.yaml, alone-00001.yaml, alone-00002.yaml, alone-00003.yaml, alone-00004.yaml, alone-00005.yaml,
     alone-00006.yaml, alone-00007.yaml, alone-00008.yaml, alone-00009.yaml, alone-00010.yaml, alone-00011.yaml, alone-00012.yaml,
@@ -42,8 +42,8 @@ provenance:
     risk_ratio: 0.14
     induced_nmac: 0
     collisions: 23
-    median_extra_path_pct: 2.211091412341486
-    fitness: 4.630464411006912
+    median_extra_path_pct: 2.1111234789372224
+    fitness: 4.654447207303423
   command: fisra train --scenarios configs/scenarios/train configs/scenarios/train-mixed configs/scenarios/train-recorded
     --validation configs/scenarios/validation configs/scenarios/validation-recorded --alone configs/scenarios/paper-head-on.yaml
     configs/scenarios/train-alone --start configs/fis/release4.yaml --batch 32 --seed 1 --generations 40 --population 24 --workers
@@ -70,26 +70,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-180.88882531459294, -144.23603850128956, -21.903031707940748, 5.013577831440212]
+      params: [-178.75086408781527, -95.97103008027985, -18.56177681272097, -10.445363210279153]
     - name: Ahead
       type: triangle
-      params: [-52.279544222444116, 5.101419252352619, 26.18566482263873]
+      params: [-3.20880719924335, -3.20880719924335, 26.18566482263873]
     - name: Right
       type: trapezoid
-      params: [13.566874322539869, 26.0531181469521, 192.49909398122193, 224.80714994342935]
+      params: [42.21295992097082, 60, 140.74449001052102, 251.93142571474107]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-174.93355289124565, -137.11673095388863, -55.15610560808968, -3.5813202289682096]
+      params: [-174.93355289124565, -126.47066938575085, -90, -24.781249131215628]
     - name: Zero
       type: triangle
-      params: [-136.33553813021456, 59.7622182409599, 116.62755498062475]
+      params: [-136.33553813021456, 108.71746397027967, 121.05499617810547]
     - name: Positive
       type: trapezoid
-      params: [-68.43663445182207, 67.9475732032513, 161.57851227796706, 201.43228309478422]
+      params: [-58.58064120906832, 67.9475732032513, 149.33852590388028, 212.1773268266304]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -97,20 +97,20 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-0.9880203451135916, -0.8034683759189317, -0.5, 0.038924975315158]
+      params: [-0.9210651902206795, -0.8034683759189317, -0.5, -0.0039788436299363905]
     - name: Zero
       type: triangle
-      params: [-0.45153307993167224, 0, 0.48093272157579625]
+      params: [-0.3125995441850704, 0, 0.6418069815966823]
     - name: Right
       type: trapezoid
-      params: [0, 0.1438897458192995, 1.080013172635078, 1.1556414707208256]
+      params: [0.01999508702059929, 0.315828498589887, 1.11069042653493, 1.1556414707208256]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Right}
-  - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Zero}
+  - if: {bearing_deg: Left, rel_heading_deg: Zero}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
@@ -134,26 +134,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-252.47612626646156, -180, -102.23629095936009, 9.102401684208628]
+      params: [-252.47612626646156, -166.41904478729003, -102.23629095936009, 0.34508595308814805]
     - name: Zero
       type: triangle
-      params: [-90, -20.457718732119982, 5.17276997017661]
+      params: [-90, -20.457718732119982, 51.79947237820429]
     - name: Positive
       type: trapezoid
-      params: [-58.046142731202465, 99.74015922248006, 180, 222.1670215729347]
+      params: [-29.821619342218465, 143.11201851051675, 168.90203435556816, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-20.045907762734146, 27.186318119475715, 347.5439774870407, 658.6244008867433]
+      params: [-132.4524011124223, 23.373219598093186, 209.5815887079002, 696.3796931942153]
     - name: Medium
       type: triangle
-      params: [370.6556038236088, 652.0468530109355, 926.0956722778104]
+      params: [370.6556038236088, 652.0468530109355, 951.4862111030933]
     - name: High
       type: trapezoid
-      params: [595.2091382006557, 958.1134964072196, 991.9430147856197, 1068.8496527729458]
+      params: [612.7303784842579, 818.1907621844925, 991.9430147856197, 1044.0397120533148]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -161,18 +161,18 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.11237770614063045, 0.01861005809826425, 0.3124265876586546, 0.5]
+      params: [-0.11237770614063045, 0.04794085517452784, 0.35419059797969127, 0.5]
     - name: Medium
       type: triangle
-      params: [0.34805502994340365, 0.4687065982819063, 0.8634414657530038]
+      params: [0.3435469026384115, 0.4687065982819063, 0.75]
     - name: High
       type: trapezoid
-      params: [0.39699661451849005, 0.7639739618149501, 0.9874860061345165, 1.174743788873086]
+      params: [0.3088739409838816, 0.6570950794808877, 0.9561949944138655, 1.1622297950076026]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {rel_heading_deg: Negative, d_h_m: Low}
-    then: {a_threat: High}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Negative, d_h_m: Medium}
     then: {a_threat: Low}
   - if: {rel_heading_deg: Negative, d_h_m: High}
@@ -186,7 +186,7 @@ systems:
   - if: {rel_heading_deg: Positive, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
-    then: {a_threat: Low}
+    then: {a_threat: High}
   - if: {rel_heading_deg: Positive, d_h_m: High}
     then: {a_threat: Low}
 - name: A5
@@ -197,26 +197,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1383723974548676, -1, -0.9417133751490484, -0.034051061136456694]
+      params: [-1.2256629986265957, -0.9711344157666434, -0.5489665186255996, 0]
     - name: Zero
       type: triangle
-      params: [-0.5, 0.20143923602436842, 0.3642387962233151]
+      params: [-0.3678399058851557, 0.4075411791791348, 0.6503795858537529]
     - name: Right
       type: trapezoid
-      params: [-0.12977912485552479, 0.6287653953154919, 1.0230613752048934, 1.0230613752048934]
+      params: [0.17183250739804015, 0.6287653953154919, 0.8863961267668163, 1.0230613752048934]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-226.2151478778161, -180, -156.44726250432126, 15.544852564656903]
+      params: [-226.2151478778161, -180, -116.33203715143054, 18.5437871512296]
     - name: Zero
       type: triangle
-      params: [-59.966397204927304, 3.91802430737254, 130.50926523368526]
+      params: [-51.51086238044266, 3.91802430737254, 95.06055317963126]
     - name: Positive
       type: trapezoid
-      params: [-90.31747094994651, 95.02359591733043, 169.2363739374898, 189.88346480567603]
+      params: [-90.31747094994651, 39.23806597540741, 160.24217285651093, 180.20464839147212]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -224,13 +224,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.142011271169584, -1, -0.5, 0.14338318551542398]
+      params: [-1, -0.9727288125740354, -0.4504165303647211, 0.08549054301185818]
     - name: Zero
       type: triangle
-      params: [-0.4482393272202089, 0, 0.5637586196576052]
+      params: [-0.4688289366335454, 0, 0.763971347869621]
     - name: Right
       type: trapezoid
-      params: [0.0025918495541890803, 0.7071298982014143, 1.1487799994769503, 1.1835854700148225]
+      params: [0.0025918495541890803, 0.7071298982014143, 1, 1.0244181211562493]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -239,7 +239,7 @@ systems:
   - if: {a_geom_sense: Left, desired_turn_deg: Zero}
     then: {a_sense: Left}
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
-    then: {a_sense: Right}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
@@ -251,7 +251,7 @@ systems:
   - if: {a_geom_sense: Right, desired_turn_deg: Zero}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Positive}
-    then: {a_sense: Right}
+    then: {a_sense: Left}
 - name: A3
   description: 'heading change: the sense, larger when close'
   inputs:
@@ -260,26 +260,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0664938510616906, -1, -0.5682844511317287, -0.0550617169304949]
+      params: [-1.0319574344408444, -0.9646094157989057, -0.5682844511317287, -0.0550617169304949]
     - name: Zero
       type: triangle
-      params: [-0.7690283090097414, -0.11521065020247526, 0.10399610786740118]
+      params: [-0.7094368849824895, -0.03236718388530582, 0.3933113551045143]
     - name: Right
       type: trapezoid
-      params: [0.1551702641265651, 0.34332732819859646, 0.7490842929489412, 1]
+      params: [0.040558877920836664, 0.448125014361606, 0.6032963110110429, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [19.301384039641185, 135.14639390046966, 324.74157234930277, 740.3306333958968]
+      params: [83.18680278849101, 146.44656749406982, 250.2303916360982, 797.9301011283478]
     - name: Medium
       type: triangle
-      params: [374.3243724670764, 641.5817399224807, 816.8089450507724]
+      params: [242.9409205043111, 750.8216990005003, 765.427030054831]
     - name: High
       type: trapezoid
-      params: [562.0690228462389, 954.478800608919, 1200, 1211.0413288983218]
+      params: [600, 1073.1911343261804, 1192.3774904935399, 1218.2695953121759]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -288,13 +288,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-98.50110466842877, -88.99190492120717, -64.2222097871431, 0]
+      params: [-90.19744327448383, -90.19744327448383, -64.2222097871431, 0]
     - name: Zero
       type: triangle
-      params: [-50.35014617689477, -14.174932407373973, 59.77595308159489]
+      params: [-50.35014617689477, 5.560309411864652, 61.10691262413753]
     - name: Right
       type: trapezoid
-      params: [0, 49.91112160060083, 82.65419203194526, 100.76465320529707]
+      params: [0, 55.204080833623856, 82.65419203194526, 100.76465320529707]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -324,26 +324,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.17402395206819513, 0.1883934734538809, 0.5759963115052507]
+      params: [-0.03294758362715293, 0.16643111765606242, 0.3723922014504457, 0.5334402350161027]
     - name: Medium
       type: triangle
-      params: [0.2607639027522346, 0.4286291795206653, 0.8642628983357151]
+      params: [0.25, 0.3750945323269588, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.4394103848627865, 0.75, 0.9360746101329972, 1]
+      params: [0.34595921532956464, 0.75, 1, 1.0444294407695243]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-79.5959541420544, -62.55371384964761, -25.65097742287045, -12.849319387992884]
+      params: [-75.78544233765496, -72.96777487751609, -20.961234078496005, -12.849319387992884]
     - name: Zero
       type: triangle
-      params: [-10.192863386979566, 1.2863161331073507, 2.5312666853021346]
+      params: [-24.88389679675633, 3.50063892797499, 20]
     - name: Positive
       type: trapezoid
-      params: [-3.230935086521755, 10.066749119173732, 49.32402766082793, 51.72807592708969]
+      params: [1.5463431748837602, 1.5463431748837602, 41.96123323943217, 46.86915850931095]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -352,13 +352,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-11.266571382585877, -10.143732147894859, -3.2739841128076423, -0.42699567762250257]
+      params: [-11.266571382585877, -9.386305242984013, -3.2739841128076423, -0.3833628500294278]
     - name: Zero
       type: triangle
-      params: [-5.8475296437039805, 1.5997977457957155, 7.548764082690914]
+      params: [-4.641051152454248, 0.08461954098706362, 5.196370552133246]
     - name: Increase
       type: trapezoid
-      params: [0.5028609534069389, 5, 9.78522822479151, 10.413210817786595]
+      params: [0.5028609534069389, 5, 8.867743322587888, 9.641153611935515]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -367,7 +367,7 @@ systems:
   - if: {a_threat: Low, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Negative}
     then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Zero}
@@ -379,7 +379,7 @@ systems:
   - if: {a_threat: High, v_x_mps: Zero}
     then: {dvx_ca_mps: Increase}
   - if: {a_threat: High, v_x_mps: Positive}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Increase}
 - name: B1
   description: move away vertically; co-altitude follows the target's side
   inputs:
@@ -389,26 +389,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-353.62860731804415, -300, -85.95289191434892, 119.00333926310529]
+      params: [-353.62860731804415, -300, -6.698434849602108, 119.00333926310529]
     - name: Level
       type: triangle
-      params: [-130.717319919361, 0, 72.33798350342886]
+      params: [-237.0171942622595, 0, 124.40777771322166]
     - name: Below
       type: trapezoid
-      params: [16.14095295837283, 66.28396849292227, 300, 350.7563169508124]
+      params: [33.318159319510876, 66.28396849292227, 298.3409705066264, 303.23362969423465]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-241.23862666179915, -224.11085342727375, -40.4265811969355, 0]
+      params: [-254.19414910558922, -204.71625031062115, -50, 0]
     - name: Zero
       type: triangle
-      params: [-159.33350610785055, -44.18930297926658, 46.218149215569994]
+      params: [-119.44705691755928, -46.888395227037066, 20.09033522245206]
     - name: Positive
       type: trapezoid
-      params: [8.201396796076025, 50, 194.53319401099705, 216.46347924273329]
+      params: [50, 50, 195.39295099057833, 232.92695848546657]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -416,32 +416,32 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.2967274327852458, -1, -0.5, -0.08980290566921852]
+      params: [-1.133031955285971, -1.133031955285971, -0.5, -0.0896376553995629]
     - name: Zero
       type: triangle
-      params: [-0.7852814244478805, 0.332090551944904, 0.7317883661823503]
+      params: [-0.6674101905902834, 0.32383967227472166, 0.6764253667888602]
     - name: Climb
       type: trapezoid
-      params: [-0.2139615058435569, 0.4432113355602039, 0.6434761757770867, 1.0875412234859425]
+      params: [-0.10101995973673449, 0.4432113355602039, 0.7388768099312945, 0.872279678020951]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_v_m: Above, dh_target_m: Negative}
-    then: {b_sense: Zero}
+    then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Zero}
     then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Negative}
-    then: {b_sense: Descend}
+    then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Zero}
-    then: {b_sense: Zero}
+    then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Below, dh_target_m: Negative}
     then: {b_sense: Zero}
   - if: {d_v_m: Below, dh_target_m: Zero}
-    then: {b_sense: Descend}
+    then: {b_sense: Zero}
   - if: {d_v_m: Below, dh_target_m: Positive}
     then: {b_sense: Zero}
 - name: B2
@@ -453,26 +453,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-1.3008543416325562, 24.89856376604959, 45.399376395584355, 150]
+      params: [-20.352832972800545, 15.445054772153053, 15.798752791168706, 175.5239281773132]
     - name: Medium
       type: triangle
-      params: [79.96970855290147, 163.68526056768886, 225]
+      params: [57.497386585230956, 170.41639900865238, 232.67560113958498]
     - name: High
       type: trapezoid
-      params: [163.2057731942211, 233.0470291010007, 288.3749342459556, 300]
+      params: [146.75309091734727, 207.94873328481575, 261.7866445662414, 318.56919816917787]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.703981189964203, -10.703981189964203, -2.309461521189792, -0.15503603233908422]
+      params: [-12.526008995574738, -10.703981189964203, -2.8912396105134133, -0.9630577603658868]
     - name: Zero
       type: triangle
-      params: [-3, -0.9308839680732933, 2.681261569159993]
+      params: [-3, 0.6696827384225095, 1.1703022762688815]
     - name: Positive
       type: trapezoid
-      params: [2.213277620559355, 2.4579205895103238, 8.557101366616234, 14.20844069999295]
+      params: [1.455442955255077, 2.4671499247486564, 9.498195070826188, 16.171944556346737]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -480,26 +480,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0.08147928103776059, 0.4406847296321158, 0.5]
+      params: [0.028257529683925503, 0.10599962280302307, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5253128551256644, 0.8846510590405048]
+      params: [0.25, 0.5, 0.8464388428645615]
     - name: High
       type: trapezoid
-      params: [0.4012866791982298, 0.7361874631648861, 0.9562884060953992, 1.0936819032282195]
+      params: [0.4937983649408154, 0.6956865767031242, 1.0171741123783207, 1.1243559143636401]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {abs_d_v_m: Low, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
-    then: {b_threat: High}
+    then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
-    then: {b_threat: High}
+    then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
@@ -516,25 +516,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.032771806325188, -1, -0.37843955582984545, -0.22685497197688573]
+      params: [-1.1549371060387794, -1.0705609349567144, -0.37843955582984545, -0.22685497197688573]
     - name: Zero
       type: triangle
-      params: [-0.27335705519284015, 0.00118383835696486, 0.4545400584105134]
+      params: [-0.6707215675979559, -0.03754561811715096, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [0.22933683251390907, 0.4950857859100042, 0.4950857859100042, 0.8416515609819232]
+      params: [0.22933683251390907, 0.31763736441744855, 0.6714905891804888, 0.8054676196106451]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.13479376472868262, 0.008130292728341551, 0.2688660511085428, 0.48928331919658963]
+      params: [-0.03479881460213158, 0.05022785888816647, 0.19385618205249716, 0.5906218498396621]
     - name: Medium
       type: triangle
-      params: [0.15645551208631875, 0.5, 0.5628410650322848]
+      params: [0.2900909115262186, 0.5248556537870317, 0.5768395641657291]
     - name: High
       type: trapezoid
-      params: [0.4194728814870312, 0.8226022368442153, 0.8226022368442153, 1.1225946671063691]
+      params: [0.3389457629740624, 0.7561760284026395, 0.7561760284026395, 1.1225946671063691]
   outputs:
   - name: dh_ca_m
     universe: [-150, 150]
@@ -543,13 +543,13 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-148.39322100606162, -146.31492642644844, -66.8881640065939, -7.863461978185518]
+      params: [-148.39322100606162, -148.39322100606162, -103.0180671634468, -7.065348065672824]
     - name: Zero
       type: triangle
-      params: [-75, 44.38816233133795, 79.52463497680331]
+      params: [-75, 49.69976611166507, 139.2759643237382]
     - name: Up
       type: trapezoid
-      params: [49.900481599187685, 88.34344152755396, 133.71281096562913, 163.86415451817678]
+      params: [34.964378772349434, 82.06390464660741, 154.89028855113688, 165.5096679314074]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -560,7 +560,7 @@ systems:
   - if: {b_sense: Descend, b_threat: High}
     then: {dh_ca_m: Up}
   - if: {b_sense: Zero, b_threat: Low}
-    then: {dh_ca_m: Zero}
+    then: {dh_ca_m: Up}
   - if: {b_sense: Zero, b_threat: Medium}
     then: {dh_ca_m: Up}
   - if: {b_sense: Zero, b_threat: High}
@@ -579,26 +579,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.2387297621655698, 0.01130553354396618, 0.21489975523186045, 0.44678771654771215]
+      params: [-0.14311958226225138, 0.0319905560088408, 0.31679389041947426, 0.5437126269045808]
     - name: Medium
       type: triangle
-      params: [0.1906794470959728, 0.5569394708939492, 0.7892291896535879]
+      params: [0.03757774364715149, 0.5569394708939492, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5663841247108929, 0.7371747996471083, 0.9865164686590912, 1.076979918279658]
+      params: [0.5663841247108929, 0.75, 1.0217266574073887, 1.0688174656996605]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.736441314248372, -11.528419155345478, -5.564063059203537, 0]
+      params: [-12.176232350655004, -9.951904351299039, -4.61509177436659, -0.6197152756365932]
     - name: Zero
       type: triangle
-      params: [-5.422228412009896, -0.7833439089881211, 3.8208493710540736]
+      params: [-5.422228412009896, 3.8208493710540736, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [0, 0, 11.045925009440673, 13.306306928258099]
+      params: [-0.024960149146764886, 2.018350585645398, 10.888933493176637, 14.566476970232715]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -607,13 +607,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-3.5688175151847656, -2.997296415538737, -2.5, 0]
+      params: [-3.132035596866003, -3.1078892533234397, -1.2068380992739438, 0.30501347364981773]
     - name: Zero
       type: triangle
-      params: [-2.2085278319785555, -0.38554565994244366, 2.4082714645500523]
+      params: [-1.6749806581046802, -0.38554565994244366, 3.598085356528023]
     - name: Increase
       type: trapezoid
-      params: [0.7634411946608805, 2.8441895256600325, 5.16032129589139, 5.389459406311369]
+      params: [0.7634411946608805, 3.5878913763202123, 5.389459406311369, 5.935061079385144]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -626,9 +626,9 @@ systems:
   - if: {b_threat: Medium, v_z_mps: Negative}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Positive}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Negative}
     then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Zero}
@@ -644,26 +644,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-105.87879410141718, 6.169729853157812, 310.493559392417, 648.5458488073236]
+      params: [-161.30568780822585, 0.5875615548907653, 531.9397465324382, 600]
     - name: Medium
       type: triangle
-      params: [328.221032996592, 810.5368204025013, 877.4155736133529]
+      params: [334.5605737539562, 791.1543128423922, 874.8668432504601]
     - name: High
       type: trapezoid
-      params: [615.2260188266459, 828.3414944036205, 1178.6265383159543, 1283.6406893292665]
+      params: [637.8018282521396, 818.6948000390109, 1220.6051494225878, 1315.0439111508263]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-76.70480010314822, -60, -19.074031821531904, 45.36622950391288]
+      params: [-70.4617107037638, -68.58118080099297, -19.074031821531904, 31.598242531234742]
     - name: Zero
       type: triangle
-      params: [-8.558614935140458, 1.7289445566842652, 36.71649104246512]
+      params: [8.79857471634571, 10.330278164617644, 45.10337063121044]
     - name: Positive
       type: trapezoid
-      params: [-10.077443714173, 10.980798012223374, 59.66077916182632, 60]
+      params: [0, 23.30781484327823, 57.25727895071319, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -671,13 +671,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.0017896915889317163, 0.10551802035720534, 0.29434819781004845, 0.6280752483249411]
+      params: [-0.16210078471922432, 0.07928377442426315, 0.16980282174293404, 0.6140382082311538]
     - name: Medium
       type: triangle
-      params: [0.27923828681488727, 0.4537460951031347, 0.722789678666166]
+      params: [0.2638968360015306, 0.5562823155515227, 0.75]
     - name: High
       type: trapezoid
-      params: [0.6030903015980256, 0.6433493931823362, 0.9743058175013969, 1.1541663397795188]
+      params: [0.5553247748995087, 0.6605331016501764, 0.8305571645928508, 1.1904749996355044]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -694,11 +694,11 @@ systems:
   - if: {d_h_m: Medium, v_x_mps: Positive}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Negative}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: High}
   - if: {d_h_m: High, v_x_mps: Zero}
     then: {c_h_urgency: Low}
   - if: {d_h_m: High, v_x_mps: Positive}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: High}
 - name: C2
   description: 'vertical dominance: already apart vertically and not closing'
   inputs:
@@ -708,26 +708,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 0, 72.51270742109192, 173.43427083500737]
+      params: [0, 25.327341231686287, 85.96558024964128, 143.9238258523597]
     - name: Medium
       type: triangle
-      params: [24.457939597422815, 150, 215.86957646862587]
+      params: [95.2047394485708, 150, 210.36308647074168]
     - name: High
       type: trapezoid
-      params: [204.54863153631283, 225, 250.21366878274046, 321.3255227839652]
+      params: [204.54863153631283, 225, 250.21366878274046, 340.94050852299347]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.03959472331884, -10.03959472331884, -8.11614641393473, -0.9576107254592814]
+      params: [-10.414845483863013, -9.57494075943062, -7.364398716042816, -0.49929438542512433]
     - name: Zero
       type: triangle
-      params: [-4.740328963245457, 1.626477144611945, 1.7402016258217485]
+      params: [-4.47340209043001, 0.340374837642608, 1.7402016258217485]
     - name: Positive
       type: trapezoid
-      params: [0, 3.815463245378842, 10, 11.173863856418457]
+      params: [0, 3.815463245378842, 8.612192089222596, 11.173863856418457]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -735,13 +735,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07640267043392315, 0.0012116601412660332, 0.3845652204710752, 0.5]
+      params: [-0.07640267043392315, 0.11298079733294215, 0.42268325149881847, 0.4863681137375163]
     - name: Medium
       type: triangle
-      params: [0.2192179349831229, 0.5571297186983362, 0.7264858193038025]
+      params: [0.20731077422487582, 0.6235346230647764, 0.7362178988279272]
     - name: High
       type: trapezoid
-      params: [0.47333302778748954, 0.7429023138455733, 0.8861101751951383, 1.0480414638464668]
+      params: [0.5467709885653571, 0.700907245126154, 0.920704237333671, 1.0839548865000255]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -750,19 +750,19 @@ systems:
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
     then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: High}
 - name: C3
   description: W_h, the horizontal weight; W_v = 1 - W_h
   inputs:
@@ -771,25 +771,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10165359637356383, -0.03871946667738812, 0.331746734121248, 0.5569352214780351]
+      params: [-0.10165359637356383, -0.03871946667738812, 0.33009430061701583, 0.5897695717979524]
     - name: Medium
       type: triangle
-      params: [0.20580100209860225, 0.5067528459829994, 0.8889331408565437]
+      params: [0.25289811345783914, 0.5308146039771133, 0.8625327982787945]
     - name: High
       type: trapezoid
-      params: [0.5192380998295791, 0.7880345052241969, 1, 1.4259945718281202]
+      params: [0.5192380998295791, 0.75, 0.886970372392231, 1.3286603297920845]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.019364375893109582, 0.07776037099764005, 0.2590714430546025, 0.4538368311910377]
+      params: [0.037901687840144735, 0.11225380969707041, 0.23067481024845043, 0.4538368311910377]
     - name: Medium
       type: triangle
-      params: [0.43052502475875315, 0.48620882816064587, 0.7521304148667013]
+      params: [0.3306301608716219, 0.45319551002554975, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.4859722496738809, 0.512549101459678, 0.8425505703727169, 0.8629799618235918]
+      params: [0.4859722496738809, 0.6076618833534703, 0.8425505703727169, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 1]
@@ -797,13 +797,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10683697200237696, 0.13325333914697662, 0.25, 0.49847732522925414]
+      params: [-0.10683697200237696, 0.09389728109434278, 0.1911066128909934, 0.49847732522925414]
     - name: Medium
       type: triangle
-      params: [0.2901898876935523, 0.4590242637480197, 0.9414624773994934]
+      params: [0.2901898876935523, 0.4590242637480197, 0.9158144682718147]
     - name: High
       type: trapezoid
-      params: [0.5711254832310307, 0.7799557392154812, 0.9225025438868608, 1]
+      params: [0.5, 0.7799557392154812, 1.028335190917848, 1.0372952853431565]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -814,7 +814,7 @@ systems:
   - if: {c_h_urgency: Low, c_v_dominance: High}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
-    then: {w_h: High}
+    then: {w_h: Low}
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
@@ -822,6 +822,6 @@ systems:
   - if: {c_h_urgency: High, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: Medium}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: High}
     then: {w_h: High}
