@@ -110,9 +110,11 @@ def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
     command is predicted to resolve again. On the library's 135-degree crossing,
     flown by the paper's ``manual.yaml`` (fixed: a retrain of the shipped file
     does not move it; release 20's resolves there by itself), the layer's
-    FIS-first alone (``well_clear_fis_first``) holds uav2's escape to clear of
+    FIS-first alone (``well_clear_fis_first``) holds one UAV's escape to clear of
     conflict (90 s); with the give-back most of that time is flown on the FIS's own
-    command, and the pair still passes clear of the NMAC cylinder."""
+    command, and the pair still passes clear of the NMAC cylinder. The encounter is
+    symmetric: which UAV holds its escape changed with the M-of-N onsets (uav2's
+    90.3 s, then uav1's 89.5 s), so the test follows the one that does."""
 
     def fly(key: str) -> dict:
         cfg = tmp_path / f"{key}.yaml"
@@ -123,8 +125,10 @@ def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
         assert p.returncode == 0, p.stderr
         (r,) = json.loads(out.read_text())["results"]
         assert not r["nmac"] and r["min_slant_m"] > 200.0, r["min_slant_m"]
-        return r["time_deciding_s"]["uav2"]
+        return r["time_deciding_s"]
 
     held, given = fly("well_clear_fis_first"), fly("fis_first")
+    uav = max(held, key=lambda a: held[a]["escape"])
+    held, given = held[uav], given[uav]
     assert held["escape"] > 60.0 and given["escape"] < 0.5 * held["escape"], (held, given)
     assert given["own"] > 2 * held["own"] and given["own"] > given["escape"], (held, given)
