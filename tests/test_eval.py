@@ -232,13 +232,16 @@ ESCAPES_DECIDE = ("escape", "turn+escape", "urgent")
 
 
 @pytest.mark.parametrize(
-    ("cfg", "decides"),
-    [({}, ESCAPES_DECIDE), ({"escape": "none"}, ("own",)), ({"logic": "vertical"}, ("own",))],
-)
-def test_the_results_say_what_set_the_command(cfg, decides):
+    ("cfg", "decides", "other_s"),
+    [({}, ESCAPES_DECIDE, 0.1), ({"escape": "none"}, ("own",), 0.0),
+     ({"logic": "vertical"}, ("own",), 0.0)],
+)  # fmt: skip
+def test_the_results_say_what_set_the_command(cfg, decides, other_s):
     """Every second an aircraft avoids is put down to one part of the logic
     (DECIDERS). The FIS alone and a baseline set it all themselves; the shipped logic
-    resolves the paper's head-on by its vertical escape (docs/avoidance.md)."""
+    resolves the paper's head-on by its vertical escape (docs/avoidance.md), all but
+    at most ``other_s``: the alert's first cycle, in which the FIS's own command may
+    show that it resolves (release 21's does, for that cycle)."""
     sc = load_scenario(SCENARIOS / "paper-head-on.yaml")
     [r], _ = run_scenarios([sc], fis_controller(load_fis(shipped_fis()), AvoidanceConfig(**cfg)))
     assert set(r["time_deciding_s"]) == {"uav1", "uav2"}
@@ -246,7 +249,7 @@ def test_the_results_say_what_set_the_command(cfg, decides):
         assert set(parts) == set(DECIDERS)
         total = r["time_avoiding_s"][a]
         assert total > 10.0 and sum(parts.values()) == pytest.approx(total)
-        assert sum(parts[d] for d in decides) == pytest.approx(total)
+        assert total - other_s - 1e-6 <= sum(parts[d] for d in decides) <= total + 1e-6
 
 
 def test_the_miss_at_the_closest_approach_is_the_least_slant_range():
