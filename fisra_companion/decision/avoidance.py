@@ -212,8 +212,9 @@ class Avoidance:
 
     @property
     def _layered(self) -> bool:
-        """Whether the FIS flies with its escape: the logic the layers (the well-clear
-        layer, M-of-N onsets) are for; the paper's FIS alone and the baselines are not."""
+        """Whether the FIS flies with its escape: the logic the escapes, the well-clear
+        layer and the M-of-N onsets are for; the paper's FIS alone and the baselines
+        have none of them."""
         return self.cfg.logic == "fis" and self.cfg.escape == "vertical"
 
     def _resolve(self, sit: Situation, vol: Volume,
@@ -231,7 +232,7 @@ class Avoidance:
         else:
             cand = baseline_candidates(sit, rows, cols, self.cfg.logic, vol, k_h, floor)
         raw, chosen = choose(sit, cand, self.cfg.multi_threat, vol, k_h, floor)
-        if self.cfg.escape == "vertical" and self.cfg.logic == "fis":
+        if self._layered:
             st, r = self.state, np.nonzero(sit.ra.any(-1))[0]
             first = self.cfg.fis_first
             raw, st.escape_sense[r], st.escape_turn[r] = vertical_escape(
