@@ -85,8 +85,9 @@ def aircraft_profile(text: str | None):
 def from_config(config: str | None) -> dict:
     """What fast time takes of a fisra-companion config file, as the service reads
     it: the radar (its radar_* keys), the well-clear layer (well_clear*) and
-    ``fis_first``."""
+    ``fis_first`` and ``fis_reference``."""
     from fisra_companion.service.config import load_config
 
     cfg = load_config(config)
-    return {"radar": cfg.radar, "well_clear": cfg.well_clear_config, "fis_first": cfg.fis_first}
+    return {"radar": cfg.radar, "well_clear": cfg.well_clear_config, "fis_first": cfg.fis_first,
+            "fis_reference": cfg.fis_reference}  # fmt: skip

@@ -1,4 +1,4 @@
-"""``fisra fis eval|export|import|show``: the FIS file tools."""
+"""``fisra fis eval|export|import|rescale|show``: the FIS file tools."""
 
 from __future__ import annotations
 
@@ -67,6 +67,27 @@ def _import(args: argparse.Namespace) -> int:
     return 0
 
 
+def _rescale(args: argparse.Namespace) -> int:
+    from fisra_companion.fis.model import scale_output
+
+    model = load_model(args.file)
+    for item in args.output:
+        name, _, text = item.partition("=")
+        try:
+            factor = float(text)
+        except ValueError:
+            factor = float("nan")
+        if not (np.isfinite(factor) and factor > 0):
+            raise UsageError(f"--output: expected NAME=FACTOR with a positive factor, got {item!r}")
+        try:
+            model = scale_output(model, name, factor)
+        except KeyError as exc:
+            raise UsageError(f"--output: {exc.args[0]}") from None
+    save_model(model, args.out)
+    print(args.out)
+    return 0
+
+
 def _show(args: argparse.Namespace) -> int:
     from fisra_companion.fis.plot import show
 
@@ -76,7 +97,7 @@ def _show(args: argparse.Namespace) -> int:
 
 
 def add_parser(sub) -> None:
-    f = sub.add_parser("fis", help="FIS file tools: eval, export, import, show")
+    f = sub.add_parser("fis", help="FIS file tools: eval, export, import, rescale, show")
     fs = f.add_subparsers(dest="fis_command", required=True, metavar="ACTION", parser_class=type(f))
 
     e = fs.add_parser("eval", help="CSV of inputs on stdin -> CSV of outputs on stdout")
@@ -95,6 +116,20 @@ def add_parser(sub) -> None:
     i.add_argument("input", metavar="IN")
     i.add_argument("--out", required=True, metavar="FILE")
     i.set_defaults(func=_import)
+
+    r = fs.add_parser(
+        "rescale", help="scale tree outputs' universes and terms (docs/fis-format.md)"
+    )
+    r.add_argument("file", metavar="FILE")
+    r.add_argument(
+        "--output",
+        action="append",
+        required=True,
+        metavar="NAME=FACTOR",
+        help="a tree output and the factor its universe and terms are scaled by",
+    )
+    r.add_argument("--out", required=True, metavar="FILE")
+    r.set_defaults(func=_rescale)
 
     s = fs.add_parser("show", help="PNG plots of every membership function, and the rule tables")
     s.add_argument("file", metavar="FILE")

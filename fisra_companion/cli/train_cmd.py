@@ -116,6 +116,7 @@ def _train(args: argparse.Namespace) -> int:
             "well_clear": cfg.well_clear.enabled,
             "well_clear_fis_first": cfg.well_clear.fis_first,
             "fis_first": cfg.fis_first,
+            "fis_reference": cfg.fis_reference,
         },
         "validation": next(  # the selected individual's validation figures
             (v for v in state["validation"] if v["generation"] == state["selected_generation"]),

@@ -36,11 +36,14 @@ def fis_inputs(
 
 
 def ca_command(
-    rel: Relative, own_psi, own_h, int_vel_ned, fis_out: dict[str, np.ndarray]
+    rel: Relative, ref_psi, ref_h, int_vel_ned, fis_out: dict[str, np.ndarray]
 ) -> Command:
     """[psi^c h^c V_a^c] from the FIS outputs (eq. 32-38), before limits.
 
-    - psi^c = psi + W_h dpsi_ca (eq. 32), h^c = h + W_v dh_ca (eq. 33), W_v = 1 - W_h;
+    - psi^c = psi + W_h dpsi_ca (eq. 32), h^c = h + W_v dh_ca (eq. 33), W_v = 1 - W_h,
+      where psi and h [rad, m] are ``ref_psi`` and ``ref_h``: the paper's are the
+      ownship's own, the default the desired command's (docs/errata.md, "the FIS's
+      reference");
     - V_x^ca = V_x + W_h dV_x,ca, V_z^ca = V_z + W_v dV_z,ca, V_y^ca = V_y (eq. 34-35);
     - V_o/i^c = (C_NED^H)^T [V_x^ca V_y^ca V_z^ca] (eq. 36); V_o^c = V_o/i^c + V_i and
       V_a^c = |V_o^c| (eq. 37-38 with erratum 4's superscripts).
@@ -49,8 +52,8 @@ def ca_command(
     """
     w_h = np.clip(fis_out["w_h"], 0.0, 1.0)
     w_v = 1.0 - w_h
-    psi_c = wrap_pi(own_psi + w_h * np.radians(fis_out["dpsi_ca_deg"]))
-    h_c = own_h + w_v * fis_out["dh_ca_m"]
+    psi_c = wrap_pi(ref_psi + w_h * np.radians(fis_out["dpsi_ca_deg"]))
+    h_c = ref_h + w_v * fis_out["dh_ca_m"]
     v_x = rel.v_x_mps + w_h * fis_out["dvx_ca_mps"]
     v_z = rel.v_z_mps + w_v * np.sign(rel.d_v_m) * fis_out["dvz_ca_mps"]
     v_h = np.stack([v_x, rel.v_y_mps, v_z], -1)

@@ -228,7 +228,7 @@ class Avoidance:
             return geometric(sit, vol, k_h, floor)
         rows, cols = np.nonzero(sit.ra)
         if self.cfg.logic == "fis":
-            cand = fis_candidates(sit, rows, cols, self.fis)
+            cand = fis_candidates(sit, rows, cols, self.fis, self.cfg.fis_reference)
         else:
             cand = baseline_candidates(sit, rows, cols, self.cfg.logic, vol, k_h, floor)
         raw, chosen = choose(sit, cand, self.cfg.multi_threat, vol, k_h, floor)

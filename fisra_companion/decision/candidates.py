@@ -13,9 +13,11 @@ from fisra_companion.decision.threats import Situation
 from fisra_companion.fis import FIS
 
 
-def fis_candidates(sit: Situation, rows, cols, fis: FIS) -> Command:
-    """The FIS's command per RA pair (rows, cols). ``fis`` may carry per-lane
-    parameters, selected by ``sit.fis_lane`` (the GA's population)."""
+def fis_candidates(sit: Situation, rows, cols, fis: FIS, reference: str = "desired") -> Command:
+    """The FIS's command per RA pair (rows, cols), its heading and height changes
+    added to ``reference``'s (``AvoidanceConfig.fis_reference``): the desired command,
+    or the ownship's heading and height (the paper's eq. 32-33). ``fis`` may carry
+    per-lane parameters, selected by ``sit.fis_lane`` (the GA's population)."""
     own, rel = sit.own, sit.rel
     pair_rel = type(rel)(**{f: getattr(rel, f)[rows, cols] for f in rel.__dataclass_fields__})
     int_vel = sit.int_vel[rows, cols]
@@ -23,7 +25,8 @@ def fis_candidates(sit: Situation, rows, cols, fis: FIS) -> Command:
         pair_rel, own.psi[rows], int_vel, sit.desired.psi_c[rows], sit.dh_target_m[rows]
     )
     fis = fis if sit.fis_lane is None else fis.take_lanes(sit.fis_lane[rows])
-    return ca_command(pair_rel, own.psi[rows], own.h[rows], int_vel, fis.evaluate(inputs))
+    ref = sit.desired if reference == "desired" else Command(own.psi, own.h, own.v_a)
+    return ca_command(pair_rel, ref.psi_c[rows], ref.h_c[rows], int_vel, fis.evaluate(inputs))
 
 
 def baseline_candidates(sit: Situation, rows, cols, logic: str, ra: Volume, k_h: float,

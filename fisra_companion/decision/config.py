@@ -11,6 +11,8 @@ from fisra_companion.core.sensing import AdsbConfig, RadarConfig
 from fisra_companion.core.wellclear import WellClear
 
 ESCAPES = ("vertical", "none")
+# What the FIS's heading and height changes are added to (``AvoidanceConfig.fis_reference``).
+FIS_REFERENCES = ("desired", "state")
 
 
 @dataclass(frozen=True)
@@ -36,7 +38,11 @@ class AvoidanceConfig:
     well_clear: WellClear = field(default_factory=WellClear)
     # Both layers fly the FIS's own command wherever it is predicted to resolve, and
     # an escape only until it is again (decision.escape, ``give_back``; issue 36).
-    fis_first: bool = False
+    fis_first: bool = True
+    # The FIS's heading and height changes (eq. 32-33) are offsets from the desired
+    # command (``desired``), or from the current heading and height (``state``, the
+    # paper's equations as printed: a held output turns and climbs without end).
+    fis_reference: str = "desired"
     # Within ``avoidance.REALERT_S`` of a clear of conflict an RA starts once detected
     # in M of the last N cycles (the well clear's own onset: ``WellClear.onset_m``), for
     # the FIS with its escape; the paper's logic and the baselines start on the first.

@@ -92,12 +92,13 @@ class Logic:
     radar: RadarConfig = RadarConfig()
     well_clear: WellClear = WellClear()  # for ``fis`` with the vertical escape
     fis_first: bool = AvoidanceConfig.fis_first
+    fis_reference: str = AvoidanceConfig.fis_reference
 
     @property
     def config(self) -> AvoidanceConfig:
         if self.name == "fis":
             return AvoidanceConfig(escape=self.escape, radar=self.radar, well_clear=self.well_clear,
-                                   fis_first=self.fis_first)  # fmt: skip
+                                   fis_first=self.fis_first, fis_reference=self.fis_reference)  # fmt: skip
         return AvoidanceConfig(logic=self.name if self.name != "none" else "fis", radar=self.radar)
 
     def factory(self, seed, config: Callable | None = None,

@@ -7,7 +7,7 @@ tree is evaluated in topological order. See docs/fis-format.md.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 AND_OPS = ("min", "product")
 OR_OPS = ("max", "probsum")
@@ -94,3 +94,30 @@ class FisModel:
             if s.name == name:
                 return s
         raise KeyError(name)
+
+
+def scale_output(model: FisModel, name: str, factor: float) -> FisModel:
+    """``model`` with the tree output ``name``'s universe, terms and default scaled by
+    ``factor`` (> 0): the same rules, reaching ``factor`` times as far. A bell's slope
+    is a shape, not a distance, and stays. Raises KeyError for a name that is not one
+    of the tree's outputs."""
+    if name not in model.outputs:
+        raise KeyError(f"{name!r} is not one of the tree's outputs {list(model.outputs)}")
+
+    def term(t: Term) -> Term:
+        keep = {1} if t.kind == "bell" else set()
+        return replace(
+            t, params=tuple(p if i in keep else p * factor for i, p in enumerate(t.params))
+        )
+
+    def var(v: Variable) -> Variable:
+        if v.name != name:
+            return v
+        return replace(v, universe=(v.universe[0] * factor, v.universe[1] * factor),
+                       terms=tuple(term(t) for t in v.terms),
+                       default=None if v.default is None else v.default * factor)  # fmt: skip
+
+    systems = tuple(replace(s, outputs=tuple(var(v) for v in s.outputs)) for s in model.systems)
+    rescaled = dict(model.provenance.get("rescaled", {}))
+    rescaled[name] = rescaled.get(name, 1.0) * factor
+    return replace(model, systems=systems, provenance={**model.provenance, "rescaled": rescaled})

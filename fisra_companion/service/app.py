@@ -84,7 +84,8 @@ class Service:
                                clear_s=cfg.clear_s, smoothing_s=cfg.smoothing_s,
                                min_alt_m=cfg.min_alt_m + cfg.min_alt_margin_m,
                                track_timeout_s=cfg.track_timeout_s, escape=cfg.escape,
-                               well_clear=cfg.well_clear_config, fis_first=cfg.fis_first)  # fmt: skip
+                               well_clear=cfg.well_clear_config, fis_first=cfg.fis_first,
+                               fis_reference=cfg.fis_reference)  # fmt: skip
         self.avoidance = Avoidance(fis, 1, acfg)
         self.limits = Limits(
             v_min_mps=cfg.v_min_mps, v_max_mps=cfg.v_max_mps, climb_max_mps=cfg.climb_max_mps

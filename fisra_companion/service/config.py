@@ -11,7 +11,7 @@ from fisra_companion.core.detection import DETECTORS
 from fisra_companion.core.sensing import RadarConfig
 from fisra_companion.core.units import DEG
 from fisra_companion.core.wellclear import WellClear
-from fisra_companion.decision.config import ESCAPES
+from fisra_companion.decision.config import ESCAPES, FIS_REFERENCES, AvoidanceConfig
 from fisra_companion.formats.schema import Node, load_yaml
 from fisra_companion.service.receivers import parse_source
 
@@ -31,7 +31,9 @@ class ServiceConfig:
     well_clear_onset_n: int = WellClear.onset_n
     # Both layers: the FIS's own command wherever it is predicted to resolve; an escape
     # only until it is again (implies well_clear_fis_first; docs/avoidance.md).
-    fis_first: bool = False
+    fis_first: bool = AvoidanceConfig.fis_first
+    # What the FIS's heading and height changes are offsets from: desired | state.
+    fis_reference: str = AvoidanceConfig.fis_reference
     decision_rate_hz: float = 10.0  # decision cycle, in vehicle time
     profile: str = "arduplane"  # arduplane | px4
     command_rate_hz: float = 5.0  # most commands per second per kind
@@ -109,6 +111,7 @@ _CHOICES = {
     "thresholds": sorted(DETECTORS),
     "profile": ["arduplane", "px4"],
     "escape": list(ESCAPES),
+    "fis_reference": list(FIS_REFERENCES),
 }
 
 

@@ -43,8 +43,9 @@ def reproduce(out_dir: Path, scenario: Path | None = None, fis: Path | None = No
     baseline = None
     rows, written, report = [], [], {}
     for key, label, path in _sets(manual, trained):
-        # The paper's method: the FIS alone, without the vertical escape.
-        factory = fis_controller(load_fis(path), AvoidanceConfig(escape="none")) if path else None
+        # The paper's method: the FIS alone, without the vertical escape, eq. 32-33 as printed.
+        cfg = AvoidanceConfig(escape="none", fis_reference="state")
+        factory = fis_controller(load_fis(path), cfg) if path else None
         results, runs = run_scenarios([sc], factory)
         if baseline is None:
             baseline = results
