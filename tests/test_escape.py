@@ -17,11 +17,14 @@ from fisra_companion.formats import trajectory
 MANUAL = CONFIGS / "fis" / "manual.yaml"  # the paper's untrained file: no retrain moves it
 
 
-def _fly(tmp_path, name: str, uav: str = "uav") -> tuple[dict, dict]:
-    """``fisra eval`` of a test scenario (tests/data/scenarios): its result and the
-    trajectory of aircraft ``uav``."""
+def _fly(tmp_path, name: str, uav: str = "uav", config: str = "") -> tuple[dict, dict]:
+    """``fisra eval`` of a test scenario (tests/data/scenarios), with the service config
+    ``config`` (YAML text): its result and the trajectory of aircraft ``uav``."""
     path = DATA / "scenarios" / f"{name}.yaml"
-    p = run_cli("fisra", "eval", path, "--trajectories", tmp_path, "--json", tmp_path / "r.json")
+    cfg = tmp_path / "config.yaml"
+    cfg.write_text(config or "{}\n")
+    p = run_cli("fisra", "eval", path, "--config", cfg, "--trajectories", tmp_path,
+                "--json", tmp_path / "r.json")  # fmt: skip
     assert p.returncode == 0, p.stderr
     (r,) = json.loads((tmp_path / "r.json").read_text())["results"]
     return r, trajectory.read(tmp_path / f"{name}.csv")[uav]
@@ -93,8 +96,9 @@ def test_the_escape_keeps_the_desired_course_unless_the_turn_is_clearly_better(t
     predicts a clearly larger miss. Since the well-clear hold judges the desired
     command level at its height (release 18), the layer's descent away from the
     climbing intruder holds to the pass, 142 m apart (106 m under it) for 2.1 %; it
-    had been let go, and the RA climbed past it 129 m apart for 1.9 %."""
-    r, uav = _fly(tmp_path, "recorded-adsb-head-on")
+    had been let go, and the RA climbed past it 129 m apart for 1.9 %. Flown with the
+    escape first (``fis_first: false``): by default the FIS's own command flies here."""
+    r, uav = _fly(tmp_path, "recorded-adsb-head-on", config="fis_first: false\n")
     assert r["baseline"]["nmac"] and not r["nmac"], r["min_slant_m"]
     avoiding = uav["avoiding"] > 0
     first = uav["t_s"][np.argmax(avoiding)]
@@ -116,10 +120,10 @@ def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
     symmetric: which UAV holds its escape changed with the M-of-N onsets (uav2's
     90.3 s, then uav1's 89.5 s), so the test follows the one that does."""
 
-    def fly(key: str) -> dict:
-        cfg = tmp_path / f"{key}.yaml"
-        cfg.write_text(f"{key}: true\n")
-        out = tmp_path / f"{key}.json"
+    def fly(text: str) -> dict:
+        cfg = tmp_path / "c.yaml"
+        cfg.write_text(text)
+        out = tmp_path / "r.json"
         p = run_cli("fisra", "eval", SCENARIOS / "crossing-135.yaml", "--fis", MANUAL,
                     "--config", cfg, "--json", out)  # fmt: skip
         assert p.returncode == 0, p.stderr
@@ -127,8 +131,63 @@ def test_fis_first_gives_a_held_escape_back_to_the_fis(tmp_path):
         assert not r["nmac"] and r["min_slant_m"] > 200.0, r["min_slant_m"]
         return r["time_deciding_s"]
 
-    held, given = fly("well_clear_fis_first"), fly("fis_first")
+    # As measured at release 21: the paper's eq. 32-33 (``fis_reference: state``).
+    held = fly("fis_first: false\nwell_clear_fis_first: true\nfis_reference: state\n")
+    given = fly("fis_first: true\nfis_reference: state\n")
     uav = max(held, key=lambda a: held[a]["escape"])
     held, given = held[uav], given[uav]
     assert held["escape"] > 60.0 and given["escape"] < 0.5 * held["escape"], (held, given)
     assert given["own"] > 2 * held["own"] and given["own"] > given["escape"], (held, given)
+
+
+def test_the_fis_changes_are_offsets_from_the_desired_command_or_the_state():
+    """``fis_reference`` (docs/errata.md): the FIS's W_h dpsi and W_v dh (eq. 32-33) are
+    added to the desired course and height by default, to the ownship's own heading
+    and height with ``state`` (the paper's, whose held output turns and climbs on).
+    The same FIS outputs, so the two commands differ by exactly desired - own."""
+    from fisra_companion.core.dynamics import Command, State
+    from fisra_companion.decision.avoidance import Avoidance
+    from fisra_companion.decision.config import AvoidanceConfig
+    from fisra_companion.fis import load_fis
+
+    fis = load_fis(CONFIGS / "fis" / "release21-wide.yaml")
+    own = State.from_arrays(p_n=[0.0], p_e=[0.0], p_d=[-150.0], v_a=[22.0], psi=[0.3],
+                            gamma=[0.0], phi=[0.0], phi_dot=[0.0])  # fmt: skip
+    desired = Command(np.array([0.0]), np.array([180.0]), np.array([22.0]))
+    intruder = np.array([[[900.0, 40.0, -150.0]]]), np.array([[[-30.0, 0.0, 0.0]]])
+    out = {}
+    for ref in ("desired", "state"):
+        cfg = AvoidanceConfig(escape="none", smoothing_s=0.0, fis_reference=ref)
+        d = Avoidance(fis, 1, cfg).decide(own, desired, np.zeros(1), Limits(), np.array([True]),
+                                          *intruder, np.ones((1, 1), bool))  # fmt: skip
+        assert d.avoiding[0] and d.decider[0] == 1, ref  # the FIS's own command
+        out[ref] = d.command
+    turn = out["desired"].psi_c - desired.psi_c
+    climb = out["desired"].h_c - desired.h_c
+    assert abs(turn[0]) > 1e-3 and abs(climb[0]) > 1.0  # the FIS moves both
+    np.testing.assert_allclose(out["state"].psi_c - own.psi, turn, atol=1e-12)
+    np.testing.assert_allclose(out["state"].h_c - own.h, climb, atol=1e-9)
+
+
+def test_the_fis_keys_reach_fast_time_and_a_bad_reference_is_named(tmp_path):
+    """``fis_first`` and ``fis_reference`` are service keys that ``fisra eval --config``
+    and ``fisra train --config`` read as the service does; a bad value is a one-line
+    error naming the key and the choices."""
+    from fisra_companion.cli.common import from_config
+    from fisra_companion.formats.schema import FileFormatError
+
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text("fis_first: false\nfis_reference: state\n")
+    got = from_config(str(cfg))
+    assert (got["fis_first"], got["fis_reference"]) == (False, "state")
+    default = from_config(None)
+    assert (default["fis_first"], default["fis_reference"]) == (True, "desired")
+    cfg.write_text("fis_reference: current\n")
+    with pytest.raises(
+        FileFormatError,
+        match=r"fis_reference: expected one of \['desired', 'state'\], got 'current'",
+    ):
+        from_config(str(cfg))
+    p = run_cli("fisra", "eval", SCENARIOS / "head-on.yaml", "--config", cfg)
+    assert p.returncode != 0 and len(p.stderr.strip().splitlines()) == 1, p.stderr
+    assert "fis_reference: expected one of" in p.stderr

@@ -378,3 +378,35 @@ def test_show_writes_pngs_and_rule_tables(tmp_path):
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
     rules = (tmp_path / "rules.md").read_text()
     assert "| Negative | High | Medium | Medium |" in rules  # Table 1
+
+
+def test_rescale_scales_an_output_and_keeps_the_rules(tmp_path):
+    """``fisra fis rescale``: every output of the rescaled tree is the original's times
+    its factor, the rest unchanged; and the shipped start file is what its documented
+    command makes (docs/training.md)."""
+    out = tmp_path / "wide.yaml"
+    res = run_cli("fisra", "fis", "rescale", MANUAL, "--output", "dh_ca_m=3",
+                  "--output", "w_h=0.5", "--out", out)  # fmt: skip
+    assert res.returncode == 0, res.stderr
+    a, b = load_fis(MANUAL), load_fis(out)
+    inputs = random_inputs(tree_universes(a.model), 200, np.random.default_rng(3))
+    x, y = a.evaluate(inputs), b.evaluate(inputs)
+    factor = {"dh_ca_m": 3.0, "w_h": 0.5}
+    for name in a.output_names:
+        np.testing.assert_allclose(y[name], factor.get(name, 1.0) * x[name], atol=1e-9)
+    assert b.model.provenance["rescaled"] == factor
+    assert b.model.system("B3").outputs[0].universe == (-450.0, 450.0)
+    for bad, said in [("dh_ca_m=-1", "a positive factor"), ("dh_ca=3", "not one of the tree's")]:
+        res = run_cli("fisra", "fis", "rescale", MANUAL, "--output", bad, "--out", out)
+        assert res.returncode == 2 and said in res.stderr and len(res.stderr.splitlines()) == 1
+
+
+def test_the_shipped_start_file_is_its_documented_rescale(tmp_path):
+    """configs/fis/release21-wide.yaml, the default training command's start (docs/
+    training.md), is release 21's trained file rescaled: ``fisra fis rescale`` of the
+    copy in tests/data, byte for byte."""
+    out = tmp_path / "wide.yaml"
+    res = run_cli("fisra", "fis", "rescale", DATA / "fis" / "release21.yaml",
+                  "--output", "dh_ca_m=3", "--output", "w_h=0.3", "--out", out)  # fmt: skip
+    assert res.returncode == 0, res.stderr
+    assert out.read_bytes() == (CONFIGS / "fis" / "release21-wide.yaml").read_bytes()

@@ -56,7 +56,8 @@ def test_short_run_improves_on_manual_and_records_provenance(runs):
         "file": None,
         "well_clear": True,
         "well_clear_fis_first": False,
-        "fis_first": False,
+        "fis_first": True,
+        "fis_reference": "desired",
     }
     assert (out.parent / "full-report" / "fitness.png").exists()
     # The file is a valid FIS that the evaluator can fly.
@@ -129,11 +130,11 @@ def test_a_missing_alone_file_is_a_one_line_error(tmp_path):
 def test_escape_overrides_are_charged_by_their_share_of_avoiding_time():
     """``override_weight`` adds, per aircraft that avoided, that weight x the share of
     its avoiding time decided by an escape: computed from the flight's own
-    ``time_deciding_s``, 0 at weight 0. With ``well_clear_fis_first`` the layer lets
-    the FIS's own command fly where it keeps well clear, and the share falls."""
+    ``time_deciding_s``, 0 at weight 0. With the escape first (``fis_first: false``)
+    the escapes fly wherever they do better; FIS-first, the FIS's own command flies
+    where it resolves, and the share falls."""
     import numpy as np
 
-    from fisra_companion.core.wellclear import WellClear
     from fisra_companion.decision.config import DECIDERS, AvoidanceConfig
     from fisra_companion.fis import FIS, load_model
     from fisra_companion.formats.scenario import load_scenario
@@ -151,7 +152,7 @@ def test_escape_overrides_are_charged_by_their_share_of_avoiding_time():
                                             cfg, (), 0.0, w)[0] for w in (0.0, 3.0)]  # fmt: skip
         return result, cost
 
-    result, (plain, charged) = flown(AvoidanceConfig())
+    result, (plain, charged) = flown(AvoidanceConfig(fis_first=False))
     parts = result["time_deciding_s"]
     expected = sum(
         1.0 - p[DECIDERS[0]] / sum(p.values()) for p in parts.values() if sum(p.values())
@@ -159,7 +160,7 @@ def test_escape_overrides_are_charged_by_their_share_of_avoiding_time():
     assert expected > 0.5  # both aircraft avoid, mostly on the escape
     assert np.isclose(training.override_share(result), expected)
     assert np.isclose(charged - plain, 3.0 * expected)
-    first, _ = flown(AvoidanceConfig(well_clear=WellClear(fis_first=True)))
+    first, _ = flown(AvoidanceConfig())
     assert training.override_share(first) < expected - 0.3, (first["time_deciding_s"], parts)
 
 

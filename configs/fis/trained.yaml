@@ -3,10 +3,10 @@ name: paper-manual-trained
 description: 'The paper''s hand-set 3D FIS-RA tree (§2.6): FIS-A horizontal, FIS-B vertical, FIS-C weights.'
 provenance:
   kind: trained
-  started_from: release4.yaml
+  started_from: release21-wide.yaml
   seed: 1
   generations: 40
-  selected_generation: 35
+  selected_generation: 40
   ga:
     library: deap 1.4
     population: 24
@@ -21,9 +21,9 @@ provenance:
     validate_every: 5
     seed_output: w_h
     alone_weight: 1.0
-    override_weight: 0.0
+    override_weight: 1.0
     batch: 32
-  fitness: {name: normalised, start: 25.941884, best: 7.673796}
+  fitness: {name: normalised, start: 9.875234, best: 9.742459}
   training_scenarios: {count: 560, sha256: c3e2bd63587c5fe700df487ca652c8dfe30c6934390620cacb6f61241f721d64}
   alone_scenarios: [alone-00000.yaml, alone-00001.yaml, alone-00002.yaml, alone-00003.yaml, alone-00004.yaml, alone-00005.yaml,
     alone-00006.yaml, alone-00007.yaml, alone-00008.yaml, alone-00009.yaml, alone-00010.yaml, alone-00011.yaml, alone-00012.yaml,
@@ -33,21 +33,22 @@ provenance:
     file: null
     well_clear: true
     well_clear_fis_first: false
-    fis_first: false
+    fis_first: true
+    fis_reference: desired
   validation:
-    generation: 35
+    generation: 40
     encounters: 150
     nmac: 21
     nmac_without: 150
     risk_ratio: 0.14
     induced_nmac: 0
-    collisions: 23
-    median_extra_path_pct: 2.1111234789372224
-    fitness: 4.654447207303423
+    collisions: 24
+    median_extra_path_pct: 2.7983062739045024
+    fitness: 6.435960842798892
   command: fisra train --scenarios configs/scenarios/train configs/scenarios/train-mixed configs/scenarios/train-recorded
     --validation configs/scenarios/validation configs/scenarios/validation-recorded --alone configs/scenarios/paper-head-on.yaml
-    configs/scenarios/train-alone --start configs/fis/release4.yaml --batch 32 --seed 1 --generations 40 --population 24 --workers
-    2 --out configs/fis/trained.yaml
+    configs/scenarios/train-alone --start configs/fis/release21-wide.yaml --batch 32 --override-weight 1 --seed 1 --generations
+    40 --population 24 --workers 2 --out configs/fis/trained.yaml
 inputs_outside_universe: clamp
 inputs:
 - {name: bearing_deg, unit: deg, description: 'psi_oi: bearing of the intruder from the ownship nose, (-180, 180], right positive'}
@@ -70,26 +71,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-178.75086408781527, -95.97103008027985, -18.56177681272097, -10.445363210279153]
+      params: [-133.81234785978117, -100.15612280210348, -18.56177681272097, 54.492085205130685]
     - name: Ahead
       type: triangle
       params: [-3.20880719924335, -3.20880719924335, 26.18566482263873]
     - name: Right
       type: trapezoid
-      params: [42.21295992097082, 60, 140.74449001052102, 251.93142571474107]
+      params: [42.21295992097082, 60, 140.74449001052102, 257.8711157062151]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-174.93355289124565, -126.47066938575085, -90, -24.781249131215628]
+      params: [-179.08561660895973, -116.90446718555633, -55.84894475721313, -42.71223379000473]
     - name: Zero
       type: triangle
-      params: [-136.33553813021456, 108.71746397027967, 121.05499617810547]
+      params: [-122.95841403451456, 103.90763621686085, 108.71746397027967]
     - name: Positive
       type: trapezoid
-      params: [-58.58064120906832, 67.9475732032513, 149.33852590388028, 212.1773268266304]
+      params: [-64.8592912449002, 51.72299792735362, 149.33852590388028, 187.87628431213832]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -97,26 +98,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-0.9210651902206795, -0.8034683759189317, -0.5, -0.0039788436299363905]
+      params: [-0.9210651902206795, -0.8034683759189317, -0.7620227156762254, -0.0039788436299363905]
     - name: Zero
       type: triangle
-      params: [-0.3125995441850704, 0, 0.6418069815966823]
+      params: [-0.397530087392467, 0.0029508451873729866, 0.5703251577448374]
     - name: Right
       type: trapezoid
-      params: [0.01999508702059929, 0.315828498589887, 1.11069042653493, 1.1556414707208256]
+      params: [-0.0005665181012987374, 0.6180869575779704, 1.11069042653493, 1.3955749185522592]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
@@ -134,26 +135,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-252.47612626646156, -166.41904478729003, -102.23629095936009, 0.34508595308814805]
+      params: [-252.47612626646156, -166.41904478729003, -68.79274627098457, 23.244126719442825]
     - name: Zero
       type: triangle
-      params: [-90, -20.457718732119982, 51.79947237820429]
+      params: [-124.93673069346278, 25.40318073850104, 59.42613583325487]
     - name: Positive
       type: trapezoid
-      params: [-29.821619342218465, 143.11201851051675, 168.90203435556816, 222.1670215729347]
+      params: [10.696372703014237, 143.11201851051675, 168.90203435556816, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-132.4524011124223, 23.373219598093186, 209.5815887079002, 696.3796931942153]
+      params: [-156.4124291899555, 23.373219598093186, 146.3197488604518, 814.1852664718837]
     - name: Medium
       type: triangle
-      params: [370.6556038236088, 652.0468530109355, 951.4862111030933]
+      params: [362.6673810972229, 673.8523489925129, 992.231760641391]
     - name: High
       type: trapezoid
-      params: [612.7303784842579, 818.1907621844925, 991.9430147856197, 1044.0397120533148]
+      params: [612.7303784842579, 888.766802550212, 991.9430147856197, 1044.0397120533148]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -161,13 +162,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.11237770614063045, 0.04794085517452784, 0.35419059797969127, 0.5]
+      params: [-0.27737005449566, 0.12163429066645454, 0.32249906321641825, 0.5589851272333]
     - name: Medium
       type: triangle
-      params: [0.3435469026384115, 0.4687065982819063, 0.75]
+      params: [0.3435469026384115, 0.4687065982819063, 0.7174406790597256]
     - name: High
       type: trapezoid
-      params: [0.3088739409838816, 0.6570950794808877, 0.9561949944138655, 1.1622297950076026]
+      params: [0.1964180125912834, 0.6570950794808877, 0.9565367932592262, 1.1410985361489454]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -182,13 +183,13 @@ systems:
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: High}
-    then: {a_threat: Medium}
+    then: {a_threat: High}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
     then: {a_threat: High}
   - if: {rel_heading_deg: Positive, d_h_m: High}
-    then: {a_threat: Low}
+    then: {a_threat: High}
 - name: A5
   description: geometry decides the sense; with none, turn the way the target lies
   inputs:
@@ -197,26 +198,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.2256629986265957, -0.9711344157666434, -0.5489665186255996, 0]
+      params: [-1.1876970619670566, -0.9152939862644016, -0.48418351353490063, -0.17318155695592846]
     - name: Zero
       type: triangle
-      params: [-0.3678399058851557, 0.4075411791791348, 0.6503795858537529]
+      params: [-0.3678399058851557, 0.49828104784695204, 0.5268274363426884]
     - name: Right
       type: trapezoid
-      params: [0.17183250739804015, 0.6287653953154919, 0.8863961267668163, 1.0230613752048934]
+      params: [0.33052511012810704, 0.790486586577837, 0.8984569166831056, 1.0230613752048934]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-226.2151478778161, -180, -116.33203715143054, 18.5437871512296]
+      params: [-225.32581449234286, -143.59245878192516, -116.33203715143054, 18.5437871512296]
     - name: Zero
       type: triangle
-      params: [-51.51086238044266, 3.91802430737254, 95.06055317963126]
+      params: [-51.51086238044266, 27.932188625964017, 102.70465831834339]
     - name: Positive
       type: trapezoid
-      params: [-90.31747094994651, 39.23806597540741, 160.24217285651093, 180.20464839147212]
+      params: [-117.12105829561455, 39.23806597540741, 169.711087878937, 200.05503291961645]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -224,13 +225,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1, -0.9727288125740354, -0.4504165303647211, 0.08549054301185818]
+      params: [-1.0031571960940802, -0.9727288125740354, -0.5329291471052104, 0.11537388546364945]
     - name: Zero
       type: triangle
-      params: [-0.4688289366335454, 0, 0.763971347869621]
+      params: [-0.38305774101516976, 0.2130416525936922, 1.0307948105212488]
     - name: Right
       type: trapezoid
-      params: [0.0025918495541890803, 0.7071298982014143, 1, 1.0244181211562493]
+      params: [-0.2851276847534361, 0.7071298982014143, 1, 1.0244181211562493]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -243,7 +244,7 @@ systems:
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
-    then: {a_sense: Zero}
+    then: {a_sense: Right}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
@@ -260,26 +261,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0319574344408444, -0.9646094157989057, -0.5682844511317287, -0.0550617169304949]
+      params: [-1.0319574344408444, -0.9460096096421925, -0.4193771317936549, -0.1061077413972277]
     - name: Zero
       type: triangle
-      params: [-0.7094368849824895, -0.03236718388530582, 0.3933113551045143]
+      params: [-0.7094368849824895, -0.03236718388530582, 0.3590196154996639]
     - name: Right
       type: trapezoid
-      params: [0.040558877920836664, 0.448125014361606, 0.6032963110110429, 1]
+      params: [0.040558877920836664, 0.5643302387830988, 0.6032963110110429, 0.889985791661123]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [83.18680278849101, 146.44656749406982, 250.2303916360982, 797.9301011283478]
+      params: [146.44656749406982, 146.44656749406982, 296.81132866321144, 736.7218145414695]
     - name: Medium
       type: triangle
-      params: [242.9409205043111, 750.8216990005003, 765.427030054831]
+      params: [327.6025698139665, 702.501217834261, 765.427030054831]
     - name: High
       type: trapezoid
-      params: [600, 1073.1911343261804, 1192.3774904935399, 1218.2695953121759]
+      params: [600, 1093.185338870515, 1105.2066461053341, 1216.783119903981]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -288,26 +289,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-90.19744327448383, -90.19744327448383, -64.2222097871431, 0]
+      params: [-92.95751500049582, -86.28654432411318, -64.2222097871431, -7.749528391064997]
     - name: Zero
       type: triangle
-      params: [-50.35014617689477, 5.560309411864652, 61.10691262413753]
+      params: [-53.11291221972345, -2.7468165714754904, 49.843053794940566]
     - name: Right
       type: trapezoid
-      params: [0, 55.204080833623856, 82.65419203194526, 100.76465320529707]
+      params: [12.84170445464267, 71.59741378837634, 82.65419203194526, 107.79507041927731]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_sense: Left, d_h_m: Low}
     then: {dpsi_ca_deg: Left}
   - if: {a_sense: Left, d_h_m: Medium}
-    then: {dpsi_ca_deg: Left}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Left, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Low}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Medium}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: Low}
@@ -315,7 +316,7 @@ systems:
   - if: {a_sense: Right, d_h_m: Medium}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
 - name: A4
   description: slow the closure when the threat is high and closing
   inputs:
@@ -324,26 +325,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03294758362715293, 0.16643111765606242, 0.3723922014504457, 0.5334402350161027]
+      params: [-0.06569951354431373, 0.2175727112836146, 0.3964668932082045, 0.45465133395265633]
     - name: Medium
       type: triangle
       params: [0.25, 0.3750945323269588, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.34595921532956464, 0.75, 1, 1.0444294407695243]
+      params: [0.3788729784020349, 0.75, 0.986087816305118, 1.0444294407695243]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-75.78544233765496, -72.96777487751609, -20.961234078496005, -12.849319387992884]
+      params: [-76.00603621908857, -66.64946143710806, -20.961234078496005, -4.221429880525376]
     - name: Zero
       type: triangle
-      params: [-24.88389679675633, 3.50063892797499, 20]
+      params: [-17.866191004848247, -1.567679114077396, 20]
     - name: Positive
       type: trapezoid
-      params: [1.5463431748837602, 1.5463431748837602, 41.96123323943217, 46.86915850931095]
+      params: [-28.69732527752561, -5.838748673095018, 44.236390830719856, 46.86915850931095]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -352,13 +353,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-11.266571382585877, -9.386305242984013, -3.2739841128076423, -0.3833628500294278]
+      params: [-13.171590189498634, -9.535291562437205, -2.369310941729659, -0.3833628500294278]
     - name: Zero
       type: triangle
-      params: [-4.641051152454248, 0.08461954098706362, 5.196370552133246]
+      params: [-6.930655192124627, 0.08461954098706362, 6.330266853787395]
     - name: Increase
       type: trapezoid
-      params: [0.5028609534069389, 5, 8.867743322587888, 9.641153611935515]
+      params: [0.5028609534069389, 4.680518491221725, 8.35609948878147, 12.066774131000766]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -369,7 +370,7 @@ systems:
   - if: {a_threat: Low, v_x_mps: Positive}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Negative}
-    then: {dvx_ca_mps: Decrease}
+    then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Positive}
@@ -389,26 +390,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-353.62860731804415, -300, -6.698434849602108, 119.00333926310529]
+      params: [-373.2584277116449, -230.2325597458173, 106.76105726140206, 113.0159733256438]
     - name: Level
       type: triangle
-      params: [-237.0171942622595, 0, 124.40777771322166]
+      params: [-237.0171942622595, 0, 152.69312627279461]
     - name: Below
       type: trapezoid
-      params: [33.318159319510876, 66.28396849292227, 298.3409705066264, 303.23362969423465]
+      params: [33.318159319510876, 66.28396849292227, 286.06229701471426, 298.3409705066264]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-254.19414910558922, -204.71625031062115, -50, 0]
+      params: [-250.92530817265927, -186.07751470735582, -50, 8.401675303347204]
     - name: Zero
       type: triangle
-      params: [-119.44705691755928, -46.888395227037066, 20.09033522245206]
+      params: [-100.1889815225208, -46.888395227037066, 57.42222790439245]
     - name: Positive
       type: trapezoid
-      params: [50, 50, 195.39295099057833, 232.92695848546657]
+      params: [50, 58.35810017843396, 179.60774121630837, 284.2415650855686]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -416,13 +417,13 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.133031955285971, -1.133031955285971, -0.5, -0.0896376553995629]
+      params: [-1.133031955285971, -1.133031955285971, -0.47411938051594776, -0.0896376553995629]
     - name: Zero
       type: triangle
       params: [-0.6674101905902834, 0.32383967227472166, 0.6764253667888602]
     - name: Climb
       type: trapezoid
-      params: [-0.10101995973673449, 0.4432113355602039, 0.7388768099312945, 0.872279678020951]
+      params: [-0.354458886224393, 0.48855682434499137, 0.872279678020951, 0.9905273471798359]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -443,7 +444,7 @@ systems:
   - if: {d_v_m: Below, dh_target_m: Zero}
     then: {b_sense: Zero}
   - if: {d_v_m: Below, dh_target_m: Positive}
-    then: {b_sense: Zero}
+    then: {b_sense: Descend}
 - name: B2
   description: vertical threat from separation and vertical closure
   inputs:
@@ -453,26 +454,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-20.352832972800545, 15.445054772153053, 15.798752791168706, 175.5239281773132]
+      params: [-25.92232819096926, 15.445054772153053, 15.445054772153053, 175.5239281773132]
     - name: Medium
       type: triangle
-      params: [57.497386585230956, 170.41639900865238, 232.67560113958498]
+      params: [57.497386585230956, 194.6239426414011, 232.67560113958498]
     - name: High
       type: trapezoid
-      params: [146.75309091734727, 207.94873328481575, 261.7866445662414, 318.56919816917787]
+      params: [171.3590784603884, 214.39184495123123, 279.0737169161569, 318.56919816917787]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.526008995574738, -10.703981189964203, -2.8912396105134133, -0.9630577603658868]
+      params: [-12.526008995574738, -10.703981189964203, -5.38340772695179, -0.8193658908178763]
     - name: Zero
       type: triangle
-      params: [-3, 0.6696827384225095, 1.1703022762688815]
+      params: [-4.303792998429656, 0.16336976810307346, 1.1703022762688815]
     - name: Positive
       type: trapezoid
-      params: [1.455442955255077, 2.4671499247486564, 9.498195070826188, 16.171944556346737]
+      params: [1.455442955255077, 5.684565430440733, 9.498195070826188, 16.171944556346737]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -480,13 +481,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.028257529683925503, 0.10599962280302307, 0.25, 0.5]
+      params: [0.020093797167158416, 0.10599962280302307, 0.2716959193557722, 0.5]
     - name: Medium
       type: triangle
-      params: [0.25, 0.5, 0.8464388428645615]
+      params: [0.18554899172037964, 0.43683043420451373, 0.8585030044785124]
     - name: High
       type: trapezoid
-      params: [0.4937983649408154, 0.6956865767031242, 1.0171741123783207, 1.1243559143636401]
+      params: [0.49450859308988615, 0.7026629117743312, 0.9742799339770164, 1.0821553568229347]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -495,17 +496,17 @@ systems:
   - if: {abs_d_v_m: Low, v_z_mps: Zero}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: Low, v_z_mps: Positive}
-    then: {b_threat: High}
+    then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
-    then: {b_threat: Medium}
+    then: {b_threat: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {b_threat: High}
+    then: {b_threat: Low}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
     then: {b_threat: Medium}
 - name: B3
@@ -516,40 +517,40 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.1549371060387794, -1.0705609349567144, -0.37843955582984545, -0.22685497197688573]
+      params: [-1.2828972507726915, -1.1793778077543025, -0.37843955582984545, -0.22685497197688573]
     - name: Zero
       type: triangle
-      params: [-0.6707215675979559, -0.03754561811715096, 0.4545400584105134]
+      params: [-0.6480527018997911, -0.03754561811715096, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [0.22933683251390907, 0.31763736441744855, 0.6714905891804888, 0.8054676196106451]
+      params: [0.24830234190836709, 0.31763736441744855, 0.6714905891804888, 0.959986953465584]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03479881460213158, 0.05022785888816647, 0.19385618205249716, 0.5906218498396621]
+      params: [-0.03479881460213158, 0.05022785888816647, 0.24433480396660623, 0.5906218498396621]
     - name: Medium
       type: triangle
-      params: [0.2900909115262186, 0.5248556537870317, 0.5768395641657291]
+      params: [0.28423275589249436, 0.5257766921151122, 0.5257766921151122]
     - name: High
       type: trapezoid
-      params: [0.3389457629740624, 0.7561760284026395, 0.7561760284026395, 1.1225946671063691]
+      params: [0.24125691110798222, 0.7303041409849746, 0.7561760284026395, 1.1737743064834678]
   outputs:
   - name: dh_ca_m
-    universe: [-150, 150]
+    universe: [-450, 450]
     unit: m
     default: 0
     terms:
     - name: Down
       type: trapezoid
-      params: [-148.39322100606162, -148.39322100606162, -103.0180671634468, -7.065348065672824]
+      params: [-450.0526375684324, -442.7072438025503, -421.38076932785805, -21.196044197018473]
     - name: Zero
       type: triangle
-      params: [-75, 49.69976611166507, 139.2759643237382]
+      params: [-369.33524651793175, 149.0992983349952, 495.9320053193767]
     - name: Up
       type: trapezoid
-      params: [34.964378772349434, 82.06390464660741, 154.89028855113688, 165.5096679314074]
+      params: [145.27189633370602, 251.0100014907, 488.8566378532221, 498.851199257217]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -558,7 +559,7 @@ systems:
   - if: {b_sense: Descend, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: High}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Zero, b_threat: Low}
     then: {dh_ca_m: Up}
   - if: {b_sense: Zero, b_threat: Medium}
@@ -566,7 +567,7 @@ systems:
   - if: {b_sense: Zero, b_threat: High}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: Low}
-    then: {dh_ca_m: Zero}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: High}
@@ -579,26 +580,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.14311958226225138, 0.0319905560088408, 0.31679389041947426, 0.5437126269045808]
+      params: [-0.23967632518342316, 0.05567477287414649, 0.31679389041947426, 0.46382035185055814]
     - name: Medium
       type: triangle
-      params: [0.03757774364715149, 0.5569394708939492, 0.75]
+      params: [0.01277407076748066, 0.5966963275165268, 0.7794922795747078]
     - name: High
       type: trapezoid
-      params: [0.5663841247108929, 0.75, 1.0217266574073887, 1.0688174656996605]
+      params: [0.5654981198679813, 0.8670349691017328, 1.0224280074401388, 1.0688174656996605]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.176232350655004, -9.951904351299039, -4.61509177436659, -0.6197152756365932]
+      params: [-12.176232350655004, -12.176232350655004, -4.085084558347884, -0.6197152756365932]
     - name: Zero
       type: triangle
       params: [-5.422228412009896, 3.8208493710540736, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [-0.024960149146764886, 2.018350585645398, 10.888933493176637, 14.566476970232715]
+      params: [-0.024960149146764886, 2.018350585645398, 10.888933493176637, 13.892916615157194]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -607,13 +608,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-3.132035596866003, -3.1078892533234397, -1.2068380992739438, 0.30501347364981773]
+      params: [-3.1078892533234397, -2.7693543156124214, -1.2068380992739438, -0.33877285923965056]
     - name: Zero
       type: triangle
-      params: [-1.6749806581046802, -0.38554565994244366, 3.598085356528023]
+      params: [-1.8235565313483866, -0.7984574867316989, 3.246066011506349]
     - name: Increase
       type: trapezoid
-      params: [0.7634411946608805, 3.5878913763202123, 5.389459406311369, 5.935061079385144]
+      params: [1.358183351799568, 3.5329352401134826, 4.315125743199287, 5.935061079385144]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -634,7 +635,7 @@ systems:
   - if: {b_threat: High, v_z_mps: Zero}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Positive}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Zero}
 - name: C1
   description: 'horizontal urgency: close and closing'
   inputs:
@@ -644,23 +645,23 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-161.30568780822585, 0.5875615548907653, 531.9397465324382, 600]
+      params: [-145.80324361142812, 16.1479680313546, 434.398438357543, 512.8729286945751]
     - name: Medium
       type: triangle
-      params: [334.5605737539562, 791.1543128423922, 874.8668432504601]
+      params: [271.10268481503033, 791.1543128423922, 874.8668432504601]
     - name: High
       type: trapezoid
-      params: [637.8018282521396, 818.6948000390109, 1220.6051494225878, 1315.0439111508263]
+      params: [637.8018282521396, 735.9118150954542, 1220.6051494225878, 1315.0439111508263]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-70.4617107037638, -68.58118080099297, -19.074031821531904, 31.598242531234742]
+      params: [-70.4617107037638, -68.58118080099297, -22.33222670172747, 55.22553974333726]
     - name: Zero
       type: triangle
-      params: [8.79857471634571, 10.330278164617644, 45.10337063121044]
+      params: [8.79857471634571, 16.338217675424733, 45.10337063121044]
     - name: Positive
       type: trapezoid
       params: [0, 23.30781484327823, 57.25727895071319, 60]
@@ -671,13 +672,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.16210078471922432, 0.07928377442426315, 0.16980282174293404, 0.6140382082311538]
+      params: [-0.25266667767655715, 0.1302188383184475, 0.14385784485952874, 0.6140382082311538]
     - name: Medium
       type: triangle
       params: [0.2638968360015306, 0.5562823155515227, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5553247748995087, 0.6605331016501764, 0.8305571645928508, 1.1904749996355044]
+      params: [0.4955573957458357, 0.5925951998409363, 0.8305571645928508, 1.3114074740332902]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -708,26 +709,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 25.327341231686287, 85.96558024964128, 143.9238258523597]
+      params: [-0.2661285698182496, 20.783255567725227, 85.96558024964128, 143.9238258523597]
     - name: Medium
       type: triangle
-      params: [95.2047394485708, 150, 210.36308647074168]
+      params: [98.5012733503319, 180.55233352752222, 210.36308647074168]
     - name: High
       type: trapezoid
-      params: [204.54863153631283, 225, 250.21366878274046, 340.94050852299347]
+      params: [216.40456626046597, 230.6656700116055, 250.21366878274046, 340.94050852299347]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.414845483863013, -9.57494075943062, -7.364398716042816, -0.49929438542512433]
+      params: [-10.725260548490123, -9.57494075943062, -7.79382826658885, -4.5276372255475685]
     - name: Zero
       type: triangle
-      params: [-4.47340209043001, 0.340374837642608, 1.7402016258217485]
+      params: [-3.595835753991616, -1.384105609254358, 0.004338125042897323]
     - name: Positive
       type: trapezoid
-      params: [0, 3.815463245378842, 8.612192089222596, 11.173863856418457]
+      params: [0.3303563445005547, 2.686686751921144, 8.612192089222596, 11.632801808512932]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -735,13 +736,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07640267043392315, 0.11298079733294215, 0.42268325149881847, 0.4863681137375163]
+      params: [-0.06101069921579047, 0.11617094989629868, 0.37548979599327104, 0.5430421056984915]
     - name: Medium
       type: triangle
-      params: [0.20731077422487582, 0.6235346230647764, 0.7362178988279272]
+      params: [0.26602795835555976, 0.6087230142631161, 0.7362178988279272]
     - name: High
       type: trapezoid
-      params: [0.5467709885653571, 0.700907245126154, 0.920704237333671, 1.0839548865000255]
+      params: [0.6294071223546531, 0.663199539744613, 0.920704237333671, 0.9818902739990159]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -754,15 +755,15 @@ systems:
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Medium}
 - name: C3
   description: W_h, the horizontal weight; W_v = 1 - W_h
   inputs:
@@ -771,52 +772,52 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10165359637356383, -0.03871946667738812, 0.33009430061701583, 0.5897695717979524]
+      params: [-0.10136612223985912, 0.0038567870471515157, 0.33009430061701583, 0.5531052282410717]
     - name: Medium
       type: triangle
-      params: [0.25289811345783914, 0.5308146039771133, 0.8625327982787945]
+      params: [0.3521768406903395, 0.6807235692144042, 0.8409045619131089]
     - name: High
       type: trapezoid
-      params: [0.5192380998295791, 0.75, 0.886970372392231, 1.3286603297920845]
+      params: [0.5192380998295791, 0.7628918155030796, 0.886970372392231, 1.4545655923232694]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0.037901687840144735, 0.11225380969707041, 0.23067481024845043, 0.4538368311910377]
+      params: [0.037901687840144735, 0.14837768012868152, 0.3369670703366307, 0.5219122926854204]
     - name: Medium
       type: triangle
-      params: [0.3306301608716219, 0.45319551002554975, 0.7521304148667013]
+      params: [0.3685134786816446, 0.4231343632678986, 0.6733669015384578]
     - name: High
       type: trapezoid
-      params: [0.4859722496738809, 0.6076618833534703, 0.8425505703727169, 0.8629799618235918]
+      params: [0.4859722496738809, 0.5429977053646629, 0.8040810798557694, 0.8629799618235918]
   outputs:
   - name: w_h
-    universe: [0, 1]
-    default: 0.5
+    universe: [0, 0.3]
+    default: 0.15
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10683697200237696, 0.09389728109434278, 0.1911066128909934, 0.49847732522925414]
+      params: [0.0073044444141929996, 0.01652333997616553, 0.057331983867298014, 0.14954319756877624]
     - name: Medium
       type: triangle
-      params: [0.2901898876935523, 0.4590242637480197, 0.9158144682718147]
+      params: [0.08705696630806568, 0.14610090096884717, 0.29537103492303335]
     - name: High
       type: trapezoid
-      params: [0.5, 0.7799557392154812, 1.028335190917848, 1.0372952853431565]
+      params: [0.17989297299389043, 0.2551595996488768, 0.30850055727535436, 0.31118858560294693]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
-    then: {w_h: High}
-  - if: {c_h_urgency: Low, c_v_dominance: High}
-    then: {w_h: High}
-  - if: {c_h_urgency: Medium, c_v_dominance: Low}
     then: {w_h: Low}
-  - if: {c_h_urgency: Medium, c_v_dominance: Medium}
+  - if: {c_h_urgency: Low, c_v_dominance: High}
+    then: {w_h: Medium}
+  - if: {c_h_urgency: Medium, c_v_dominance: Low}
     then: {w_h: High}
+  - if: {c_h_urgency: Medium, c_v_dominance: Medium}
+    then: {w_h: Medium}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
     then: {w_h: Low}
   - if: {c_h_urgency: High, c_v_dominance: Low}
