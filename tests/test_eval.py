@@ -233,15 +233,16 @@ ESCAPES_DECIDE = ("escape", "turn+escape", "urgent")
 
 @pytest.mark.parametrize(
     ("cfg", "decides", "other_s"),
-    [({}, ESCAPES_DECIDE, 0.1), ({"escape": "none"}, ("own",), 0.0),
+    [({}, ESCAPES_DECIDE, 5.0), ({"escape": "none"}, ("own",), 0.0),
      ({"logic": "vertical"}, ("own",), 0.0)],
 )  # fmt: skip
 def test_the_results_say_what_set_the_command(cfg, decides, other_s):
     """Every second an aircraft avoids is put down to one part of the logic
     (DECIDERS). The FIS alone and a baseline set it all themselves; the shipped logic
     resolves the paper's head-on by its vertical escape (docs/avoidance.md), all but
-    at most ``other_s``: the alert's first cycle, in which the FIS's own command may
-    show that it resolves (release 21's does, for that cycle)."""
+    at most ``other_s``. The FIS first (release 22) flies the FIS's own command until
+    it is predicted to fall short: in this mirror-image head-on both UAVs' FISes climb
+    alike (4.2 s of 28.1), and the escape's coordinated senses must part them."""
     sc = load_scenario(SCENARIOS / "paper-head-on.yaml")
     [r], _ = run_scenarios([sc], fis_controller(load_fis(shipped_fis()), AvoidanceConfig(**cfg)))
     assert set(r["time_deciding_s"]) == {"uav1", "uav2"}

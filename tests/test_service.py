@@ -175,12 +175,12 @@ class Proxy(threading.Thread):
         self.down.close()
 
 
-def no_nmac_and_every_companion_resolved(truth, events, min_sep_m=0.0):
+def no_nmac_and_every_companion_resolved(truth, events, min_sep_m=0.0, every=all):
     """The check of a flight that had to be avoided: no NMAC, at least ``min_sep_m``
-    apart, and an RA from every companion."""
+    apart, and an RA from every companion (``every=any``: from one at least)."""
     sep, nmac = min_separation(truth)
     assert not nmac and sep > min_sep_m, f"NMAC or too close: minimum separation {sep:.1f} m"
-    assert events and all(any(e["event"] == "ra" for e in ev) for ev in events.values())
+    assert events and every(any(e["event"] == "ra" for e in ev) for ev in events.values())
     # Each RA says what set its command, and its clear what set it in turn.
     for ev in events.values():
         for e in ev:
@@ -309,18 +309,20 @@ def test_a_manoeuvring_recorded_glider_on_the_arduplane_profile_ends_clear(tmp_p
     # Without avoidance it is an NMAC: test_recorded.test_the_recorded_library_ends_without_an_nmac.
 
 
-@pytest.mark.parametrize("scenario", ["paper-head-on", "crossing-90"])
-def test_faulted_link_still_no_nmac(tmp_path, scenario):
+@pytest.mark.parametrize(("scenario", "every"), [("paper-head-on", all), ("crossing-90", any)])
+def test_faulted_link_still_no_nmac(tmp_path, scenario, every):
     """20 % loss each way, 300 ms latency, 30 % ADS-B dropout. The companion asks for a
     mode again after ``mode_timeout_s`` of wall time: 2 s, 10 s of flight at 5x. Scaled
     to the speed-up, so that the flight sees the 2 s it would: unscaled, two lost
     DO_SET_MODE in a row (4 % of runs) took 23 s of flight to take control, and the
-    paper's head-on met at 5 m."""
+    paper's head-on met at 5 m. On the 90-degree crossing the FIS first resolves well
+    clear early: in fast time uav2 avoids 92 s and uav1 4 s, and with a late link
+    uav1 may never need to (release 22), so one companion's RA is enough there."""
     cfg = tmp_path / "companion.yaml"
     cfg.write_text("mode_timeout_s: 0.4\n")
     fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=5, extra=("--config", cfg),
         sitl_args=("--loss", "0.2", "--latency", "300", "--adsb-dropout", "0.3"),
-        check=no_nmac_and_every_companion_resolved)  # fmt: skip
+        check=lambda t, e: no_nmac_and_every_companion_resolved(t, e, every=every))  # fmt: skip
 
 
 def test_refused_commands_are_retried_boundedly_and_reported(tmp_path):

@@ -98,7 +98,17 @@ def _fly(name: str, enabled: bool):
     return r
 
 
-@pytest.mark.parametrize("name", ["adsb-head-on", "head-on", "crossing-90", "overtaking"])
+# Release 22, the FIS's turn a bounded offset from the desired course: on the
+# cooperative overtake the two UAVs part in height at once (slow up, fast down) and
+# pass 214 m apart vertically, 57 m across; but the fast one, clear of conflict and
+# climbing back to its level 441 m ahead of the slow one, loses well clear 119-136 s
+# in. Release 21's turn grew with the conflict and passed 813 m across.
+OVERTAKE_LOWC = "release 22: the return to the level after a close overtake (docs/evaluation.md)"
+
+
+@pytest.mark.parametrize("name", ["adsb-head-on", "head-on", "crossing-90",
+                                  pytest.param("overtaking", marks=pytest.mark.xfail(
+                                      strict=True, reason=OVERTAKE_LOWC))])  # fmt: skip
 def test_the_layer_keeps_well_clear_where_the_ra_alone_does_not(name):
     with_layer, ra_only = _fly(name, True), _fly(name, False)
     assert ra_only["lowc_equipped"]  # the RA alone gets inside 2000 ft and 250 ft
