@@ -204,10 +204,13 @@ class Avoidance:
         # Held until the pair passes its closest approach, not only until the desired
         # command would keep well clear: returned to its level early, the UAV met the
         # dark aircraft converging on the same point (14 NMACs on the 5,000 set).
+        # Opening counts as resolved only from beyond DTHR, not the NMAC radius: 195 m
+        # past a slow aircraft it overtook, the UAV climbed back to its level and lost
+        # well clear (the library's overtaking, release 22).
         d = int_pos[r, c] - own_pos[r]
         opening = (d[:, :2] * (int_vel[r, c] - desired_vel[r])[:, :2]).sum(-1) > 0
         pairs[r, c] = ~(opening & resolved(own_pos[r], desired_vel[r], int_pos[r, c],
-                                           int_vel[r, c], wcfg.volume, dz[r]))  # fmt: skip
+                                           int_vel[r, c], wcfg.volume, dz[r], wcfg.dthr_m))  # fmt: skip
         return wc_level, pairs
 
     @property

@@ -91,16 +91,19 @@ def threat_pairs(level, avoiding, equipped, own_pos, desired_vel, dz_m, int_pos,
     return pairs
 
 
-def resolved(own_pos, own_vel, int_pos, int_vel, ra: Volume, dz_max_m=None) -> np.ndarray:
+def resolved(own_pos, own_vel, int_pos, int_vel, ra: Volume, dz_max_m=None,
+             radius_m: float = NMAC_HORIZONTAL_M) -> np.ndarray:  # fmt: skip
     """True where a pair needs no resolution: with the ownship on ``own_vel`` (the
     desired command's velocity, its climb levelling off after ``dz_max_m``) and the
     intruder holding its own, the straight-line miss is at least the RA volume, or
-    the pair diverges horizontally from beyond the NMAC cylinder's radius (straight
-    lines can then only open the range). Broadcasts (..., 3) NED arrays [m, m/s]."""
+    the pair diverges horizontally from beyond ``radius_m``, the horizontal size of
+    what is to be kept clear (straight lines can then only open the range): the NMAC
+    cylinder's for the RA, the well clear's DTHR for its layer. Broadcasts (..., 3)
+    NED arrays [m, m/s]."""
     miss = predicted_miss(own_pos, own_vel, int_pos, int_vel, ra.dmod_m, ra.zthr_m, dz_max_m)
     d, v = int_pos - own_pos, int_vel - own_vel
     opening = (d[..., :2] * v[..., :2]).sum(-1) > 0
-    return (miss >= 1.0) | (opening & (np.hypot(d[..., 0], d[..., 1]) > NMAC_HORIZONTAL_M))
+    return (miss >= 1.0) | (opening & (np.hypot(d[..., 0], d[..., 1]) > radius_m))
 
 
 def worst_miss(
