@@ -98,18 +98,12 @@ def _fly(name: str, enabled: bool):
     return r
 
 
-# Release 22, the FIS's turn a bounded offset from the desired course: on the
-# cooperative overtake the two UAVs part in height at once (slow up, fast down) and
-# pass 214 m apart vertically, 57 m across; but the fast one, clear of conflict and
-# climbing back to its level 441 m ahead of the slow one, loses well clear 119-136 s
-# in. Release 21's turn grew with the conflict and passed 813 m across.
-OVERTAKE_LOWC = "release 22: the return to the level after a close overtake (docs/evaluation.md)"
-
-
-@pytest.mark.parametrize("name", ["adsb-head-on", "head-on", "crossing-90",
-                                  pytest.param("overtaking", marks=pytest.mark.xfail(
-                                      strict=True, reason=OVERTAKE_LOWC))])  # fmt: skip
+@pytest.mark.parametrize("name", ["adsb-head-on", "head-on", "crossing-90", "overtaking"])
 def test_the_layer_keeps_well_clear_where_the_ra_alone_does_not(name):
+    """On the cooperative overtake the UAVs part in height at once and pass 214 m
+    apart vertically, 57 m across; until the layer judged an opening pair resolved
+    only beyond DTHR (release 22), the fast one, 195 m past the slow one, was let go
+    as opening, climbed back to its level and lost well clear 441 m ahead of it."""
     with_layer, ra_only = _fly(name, True), _fly(name, False)
     assert ra_only["lowc_equipped"]  # the RA alone gets inside 2000 ft and 250 ft
     assert not with_layer["lowc_equipped"] and not with_layer["nmac"]

@@ -6,7 +6,7 @@ provenance:
   started_from: release21-wide.yaml
   seed: 1
   generations: 40
-  selected_generation: 40
+  selected_generation: 30
   ga:
     library: deap 1.4
     population: 24
@@ -23,7 +23,7 @@ provenance:
     alone_weight: 1.0
     override_weight: 1.0
     batch: 32
-  fitness: {name: normalised, start: 9.875234, best: 9.742459}
+  fitness: {name: normalised, start: 9.75783, best: 9.645805}
   training_scenarios: {count: 560, sha256: c3e2bd63587c5fe700df487ca652c8dfe30c6934390620cacb6f61241f721d64}
   alone_scenarios: [alone-00000.yaml, alone-00001.yaml, alone-00002.yaml, alone-00003.yaml, alone-00004.yaml, alone-00005.yaml,
     alone-00006.yaml, alone-00007.yaml, alone-00008.yaml, alone-00009.yaml, alone-00010.yaml, alone-00011.yaml, alone-00012.yaml,
@@ -36,15 +36,15 @@ provenance:
     fis_first: true
     fis_reference: desired
   validation:
-    generation: 40
+    generation: 30
     encounters: 150
     nmac: 21
     nmac_without: 150
     risk_ratio: 0.14
     induced_nmac: 0
-    collisions: 24
-    median_extra_path_pct: 2.7983062739045024
-    fitness: 6.435960842798892
+    collisions: 23
+    median_extra_path_pct: 2.820140884488255
+    fitness: 6.336775424827683
   command: fisra train --scenarios configs/scenarios/train configs/scenarios/train-mixed configs/scenarios/train-recorded
     --validation configs/scenarios/validation configs/scenarios/validation-recorded --alone configs/scenarios/paper-head-on.yaml
     configs/scenarios/train-alone --start configs/fis/release21-wide.yaml --batch 32 --override-weight 1 --seed 1 --generations
@@ -71,26 +71,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-133.81234785978117, -100.15612280210348, -18.56177681272097, 54.492085205130685]
+      params: [-194.00578758026276, -88.42583171457409, -2.6061524071097306, -2.6061524071097306]
     - name: Ahead
       type: triangle
-      params: [-3.20880719924335, -3.20880719924335, 26.18566482263873]
+      params: [-3.20880719924335, -3.20880719924335, 31.427244572113665]
     - name: Right
       type: trapezoid
-      params: [42.21295992097082, 60, 140.74449001052102, 257.8711157062151]
+      params: [30.757898504299362, 60, 140.74449001052102, 251.93142571474107]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-179.08561660895973, -116.90446718555633, -55.84894475721313, -42.71223379000473]
+      params: [-188.4818783730222, -126.47066938575085, -90, -42.71223379000473]
     - name: Zero
       type: triangle
-      params: [-122.95841403451456, 103.90763621686085, 108.71746397027967]
+      params: [-166.54416049466224, 123.99744096216294, 124.52415943731552]
     - name: Positive
       type: trapezoid
-      params: [-64.8592912449002, 51.72299792735362, 149.33852590388028, 187.87628431213832]
+      params: [-58.58064120906832, 19.265231794889317, 119.96441018793081, 212.1773268266304]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -98,24 +98,24 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-0.9210651902206795, -0.8034683759189317, -0.7620227156762254, -0.0039788436299363905]
+      params: [-0.9210651902206795, -0.8034683759189317, -0.5, -0.06659097328995181]
     - name: Zero
       type: triangle
-      params: [-0.397530087392467, 0.0029508451873729866, 0.5703251577448374]
+      params: [-0.3125995441850704, 0, 0.6418069815966823]
     - name: Right
       type: trapezoid
-      params: [-0.0005665181012987374, 0.6180869575779704, 1.11069042653493, 1.3955749185522592]
+      params: [0.00040028802250534345, 0.315828498589887, 1.1304254185304354, 1.2916359965887267]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
     then: {a_geom_sense: Left}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
@@ -135,26 +135,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-252.47612626646156, -166.41904478729003, -68.79274627098457, 23.244126719442825]
+      params: [-241.30680567309318, -152.83808957458007, -68.77592883967228, 0.34508595308814805]
     - name: Zero
       type: triangle
-      params: [-124.93673069346278, 25.40318073850104, 59.42613583325487]
+      params: [-37.371843626122164, -27.43329022627959, 19.736406411878654]
     - name: Positive
       type: trapezoid
-      params: [10.696372703014237, 143.11201851051675, 168.90203435556816, 222.1670215729347]
+      params: [10.740319009728157, 143.11201851051675, 168.90203435556816, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-156.4124291899555, 23.373219598093186, 146.3197488604518, 814.1852664718837]
+      params: [-266.87443067755197, -0.5090711568660709, 23.373219598093186, 566.3060566212785]
     - name: Medium
       type: triangle
-      params: [362.6673810972229, 673.8523489925129, 992.231760641391]
+      params: [276.4065849160994, 748.4200264153338, 1196.4716325693078]
     - name: High
       type: trapezoid
-      params: [612.7303784842579, 888.766802550212, 991.9430147856197, 1044.0397120533148]
+      params: [522.637890028423, 667.0999958898262, 991.9430147856197, 1044.0397120533148]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -162,13 +162,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.27737005449566, 0.12163429066645454, 0.32249906321641825, 0.5589851272333]
+      params: [-0.2953678602472803, 0.04794085517452784, 0.4193774850916444, 0.5323170447977467]
     - name: Medium
       type: triangle
-      params: [0.3435469026384115, 0.4687065982819063, 0.7174406790597256]
+      params: [0.44065788327843736, 0.4687065982819063, 0.75]
     - name: High
       type: trapezoid
-      params: [0.1964180125912834, 0.6570950794808877, 0.9565367932592262, 1.1410985361489454]
+      params: [0.35873176415497415, 0.6570950794808877, 0.9561949944138655, 1.1410985361489454]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -183,7 +183,7 @@ systems:
   - if: {rel_heading_deg: Zero, d_h_m: Medium}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Zero, d_h_m: High}
-    then: {a_threat: High}
+    then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Low}
     then: {a_threat: Medium}
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
@@ -198,26 +198,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1876970619670566, -0.9152939862644016, -0.48418351353490063, -0.17318155695592846]
+      params: [-1.214928368874645, -0.9260698395584916, -0.5489665186255996, -0.07452275003958589]
     - name: Zero
       type: triangle
-      params: [-0.3678399058851557, 0.49828104784695204, 0.5268274363426884]
+      params: [-0.3678399058851557, 0.2684919856772269, 0.6588704552138591]
     - name: Right
       type: trapezoid
-      params: [0.33052511012810704, 0.790486586577837, 0.8984569166831056, 1.0230613752048934]
+      params: [0.3208435750008962, 0.790486586577837, 0.9256888428890683, 1.1518923616586205]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-225.32581449234286, -143.59245878192516, -116.33203715143054, 18.5437871512296]
+      params: [-226.2151478778161, -180, -116.33203715143054, 18.5437871512296]
     - name: Zero
       type: triangle
-      params: [-51.51086238044266, 27.932188625964017, 102.70465831834339]
+      params: [-51.51086238044266, 3.91802430737254, 95.06055317963126]
     - name: Positive
       type: trapezoid
-      params: [-117.12105829561455, 39.23806597540741, 169.711087878937, 200.05503291961645]
+      params: [-137.0435292812534, 39.23806597540741, 160.24217285651093, 200.05503291961645]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -225,26 +225,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0031571960940802, -0.9727288125740354, -0.5329291471052104, 0.11537388546364945]
+      params: [-1.1400418097939469, -1.0903433151569286, -0.4120994282499523, 0.08549054301185818]
     - name: Zero
       type: triangle
-      params: [-0.38305774101516976, 0.2130416525936922, 1.0307948105212488]
+      params: [-0.32440119361054454, 0.22210702796147333, 0.763971347869621]
     - name: Right
       type: trapezoid
-      params: [-0.2851276847534361, 0.7071298982014143, 1, 1.0244181211562493]
+      params: [-0.006514715781660012, 0.7071298982014143, 1, 1.2581276182984895]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_geom_sense: Left, desired_turn_deg: Negative}
     then: {a_sense: Right}
   - if: {a_geom_sense: Left, desired_turn_deg: Zero}
-    then: {a_sense: Left}
+    then: {a_sense: Right}
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
     then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
-    then: {a_sense: Left}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
-    then: {a_sense: Right}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
     then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
@@ -261,26 +261,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0319574344408444, -0.9460096096421925, -0.4193771317936549, -0.1061077413972277]
+      params: [-1.0319574344408444, -0.8401003993457371, -0.5821510947276874, -0.1061077413972277]
     - name: Zero
       type: triangle
-      params: [-0.7094368849824895, -0.03236718388530582, 0.3590196154996639]
+      params: [-0.7094368849824895, -0.03236718388530582, 0.28415152789241904]
     - name: Right
       type: trapezoid
-      params: [0.040558877920836664, 0.5643302387830988, 0.6032963110110429, 0.889985791661123]
+      params: [0.040558877920836664, 0.5326397895946865, 0.6269995595079033, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [146.44656749406982, 146.44656749406982, 296.81132866321144, 736.7218145414695]
+      params: [83.18680278849101, 172.94965391946442, 259.938276505405, 750.5681519758116]
     - name: Medium
       type: triangle
-      params: [327.6025698139665, 702.501217834261, 765.427030054831]
+      params: [389.96438378236155, 702.501217834261, 765.427030054831]
     - name: High
       type: trapezoid
-      params: [600, 1093.185338870515, 1105.2066461053341, 1216.783119903981]
+      params: [606.4024232620716, 1073.1911343261804, 1192.3774904935399, 1218.2695953121759]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -289,26 +289,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-92.95751500049582, -86.28654432411318, -64.2222097871431, -7.749528391064997]
+      params: [-92.95751500049582, -90.19744327448383, -66.3320458849811, -5.734482179122019]
     - name: Zero
       type: triangle
-      params: [-53.11291221972345, -2.7468165714754904, 49.843053794940566]
+      params: [-60.065408100672414, -13.770798403913265, 47.07479893982982]
     - name: Right
       type: trapezoid
-      params: [12.84170445464267, 71.59741378837634, 82.65419203194526, 107.79507041927731]
+      params: [2.70097587164861, 61.4353111795034, 82.65419203194526, 100.76465320529707]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_sense: Left, d_h_m: Low}
     then: {dpsi_ca_deg: Left}
   - if: {a_sense: Left, d_h_m: Medium}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Left}
   - if: {a_sense: Left, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Low}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Medium}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: Low}
@@ -316,7 +316,7 @@ systems:
   - if: {a_sense: Right, d_h_m: Medium}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Left}
 - name: A4
   description: slow the closure when the threat is high and closing
   inputs:
@@ -325,26 +325,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.06569951354431373, 0.2175727112836146, 0.3964668932082045, 0.45465133395265633]
+      params: [-0.03294758362715293, 0.20082348988219498, 0.29519882621728977, 0.462409073695627]
     - name: Medium
       type: triangle
-      params: [0.25, 0.3750945323269588, 0.7954532821682359]
+      params: [0.3262046989459259, 0.3750945323269588, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.3788729784020349, 0.75, 0.986087816305118, 1.0444294407695243]
+      params: [0.3987289741982838, 0.75, 1.0444294407695243, 1.0722099050758351]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-76.00603621908857, -66.64946143710806, -20.961234078496005, -4.221429880525376]
+      params: [-77.70599175766168, -76.00603621908857, -19.599070286727603, -16.388659636221085]
     - name: Zero
       type: triangle
-      params: [-17.866191004848247, -1.567679114077396, 20]
+      params: [-37.1037579442907, 3.50063892797499, 20]
     - name: Positive
       type: trapezoid
-      params: [-28.69732527752561, -5.838748673095018, 44.236390830719856, 46.86915850931095]
+      params: [1.5463431748837602, 2.3108986352108785, 41.20659721883817, 53.2945035946951]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -353,13 +353,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-13.171590189498634, -9.535291562437205, -2.369310941729659, -0.3833628500294278]
+      params: [-13.171590189498634, -11.266571382585877, -2.518945041191139, -0.3833628500294278]
     - name: Zero
       type: triangle
-      params: [-6.930655192124627, 0.08461954098706362, 6.330266853787395]
+      params: [-6.930655192124627, 0.08461954098706362, 3.8677763630578665]
     - name: Increase
       type: trapezoid
-      params: [0.5028609534069389, 4.680518491221725, 8.35609948878147, 12.066774131000766]
+      params: [0.5028609534069389, 5, 8.867743322587888, 9.215990744143037]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -390,26 +390,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-373.2584277116449, -230.2325597458173, 106.76105726140206, 113.0159733256438]
+      params: [-353.62860731804415, -261.0982654651968, 74.86338012271563, 119.00333926310529]
     - name: Level
       type: triangle
-      params: [-237.0171942622595, 0, 152.69312627279461]
+      params: [-209.06705325613603, 0, 124.40777771322166]
     - name: Below
       type: trapezoid
-      params: [33.318159319510876, 66.28396849292227, 286.06229701471426, 298.3409705066264]
+      params: [33.318159319510876, 66.28396849292227, 272.11217948104473, 298.3409705066264]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-250.92530817265927, -186.07751470735582, -50, 8.401675303347204]
+      params: [-254.19414910558922, -204.71625031062115, -50, 8.401675303347204]
     - name: Zero
       type: triangle
-      params: [-100.1889815225208, -46.888395227037066, 57.42222790439245]
+      params: [-122.64045762980663, -102.13537111159482, 45.07684437224823]
     - name: Positive
       type: trapezoid
-      params: [50, 58.35810017843396, 179.60774121630837, 284.2415650855686]
+      params: [50, 50, 179.60774121630837, 232.92695848546657]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -417,20 +417,20 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.133031955285971, -1.133031955285971, -0.47411938051594776, -0.0896376553995629]
+      params: [-1.133031955285971, -1.133031955285971, -0.5, -0.0896376553995629]
     - name: Zero
       type: triangle
-      params: [-0.6674101905902834, 0.32383967227472166, 0.6764253667888602]
+      params: [-0.6674101905902834, 0.533093077545758, 0.6764253667888602]
     - name: Climb
       type: trapezoid
-      params: [-0.354458886224393, 0.48855682434499137, 0.872279678020951, 0.9905273471798359]
+      params: [-0.354458886224393, 0.4432113355602039, 0.872279678020951, 0.9905273471798359]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_v_m: Above, dh_target_m: Negative}
     then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Zero}
-    then: {b_sense: Descend}
+    then: {b_sense: Climb}
   - if: {d_v_m: Above, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Negative}
@@ -444,7 +444,7 @@ systems:
   - if: {d_v_m: Below, dh_target_m: Zero}
     then: {b_sense: Zero}
   - if: {d_v_m: Below, dh_target_m: Positive}
-    then: {b_sense: Descend}
+    then: {b_sense: Zero}
 - name: B2
   description: vertical threat from separation and vertical closure
   inputs:
@@ -454,26 +454,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-25.92232819096926, 15.445054772153053, 15.445054772153053, 175.5239281773132]
+      params: [-20.352832972800545, 10.163940949894304, 15.798752791168706, 175.5239281773132]
     - name: Medium
       type: triangle
-      params: [57.497386585230956, 194.6239426414011, 232.67560113958498]
+      params: [57.497386585230956, 152.18414058954477, 232.67560113958498]
     - name: High
       type: trapezoid
-      params: [171.3590784603884, 214.39184495123123, 279.0737169161569, 318.56919816917787]
+      params: [161.1174101541424, 222.70377568633444, 260.50451874697904, 317.58011128440506]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.526008995574738, -10.703981189964203, -5.38340772695179, -0.8193658908178763]
+      params: [-12.68713458443975, -12.526008995574738, -3.8823077970977913, 1.2632475364939988]
     - name: Zero
       type: triangle
-      params: [-4.303792998429656, 0.16336976810307346, 1.1703022762688815]
+      params: [-3, 1.1703022762688815, 2.776251211793591]
     - name: Positive
       type: trapezoid
-      params: [1.455442955255077, 5.684565430440733, 9.498195070826188, 16.171944556346737]
+      params: [1.455442955255077, 3.0344443717548897, 9.498195070826188, 16.171944556346737]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -481,13 +481,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.020093797167158416, 0.10599962280302307, 0.2716959193557722, 0.5]
+      params: [0.06267193413619113, 0.10599962280302307, 0.25, 0.43651947261163226]
     - name: Medium
       type: triangle
-      params: [0.18554899172037964, 0.43683043420451373, 0.8585030044785124]
+      params: [0.25485523359485956, 0.44868299271599926, 0.8464388428645615]
     - name: High
       type: trapezoid
-      params: [0.49450859308988615, 0.7026629117743312, 0.9742799339770164, 1.0821553568229347]
+      params: [0.3249729408834401, 0.6956865767031242, 0.9656387503753816, 1.2034083641936388]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -500,15 +500,15 @@ systems:
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {b_threat: High}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
-    then: {b_threat: Low}
+    then: {b_threat: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {b_threat: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {b_threat: Low}
+    then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {b_threat: Medium}
+    then: {b_threat: Low}
 - name: B3
   description: 'altitude change: the sense, scaled by the threat'
   inputs:
@@ -517,25 +517,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.2828972507726915, -1.1793778077543025, -0.37843955582984545, -0.22685497197688573]
+      params: [-1.1793778077543025, -1.152104097678876, -0.5477705184896742, -0.25765572691999367]
     - name: Zero
       type: triangle
-      params: [-0.6480527018997911, -0.03754561811715096, 0.4545400584105134]
+      params: [-0.6707215675979559, -0.03754561811715096, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [0.24830234190836709, 0.31763736441744855, 0.6714905891804888, 0.959986953465584]
+      params: [0.2072360435626387, 0.31763736441744855, 0.6714905891804888, 0.8054676196106451]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03479881460213158, 0.05022785888816647, 0.24433480396660623, 0.5906218498396621]
+      params: [-0.03479881460213158, 0.09212289654056952, 0.24433480396660623, 0.5906218498396621]
     - name: Medium
       type: triangle
-      params: [0.28423275589249436, 0.5257766921151122, 0.5257766921151122]
+      params: [0.2900909115262186, 0.535628391010268, 0.5532858087349519]
     - name: High
       type: trapezoid
-      params: [0.24125691110798222, 0.7303041409849746, 0.7561760284026395, 1.1737743064834678]
+      params: [0.30217753224761223, 0.7561760284026395, 0.8361438858211869, 1.1307974927351414]
   outputs:
   - name: dh_ca_m
     universe: [-450, 450]
@@ -544,13 +544,13 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-450.0526375684324, -442.7072438025503, -421.38076932785805, -21.196044197018473]
+      params: [-502.27688246748914, -445.1796630181849, -421.38076932785805, -21.196044197018473]
     - name: Zero
       type: triangle
-      params: [-369.33524651793175, 149.0992983349952, 495.9320053193767]
+      params: [-225, 228.92068700845667, 483.54919956898976]
     - name: Up
       type: trapezoid
-      params: [145.27189633370602, 251.0100014907, 488.8566378532221, 498.851199257217]
+      params: [104.8931363170483, 251.0100014907, 438.4669308260825, 498.851199257217]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -559,7 +559,7 @@ systems:
   - if: {b_sense: Descend, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: High}
-    then: {dh_ca_m: Down}
+    then: {dh_ca_m: Up}
   - if: {b_sense: Zero, b_threat: Low}
     then: {dh_ca_m: Up}
   - if: {b_sense: Zero, b_threat: Medium}
@@ -567,7 +567,7 @@ systems:
   - if: {b_sense: Zero, b_threat: High}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: Low}
-    then: {dh_ca_m: Down}
+    then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: High}
@@ -580,26 +580,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.23967632518342316, 0.05567477287414649, 0.31679389041947426, 0.46382035185055814]
+      params: [-0.1638129590531033, 0.03897309751277379, 0.31679389041947426, 0.5437126269045808]
     - name: Medium
       type: triangle
-      params: [0.01277407076748066, 0.5966963275165268, 0.7794922795747078]
+      params: [0.016327906821844936, 0.5966963275165268, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5654981198679813, 0.8670349691017328, 1.0224280074401388, 1.0688174656996605]
+      params: [0.5663841247108929, 0.8690536736537553, 1.034684641836481, 1.0688174656996605]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.176232350655004, -12.176232350655004, -4.085084558347884, -0.6197152756365932]
+      params: [-12.176232350655004, -11.462307507737883, -5.089064861476663, -0.6197152756365932]
     - name: Zero
       type: triangle
-      params: [-5.422228412009896, 3.8208493710540736, 3.8208493710540736]
+      params: [-5.422228412009896, 2.5217638210901225, 4.956159819805839]
     - name: Positive
       type: trapezoid
-      params: [-0.024960149146764886, 2.018350585645398, 10.888933493176637, 13.892916615157194]
+      params: [-0.024960149146764886, 0.6981745126471761, 10.888933493176637, 14.566476970232715]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -608,13 +608,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-3.1078892533234397, -2.7693543156124214, -1.2068380992739438, -0.33877285923965056]
+      params: [-3.4949337284260307, -3.1078892533234397, -1.2068380992739438, 0.6100269472996355]
     - name: Zero
       type: triangle
-      params: [-1.8235565313483866, -0.7984574867316989, 3.246066011506349]
+      params: [-1.2900093574745113, -0.7984574867316989, 3.246066011506349]
     - name: Increase
       type: trapezoid
-      params: [1.358183351799568, 3.5329352401134826, 4.315125743199287, 5.935061079385144]
+      params: [1.6172453502625932, 1.6758048066393445, 4.315125743199287, 6.101264903869121]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -623,19 +623,19 @@ systems:
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: Medium, v_z_mps: Negative}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Positive}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Negative}
     then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Zero}
-    then: {dvz_ca_mps: Decrease}
-  - if: {b_threat: High, v_z_mps: Positive}
     then: {dvz_ca_mps: Zero}
+  - if: {b_threat: High, v_z_mps: Positive}
+    then: {dvz_ca_mps: Decrease}
 - name: C1
   description: 'horizontal urgency: close and closing'
   inputs:
@@ -645,26 +645,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-145.80324361142812, 16.1479680313546, 434.398438357543, 512.8729286945751]
+      params: [-156.6953723756497, -56.305103398851344, 531.9397465324382, 600]
     - name: Medium
       type: triangle
-      params: [271.10268481503033, 791.1543128423922, 874.8668432504601]
+      params: [255.41806984067043, 791.1543128423922, 834.1587356380103]
     - name: High
       type: trapezoid
-      params: [637.8018282521396, 735.9118150954542, 1220.6051494225878, 1315.0439111508263]
+      params: [717.1355734667977, 818.6948000390109, 1137.5702704244306, 1315.0439111508263]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-70.4617107037638, -68.58118080099297, -22.33222670172747, 55.22553974333726]
+      params: [-76.93255017715741, -68.58118080099297, -22.33222670172747, 31.598242531234742]
     - name: Zero
       type: triangle
-      params: [8.79857471634571, 16.338217675424733, 45.10337063121044]
+      params: [8.79857471634571, 16.242092986626893, 45.10337063121044]
     - name: Positive
       type: trapezoid
-      params: [0, 23.30781484327823, 57.25727895071319, 60]
+      params: [0, 23.30781484327823, 48.60682879699317, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -672,13 +672,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.25266667767655715, 0.1302188383184475, 0.14385784485952874, 0.6140382082311538]
+      params: [-0.16210078471922432, 0.07928377442426315, 0.1491662500132665, 0.5629935096374459]
     - name: Medium
       type: triangle
-      params: [0.2638968360015306, 0.5562823155515227, 0.75]
+      params: [0.2954096780452162, 0.5373665339262558, 0.7936291687058126]
     - name: High
       type: trapezoid
-      params: [0.4955573957458357, 0.5925951998409363, 0.8305571645928508, 1.3114074740332902]
+      params: [0.4859762387187618, 0.6605331016501764, 0.939968974091574, 1.2221265187030803]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -687,7 +687,7 @@ systems:
   - if: {d_h_m: Low, v_x_mps: Zero}
     then: {c_h_urgency: High}
   - if: {d_h_m: Low, v_x_mps: Positive}
-    then: {c_h_urgency: High}
+    then: {c_h_urgency: Medium}
   - if: {d_h_m: Medium, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: Medium, v_x_mps: Zero}
@@ -709,26 +709,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.2661285698182496, 20.783255567725227, 85.96558024964128, 143.9238258523597]
+      params: [0, 20.783255567725227, 85.96558024964128, 143.9238258523597]
     - name: Medium
       type: triangle
-      params: [98.5012733503319, 180.55233352752222, 210.36308647074168]
+      params: [98.5012733503319, 181.5644091115117, 210.36308647074168]
     - name: High
       type: trapezoid
-      params: [216.40456626046597, 230.6656700116055, 250.21366878274046, 340.94050852299347]
+      params: [216.40456626046597, 226.22462681881962, 250.21366878274046, 334.1208719067767]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.725260548490123, -9.57494075943062, -7.79382826658885, -4.5276372255475685]
+      params: [-10.725260548490123, -7.755870801068495, -7.364398716042816, -1.4853958746342015]
     - name: Zero
       type: triangle
-      params: [-3.595835753991616, -1.384105609254358, 0.004338125042897323]
+      params: [-4.47340209043001, 0.340374837642608, 1.1993228158185976]
     - name: Positive
       type: trapezoid
-      params: [0.3303563445005547, 2.686686751921144, 8.612192089222596, 11.632801808512932]
+      params: [0, 4.046815115793629, 8.612192089222596, 11.173863856418457]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -736,13 +736,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.06101069921579047, 0.11617094989629868, 0.37548979599327104, 0.5430421056984915]
+      params: [-0.04016639070627654, 0.09879706014412436, 0.45936115152464346, 0.4863681137375163]
     - name: Medium
       type: triangle
-      params: [0.26602795835555976, 0.6087230142631161, 0.7362178988279272]
+      params: [0.26602795835555976, 0.6235346230647764, 0.7362178988279272]
     - name: High
       type: trapezoid
-      params: [0.6294071223546531, 0.663199539744613, 0.920704237333671, 0.9818902739990159]
+      params: [0.5575617452403974, 0.656194065972953, 0.9759430548645825, 1.0643624197916968]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -755,7 +755,7 @@ systems:
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
@@ -772,25 +772,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10136612223985912, 0.0038567870471515157, 0.33009430061701583, 0.5531052282410717]
+      params: [-0.10136612223985912, -0.04736414757627168, 0.33009430061701583, 0.5241708938015965]
     - name: Medium
       type: triangle
-      params: [0.3521768406903395, 0.6807235692144042, 0.8409045619131089]
+      params: [0.3795709433550287, 0.5771975419189953, 0.9059707628540046]
     - name: High
       type: trapezoid
-      params: [0.5192380998295791, 0.7628918155030796, 0.886970372392231, 1.4545655923232694]
+      params: [0.5192380998295791, 0.7231732522249344, 0.8360163119479419, 1.363111610798329]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0.037901687840144735, 0.14837768012868152, 0.3369670703366307, 0.5219122926854204]
+      params: [0.11225380969707041, 0.17750389251763465, 0.3369670703366307, 0.4538368311910377]
     - name: Medium
       type: triangle
-      params: [0.3685134786816446, 0.4231343632678986, 0.6733669015384578]
+      params: [0.3306301608716219, 0.4447943255851093, 0.7696327925127583]
     - name: High
       type: trapezoid
-      params: [0.4859722496738809, 0.5429977053646629, 0.8040810798557694, 0.8629799618235918]
+      params: [0.5267960865174482, 0.7075268395548887, 0.8022870408568809, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 0.3]
@@ -798,13 +798,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.0073044444141929996, 0.01652333997616553, 0.057331983867298014, 0.14954319756877624]
+      params: [-0.03205109160071309, 0.002672450841156082, 0.05055045425612033, 0.11034761696167057]
     - name: Medium
       type: triangle
-      params: [0.08705696630806568, 0.14610090096884717, 0.29537103492303335]
+      params: [0.08705696630806568, 0.1583860065725311, 0.32866125721158385]
     - name: High
       type: trapezoid
-      params: [0.17989297299389043, 0.2551595996488768, 0.30850055727535436, 0.31118858560294693]
+      params: [0.15, 0.23398672176464436, 0.29288384339212725, 0.31118858560294693]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -813,11 +813,11 @@ systems:
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
     then: {w_h: Low}
   - if: {c_h_urgency: Low, c_v_dominance: High}
-    then: {w_h: Medium}
+    then: {w_h: Low}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
-    then: {w_h: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
     then: {w_h: Low}
   - if: {c_h_urgency: High, c_v_dominance: Low}
@@ -825,4 +825,4 @@ systems:
   - if: {c_h_urgency: High, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: High}
-    then: {w_h: High}
+    then: {w_h: Low}
