@@ -242,7 +242,7 @@ def test_the_results_say_what_set_the_command(cfg, decides, other_s):
     resolves the paper's head-on by its vertical escape (docs/avoidance.md), all but
     at most ``other_s``. The FIS first (release 22) flies the FIS's own command until
     it is predicted to fall short: in this mirror-image head-on both UAVs' FISes climb
-    alike (4.2 s of 28.1), and the escape's coordinated senses must part them."""
+    alike (4.7 s of 28.1), and the escape's coordinated senses must part them."""
     sc = load_scenario(SCENARIOS / "paper-head-on.yaml")
     [r], _ = run_scenarios([sc], fis_controller(load_fis(shipped_fis()), AvoidanceConfig(**cfg)))
     assert set(r["time_deciding_s"]) == {"uav1", "uav2"}

@@ -316,8 +316,9 @@ def test_faulted_link_still_no_nmac(tmp_path, scenario, every):
     to the speed-up, so that the flight sees the 2 s it would: unscaled, two lost
     DO_SET_MODE in a row (4 % of runs) took 23 s of flight to take control, and the
     paper's head-on met at 5 m. On the 90-degree crossing the FIS first resolves well
-    clear early: in fast time uav2 avoids 92 s and uav1 4 s, and with a late link
-    uav1 may never need to (release 22), so one companion's RA is enough there."""
+    clear early, and one UAV's resolution can leave the other none to make: with
+    release 22's first retrain uav1 avoided 4 s in fast time and, on this faulted
+    link, never; so one companion's RA is enough there."""
     cfg = tmp_path / "companion.yaml"
     cfg.write_text("mode_timeout_s: 0.4\n")
     fly(SCENARIOS / f"{scenario}.yaml", tmp_path, speedup=5, extra=("--config", cfg),
