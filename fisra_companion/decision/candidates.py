@@ -13,7 +13,7 @@ from fisra_companion.decision.threats import Situation
 from fisra_companion.fis import FIS
 
 
-def fis_candidates(sit: Situation, rows, cols, fis: FIS, reference: str = "desired") -> Command:
+def fis_candidates(sit: Situation, rows, cols, fis: FIS, reference: str) -> Command:
     """The FIS's command per RA pair (rows, cols), its heading and height changes
     added to ``reference``'s (``AvoidanceConfig.fis_reference``): the desired command,
     or the ownship's heading and height (the paper's eq. 32-33). ``fis`` may carry
@@ -25,8 +25,8 @@ def fis_candidates(sit: Situation, rows, cols, fis: FIS, reference: str = "desir
         pair_rel, own.psi[rows], int_vel, sit.desired.psi_c[rows], sit.dh_target_m[rows]
     )
     fis = fis if sit.fis_lane is None else fis.take_lanes(sit.fis_lane[rows])
-    ref = sit.desired if reference == "desired" else Command(own.psi, own.h, own.v_a)
-    return ca_command(pair_rel, ref.psi_c[rows], ref.h_c[rows], int_vel, fis.evaluate(inputs))
+    psi, h = (sit.desired.psi_c, sit.desired.h_c) if reference == "desired" else (own.psi, own.h)
+    return ca_command(pair_rel, psi[rows], h[rows], int_vel, fis.evaluate(inputs))
 
 
 def baseline_candidates(sit: Situation, rows, cols, logic: str, ra: Volume, k_h: float,

@@ -49,6 +49,12 @@ class AvoidanceConfig:
     ra_onset_m: int = 2
     ra_onset_n: int = 2
 
+    def __post_init__(self):
+        # Anything but "desired" would otherwise fly the paper's reference unnoticed.
+        if self.fis_reference not in FIS_REFERENCES:
+            raise ValueError(f"fis_reference: expected one of {list(FIS_REFERENCES)}, "
+                             f"got {self.fis_reference!r}")  # fmt: skip
+
 
 # What set the command of an ownship that avoids (``Decision.decider``, 1-based; 0 is
 # not avoiding; docs/avoidance.md):
