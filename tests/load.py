@@ -43,7 +43,7 @@ def soak(log: Path, duration_s: float, n_adsb: int = 500, n_radar: int = 16,
     port = free_base_port(1)
     proc = start("fisra-companion", "--udp", port, "--quiet", "--log", log)
     ps = psutil.Process(proc.pid)
-    wait_bound(port)
+    wait_bound(port, procs=(proc,))
     ap = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=1, source_component=1)
     send = ap.mav
     mode, t0 = 10, time.monotonic()

@@ -92,9 +92,13 @@ class Gcs:
         self.conn.close()
 
 
-def wait_bound(*ports: int, timeout: float = 15.0) -> None:
+def wait_bound(*ports: int, procs: tuple = (), timeout: float = 60.0) -> None:
     """Until a process listens on each UDP port (a companion has started): what a
-    peer sends before that is lost. A fixed sleep raced a slow start (1.2 s here)."""
+    peer sends before that is lost. A fixed sleep raced a slow start (1.2 s here).
+
+    ``procs`` are the processes expected to bind: one that exits first fails at once
+    with its stderr, rather than as a timeout. The timeout is generous because a
+    start takes about 1 s idle but far longer on a loaded CI machine."""
     import socket
 
     end = time.monotonic() + timeout
@@ -107,6 +111,12 @@ def wait_bound(*ports: int, timeout: float = 15.0) -> None:
                 break  # taken: it listens
             finally:
                 s.close()
+            for p in procs:
+                if p.poll() is not None:
+                    err = p.stderr.read() if p.stderr else ""
+                    raise AssertionError(
+                        f"{p.args[0]} exited {p.returncode} before binding: {err[-500:]}"
+                    )
             if time.monotonic() > end:
                 raise AssertionError(f"nothing listens on UDP port {port} after {timeout} s")
             time.sleep(0.05)

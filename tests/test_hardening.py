@@ -60,7 +60,7 @@ def listening(tmp_path, *extra):
     port = free_base_port(1)
     log = tmp_path / "c.jsonl"
     p = companion(port, log, "--quiet", *extra)
-    wait_bound(port)
+    wait_bound(port, procs=(p,))
     return p, Autopilot(port), log, port
 
 
@@ -201,7 +201,7 @@ def test_sigterm_mid_resolution_restores_the_mode_and_exits_within_2_s(tmp_path)
     base = free_base_port(2)
     logs = [tmp_path / f"c{k}.jsonl" for k in range(2)]
     procs = [companion(base + k, logs[k], "--quiet") for k in range(2)]
-    wait_bound(base, base + 1)
+    wait_bound(base, base + 1, procs=procs)
     truth = tmp_path / "truth.csv"
     sitl = start(
         "fisra-sitl",
@@ -247,7 +247,7 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
     base = free_base_port(2)
     logs = [tmp_path / f"c{k}.jsonl" for k in range(2)]
     procs = [companion(base + k, logs[k], "--quiet", "--signing-key", key) for k in range(2)]
-    wait_bound(base, base + 1)
+    wait_bound(base, base + 1, procs=procs)
     truth = tmp_path / "truth.csv"
     sitl = start("fisra-sitl", SCENARIOS / "paper-head-on.yaml", "--port", base, "--speedup", 10, "--truth", truth,
                  "--signing-key", key)  # fmt: skip
@@ -264,7 +264,7 @@ def test_signing_refuses_unsigned_and_works_with_the_signed_sitl(tmp_path):
     port = free_base_port(1)
     log = tmp_path / "u.jsonl"
     p = start("fisra-companion", "--udp", port, "--signing-key", key, "--log", log)
-    wait_bound(port)
+    wait_bound(port, procs=(p,))
     ap = Autopilot(port)
     ap.heartbeat()
     ap.heartbeat()

@@ -75,7 +75,7 @@ def _fly_once(scenario, tmp_path, speedup, companions, extra, proxy_for, sitl_ar
             logs[a.id] = tmp_path / f"{a.id}.jsonl"
             procs.append(start("fisra-companion", "--udp", port, "--log", logs[a.id], *extra))
     wait_bound(*(base + k if proxy_for != k else base + sc.n_aircraft + k
-                 for k, a in enumerate(sc.aircraft) if companions and a.avoidance))  # fmt: skip
+                 for k, a in enumerate(sc.aircraft) if companions and a.avoidance), procs=procs)  # fmt: skip
     truth = tmp_path / "truth.csv"
     sitl = start(
         "fisra-sitl", scenario, "--port", base, "--speedup", speedup, "--truth", truth, *sitl_args
@@ -349,7 +349,7 @@ def test_the_pace_check_sees_a_companion_that_falls_behind():
     base = free_base_port(2)
     companions = [start("fisra-companion", "--udp", base + k) for k in range(2)]
     try:
-        wait_bound(base, base + 1)
+        wait_bound(base, base + 1, procs=companions)
         sitl = start("fisra-sitl", SHORT, "--port", base, "--speedup", 10)
         time.sleep(3.0)
         companions[0].send_signal(signal.SIGSTOP)
