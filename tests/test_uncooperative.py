@@ -131,11 +131,16 @@ def test_radar_track_out_of_view_is_coasted_until_the_radar_could_see_it():
         assert vel[0, 0, 1, :2] == pytest.approx([-20.0, 0.0], abs=1e-9)
     limit = RadarConfig().coast_out_of_view_s
     assert not radar.perceive(limit + 1.0, _pair_state(-820.0, 0.0, -np.pi / 2))[2][0, 0, 1]
-    # Seen once only, its prediction would stand still: dropped after the timeout.
+    # Seen once only, then off the wing: kept too, standing where it was seen (release
+    # 22 forgot such a sighting after the timeout, returned to its level and met the
+    # intruder: test-04420 of the 5,000 set), until the radar could see it there.
     radar = _radar_only_sensors()
     radar.perceive(0.0, _pair_state(400.0, 0.0, 0.0))
-    assert radar.perceive(4.9, _pair_state(302.0, 0.0, -np.pi / 2))[2][0, 0, 1]
-    assert not radar.perceive(5.1, _pair_state(298.0, 0.0, -np.pi / 2))[2][0, 0, 1]
+    for t in (4.9, 5.1, 30.0):
+        pos, vel, seen, _ = radar.perceive(t, _pair_state(400.0 - 20.0 * t, 0.0, -np.pi / 2))
+        assert seen[0, 0, 1], t
+        assert pos[0, 0, 1, :2] == pytest.approx([400.0, 0.0]) and not vel[0, 0, 1].any()
+    assert not radar.perceive(30.1, _pair_state(-202.0, 0.0, 0.0))[2][0, 0, 1]  # facing it
     # Turned back toward the prediction, and nothing there: the track is gone at once.
     radar = _radar_only_sensors()
     for t in (0.0, 0.1):
@@ -158,8 +163,8 @@ def test_service_traffic_table_keeps_radar_tracks_out_of_view_alike():
     table.tracks[("adsb", 7)] = Track(("adsb", 7), np.array([0.0, 400.0, -300.0]), np.zeros(3), 0.0)
     own.yaw_rad = -np.pi / 2  # turned west: the radar predictions are off the right wing
     table.expire(10.0, own)
-    # The stale ADS-B track is dropped, and so is the single sighting (no velocity).
-    assert set(table.tracks) == {("radar", 1), ("radar", 2)}
+    # The stale ADS-B track is dropped; the radar tracks, the single sighting too, are kept.
+    assert set(table.tracks) == {("radar", 1), ("radar", 2), ("radar", 3)}
     own.yaw_rad = 0.0  # facing the predictions again, and no update came
     table.expire(10.1, own)
     assert not table.tracks

@@ -124,23 +124,25 @@ def radar_measure(rel_ned: np.ndarray, psi, theta, phi, cfg: RadarConfig,
     return rel_ned, seen
 
 
-def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig, timeout_s: float,
-                     moving=True):  # fmt: skip
+def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig,
+                     timeout_s: float) -> np.ndarray:  # fmt: skip
     """True where a radar track last updated ``age_s`` ago is still believed.
 
     A track is coasted (extrapolated at its velocity) for ``timeout_s``, like
-    any other. Beyond that a track with a velocity estimate (``moving``: two
-    points or more) is kept while its prediction ``rel_ned`` (ownship ->
+    any other. Beyond that it is kept while its prediction ``rel_ned`` (ownship ->
     target, NED, (..., 3)) lies outside the radar's view, for up to
     ``cfg.coast_out_of_view_s``: the radar cannot be expected to see it there.
     Without this, an ownship that turns away from a threat loses it from its
-    field of view, forgets it and turns back into it. A track predicted inside
-    the view and still not updated is gone, and so is a single sighting, whose
-    prediction would stand still where it was seen. A radar that scans slowly
+    field of view, forgets it and turns back into it. A single sighting is kept
+    so too, standing where it was seen: a target seen once at the edge of the
+    view, before the resolution's own turn or climb took the radar off it, was
+    forgotten, and the ownship returned into it (release 22: two NMACs of the
+    5,000 set, ``test-04420`` and ``test-02968``). A track predicted inside the
+    view and still not updated is gone. A radar that scans slowly
     (``update_period_s``) keeps a track at least three scans."""
     age = np.asarray(age_s)
     fresh = age <= max(timeout_s, 3.0 * cfg.update_period_s) + 1e-9
-    decides = view_decides(age, cfg, timeout_s, moving)
+    decides = view_decides(age, cfg, timeout_s)
     geometry = [getattr(cfg, f) for f in GEOMETRY_FIELDS]
     shape = np.broadcast_shapes(*map(np.shape, (fresh, decides, psi, theta, phi, *geometry)),
                                 np.shape(rel_ned)[:-1])  # fmt: skip
@@ -154,12 +156,12 @@ def radar_track_kept(age_s, rel_ned, psi, theta, phi, cfg: RadarConfig, timeout_
     return kept
 
 
-def view_decides(age_s, cfg: RadarConfig, timeout_s: float, moving=True) -> np.ndarray:
+def view_decides(age_s, cfg: RadarConfig, timeout_s: float) -> np.ndarray:
     """Where ``radar_track_kept`` turns on whether the track's prediction is in view:
-    a moving track past its timeout, not yet coasted out of view for too long."""
+    a track past its timeout, not yet coasted out of view for too long."""
     age = np.asarray(age_s)
     stale = age > max(timeout_s, 3.0 * cfg.update_period_s) + 1e-9
-    return stale & moving & (age <= cfg.coast_out_of_view_s + 1e-9)
+    return stale & (age <= cfg.coast_out_of_view_s + 1e-9)
 
 
 def alpha_beta(pos, vel, z, dt_s, second, alpha: float, beta: float):

@@ -146,10 +146,9 @@ class SimulatedSensors:
         since = np.where(np.isfinite(radar_age), radar_age, 0.0)
         coasted, coasted_vel = coast(self.radar_pos, self.radar_vel, self.radar_rate, since)
         att = own(s.psi), own(s.gamma), own(s.phi)
-        moving = self.radar_updates > 1
-        kept = radar_track_kept(radar_age, coasted - own_pos, *att, r, self.timeout_s, moving)
+        kept = radar_track_kept(radar_age, coasted - own_pos, *att, r, self.timeout_s)
         if self.stale_views is not None:
-            asked = view_decides(radar_age, r, self.timeout_s, moving) & self.not_self
+            asked = view_decides(radar_age, r, self.timeout_s) & self.not_self
             if asked.any():
                 n, j = np.nonzero(asked)
                 polar = radar_polar((coasted - own_pos)[n, j], *(x[n, 0] for x in att))

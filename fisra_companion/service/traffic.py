@@ -212,9 +212,8 @@ class TrafficTable:
             tracks = [self.tracks[k] for k in radar]
             age = np.array([t_s - tr.t_s for tr in tracks])
             rel = np.array([tr.at(t_s) for tr in tracks]) - own.position_ned()
-            moving = np.array([tr.updates > 1 for tr in tracks])
             keep = radar_track_kept(age, rel, own.yaw_rad, own.pitch_rad, own.roll_rad,
-                                    self.cfg.radar, timeout, moving)  # fmt: skip
+                                    self.cfg.radar, timeout)  # fmt: skip
             kept = {k for k, kk in zip(radar, keep, strict=True) if kk}
             stale = [k for k in stale if k not in kept]
         for key in stale:
