@@ -17,7 +17,7 @@ VAL = sorted((CONFIGS / "scenarios" / "validation").glob("*.yaml"))
 
 def result(name, nmac, base_nmac, *, collision=False, base_collision=False, alerted=False,
            desc="generated: head-on, cooperative, conflict", avoid=(0.0, 0.0), extra=(0.0, 0.0),
-           slant=10.0, base_slant=5.0, blind=False):  # fmt: skip
+           slant=10.0, base_slant=5.0, blind=False, base_lowc=False):  # fmt: skip
     """One result; ``blind``: its NMACs and collisions are between aircraft that
     do not avoid only (in the logic's run and the baseline alike)."""
     return {
@@ -39,6 +39,7 @@ def result(name, nmac, base_nmac, *, collision=False, base_collision=False, aler
             "nmac_equipped": base_nmac and not blind,
             "collision_equipped": base_collision and not blind,
             "min_slant_equipped_m": 500.0 if blind else base_slant,
+            "lowc_equipped": base_lowc,
         },
     }
 
@@ -82,7 +83,13 @@ def test_risk_ratio_and_rates_match_a_hand_counted_set():
     assert (s.collisions, s.collisions_without) == (1, 2) and s.collision_ratio == 0.5
     assert s.induced_rate == pytest.approx(1 / 8)
     # Non-conflicts: e and f (labelled) and g (unlabelled, 400 m >= 1000 ft); e alerted.
-    assert (s.non_conflicts, s.false_alerts) == (3, 1)
+    assert (s.non_conflicts, s.false_alerts, s.alerts_losing_well_clear) == (3, 1, 0)
+    # A non-conflict that passes 500 m away unmitigated loses well clear (610 m): its
+    # alert is counted apart, as the layer's due.
+    due = result("i", nmac=False, base_nmac=False, alerted=True, desc=hc, base_slant=500.0,
+                 base_lowc=True)  # fmt: skip
+    both = report.summarise([results[4], due])
+    assert (both.non_conflicts, both.false_alerts, both.alerts_losing_well_clear) == (2, 2, 1)
     # Manoeuvring aircraft: a/uav1, b/uav1, b/uav2, d/uav1 -> extra 4, 10, 2, 1.
     assert sorted(s.extra_path_pct) == [1.0, 2.0, 4.0, 10.0]
     assert s.extra_path(50) == pytest.approx(3.0)

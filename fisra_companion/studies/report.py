@@ -22,7 +22,9 @@ Definitions (docs/evaluation.md):
   with the logic / LoWCs without, on the pairs with an aircraft that avoids;
 - a *non-conflict* is an encounter the generator labelled "no conflict"
   (unlabelled: one whose unmitigated minimum slant range is >= 1000 ft), and
-  the alert rate is the fraction of non-conflicts in which any aircraft alerted;
+  the alert rate is the fraction of non-conflicts in which any aircraft alerted.
+  Of those alerts, the ones whose unmitigated flight loses well clear are counted
+  apart: the well-clear layer is meant to alert there (F3442), where an RA is not;
 - extra path: per aircraft that manoeuvred (time avoiding > 0), against its
   own no-avoidance path cost.
 
@@ -105,6 +107,8 @@ class Summary:
     extra_path_pct: tuple[float, ...]  # per manoeuvring aircraft
     time_avoiding_s: tuple[float, ...]  # per manoeuvring aircraft
     lowc: int = 0  # losses of well clear with the logic
+    # Alerts on non-conflicts whose flight without avoidance loses well clear.
+    alerts_losing_well_clear: int = 0
     lowc_without: int = 0  # ... and without avoidance
     # Avoiding time [s] summed over the aircraft, by what set the command (DECIDERS);
     # empty for results files of versions that did not record it.
@@ -158,7 +162,7 @@ class Summary:
 
 def summarise(results: list[dict]) -> Summary:
     extra, avoiding = [], []
-    non_conflicts = false_alerts = 0
+    non_conflicts = false_alerts = alerts_lowc = 0
     decided = np.zeros(len(DECIDERS))
     recorded = any("time_deciding_s" in r for r in results)
     for r in results:
@@ -170,7 +174,9 @@ def summarise(results: list[dict]) -> Summary:
                 extra.append(r.get("extra_path_pct", {}).get(a, 0.0))
         if classify(r)[2]:
             non_conflicts += 1
-            false_alerts += any(r["alerted"].values())
+            alerted = any(r["alerted"].values())
+            false_alerts += alerted
+            alerts_lowc += alerted and bool(r["baseline"].get("lowc_equipped"))
     return Summary(
         encounters=len(results),
         conflicts=sum(scoped(r["baseline"], "nmac") for r in results),
@@ -188,6 +194,7 @@ def summarise(results: list[dict]) -> Summary:
         time_avoiding_s=tuple(avoiding),
         lowc=sum(bool(r.get("lowc_equipped")) for r in results),
         lowc_without=sum(bool(r["baseline"].get("lowc_equipped")) for r in results),
+        alerts_losing_well_clear=alerts_lowc,
         deciding_s=tuple(float(t) for t in decided) if recorded else (),
         **_misses(results),
     )
@@ -337,7 +344,8 @@ def summary_table(by_logic: dict[str, list[dict]]) -> tuple[list[str], list[list
                 f"{s.collisions} (without: {s.collisions_without})",
                 _num(s.collision_ratio),
                 f"{s.induced_nmac} ({_pct(s.induced_rate, 2)})",
-                f"{s.false_alerts} / {s.non_conflicts} ({_pct(s.alert_rate)})"
+                f"{s.false_alerts} / {s.non_conflicts} ({_pct(s.alert_rate)}); "
+                f"{s.alerts_losing_well_clear} lose well clear unmitigated"
                 if s.non_conflicts
                 else "n/a (no non-conflicts)",
                 s.extra_path_text(50),
