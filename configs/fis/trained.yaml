@@ -6,7 +6,7 @@ provenance:
   started_from: release21-wide.yaml
   seed: 1
   generations: 40
-  selected_generation: 30
+  selected_generation: 40
   ga:
     library: deap 1.4
     population: 24
@@ -23,7 +23,7 @@ provenance:
     alone_weight: 1.0
     override_weight: 1.0
     batch: 32
-  fitness: {name: normalised, start: 9.75783, best: 9.645805}
+  fitness: {name: normalised, start: 9.790919, best: 9.60695}
   training_scenarios: {count: 560, sha256: c3e2bd63587c5fe700df487ca652c8dfe30c6934390620cacb6f61241f721d64}
   alone_scenarios: [alone-00000.yaml, alone-00001.yaml, alone-00002.yaml, alone-00003.yaml, alone-00004.yaml, alone-00005.yaml,
     alone-00006.yaml, alone-00007.yaml, alone-00008.yaml, alone-00009.yaml, alone-00010.yaml, alone-00011.yaml, alone-00012.yaml,
@@ -36,15 +36,15 @@ provenance:
     fis_first: true
     fis_reference: desired
   validation:
-    generation: 30
+    generation: 40
     encounters: 150
     nmac: 21
     nmac_without: 150
     risk_ratio: 0.14
     induced_nmac: 0
     collisions: 23
-    median_extra_path_pct: 2.820140884488255
-    fitness: 6.336775424827683
+    median_extra_path_pct: 3.0986181412819827
+    fitness: 6.298251512903149
   command: fisra train --scenarios configs/scenarios/train configs/scenarios/train-mixed configs/scenarios/train-recorded
     --validation configs/scenarios/validation configs/scenarios/validation-recorded --alone configs/scenarios/paper-head-on.yaml
     configs/scenarios/train-alone --start configs/fis/release21-wide.yaml --batch 32 --override-weight 1 --seed 1 --generations
@@ -71,26 +71,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-194.00578758026276, -88.42583171457409, -2.6061524071097306, -2.6061524071097306]
+      params: [-125.00035453187672, -82.04828591392983, -45.56620739387652, -18.56177681272097]
     - name: Ahead
       type: triangle
-      params: [-3.20880719924335, -3.20880719924335, 31.427244572113665]
+      params: [-3.20880719924335, 2.221736296598417, 26.18566482263873]
     - name: Right
       type: trapezoid
-      params: [30.757898504299362, 60, 140.74449001052102, 251.93142571474107]
+      params: [42.21295992097082, 60, 140.74449001052102, 278.90838882674484]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-188.4818783730222, -126.47066938575085, -90, -42.71223379000473]
+      params: [-198.85089707511068, -101.17500974568065, -90, 3.935852977461444]
     - name: Zero
       type: triangle
-      params: [-166.54416049466224, 123.99744096216294, 124.52415943731552]
+      params: [-136.33553813021456, 121.11926675433175, 128.34376685959867]
     - name: Positive
       type: trapezoid
-      params: [-58.58064120906832, 19.265231794889317, 119.96441018793081, 212.1773268266304]
+      params: [-50.79286571194773, 64.27471648876163, 149.33852590388028, 187.87628431213832]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -98,18 +98,18 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-0.9210651902206795, -0.8034683759189317, -0.5, -0.06659097328995181]
+      params: [-1.0509951194607017, -0.6286356968535338, -0.48550662402265843, -0.04688266257503078]
     - name: Zero
       type: triangle
-      params: [-0.3125995441850704, 0, 0.6418069815966823]
+      params: [-0.38640807160935076, -0.0991211219723084, 0.8026812416175682]
     - name: Right
       type: trapezoid
-      params: [0.00040028802250534345, 0.315828498589887, 1.1304254185304354, 1.2916359965887267]
+      params: [-0.025078431049695316, 0.315828498589887, 1.11069042653493, 1.1317511165869887]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {bearing_deg: Left, rel_heading_deg: Negative}
-    then: {a_geom_sense: Right}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Left, rel_heading_deg: Zero}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Left, rel_heading_deg: Positive}
@@ -117,13 +117,13 @@ systems:
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
-    then: {a_geom_sense: Left}
+    then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
     then: {a_geom_sense: Left}
 - name: A2
@@ -135,26 +135,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-241.30680567309318, -152.83808957458007, -68.77592883967228, 0.34508595308814805]
+      params: [-252.47612626646156, -158.7338608817529, -102.23629095936009, 0.34508595308814805]
     - name: Zero
       type: triangle
-      params: [-37.371843626122164, -27.43329022627959, 19.736406411878654]
+      params: [-90, -20.457718732119982, 51.79947237820429]
     - name: Positive
       type: trapezoid
-      params: [10.740319009728157, 143.11201851051675, 168.90203435556816, 222.1670215729347]
+      params: [-2.2049320261625454, 143.11201851051675, 168.90203435556816, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-266.87443067755197, -0.5090711568660709, 23.373219598093186, 566.3060566212785]
+      params: [-87.95324734298066, -87.95324734298066, 209.5815887079002, 696.3796931942153]
     - name: Medium
       type: triangle
-      params: [276.4065849160994, 748.4200264153338, 1196.4716325693078]
+      params: [340.463708781421, 811.6289294591071, 1180.7341682468136]
     - name: High
       type: trapezoid
-      params: [522.637890028423, 667.0999958898262, 991.9430147856197, 1044.0397120533148]
+      params: [564.2375957269802, 818.1907621844925, 991.9430147856197, 1044.0397120533148]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -162,13 +162,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.2953678602472803, 0.04794085517452784, 0.4193774850916444, 0.5323170447977467]
+      params: [-0.15682915963690763, 0.0670075678598398, 0.31793000662077897, 0.5600914467257702]
     - name: Medium
       type: triangle
-      params: [0.44065788327843736, 0.4687065982819063, 0.75]
+      params: [0.3435469026384115, 0.4687065982819063, 0.7262488952739472]
     - name: High
       type: trapezoid
-      params: [0.35873176415497415, 0.6570950794808877, 0.9561949944138655, 1.1410985361489454]
+      params: [0.3088739409838816, 0.7406677018416499, 0.9561949944138655, 1.2216528712396137]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -189,7 +189,7 @@ systems:
   - if: {rel_heading_deg: Positive, d_h_m: Medium}
     then: {a_threat: High}
   - if: {rel_heading_deg: Positive, d_h_m: High}
-    then: {a_threat: High}
+    then: {a_threat: Low}
 - name: A5
   description: geometry decides the sense; with none, turn the way the target lies
   inputs:
@@ -198,26 +198,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.214928368874645, -0.9260698395584916, -0.5489665186255996, -0.07452275003958589]
+      params: [-1.2167543921148187, -0.7850038836899439, -0.5489665186255996, 0.057030864467290145]
     - name: Zero
       type: triangle
-      params: [-0.3678399058851557, 0.2684919856772269, 0.6588704552138591]
+      params: [-0.3678399058851557, 0.49828104784695204, 0.6503795858537529]
     - name: Right
       type: trapezoid
-      params: [0.3208435750008962, 0.790486586577837, 0.9256888428890683, 1.1518923616586205]
+      params: [0.4269196832133785, 0.7459266031056305, 0.8374946457348769, 0.971868183874878]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-226.2151478778161, -180, -116.33203715143054, 18.5437871512296]
+      params: [-226.2151478778161, -147.7733116724928, -120.0055754379373, 18.5437871512296]
     - name: Zero
       type: triangle
-      params: [-51.51086238044266, 3.91802430737254, 95.06055317963126]
+      params: [-25.540394250069575, 15.020511046720387, 95.06055317963126]
     - name: Positive
       type: trapezoid
-      params: [-137.0435292812534, 39.23806597540741, 160.24217285651093, 200.05503291961645]
+      params: [-90.31747094994651, 39.23806597540741, 134.1349921377114, 180.20464839147212]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -225,28 +225,28 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1400418097939469, -1.0903433151569286, -0.4120994282499523, 0.08549054301185818]
+      params: [-1.0769696820629828, -1, -0.16570855473311186, 0.15211570652813433]
     - name: Zero
       type: triangle
-      params: [-0.32440119361054454, 0.22210702796147333, 0.763971347869621]
+      params: [-0.4688289366335454, 0, 0.763971347869621]
     - name: Right
       type: trapezoid
-      params: [-0.006514715781660012, 0.7071298982014143, 1, 1.2581276182984895]
+      params: [0.0025918495541890803, 0.7674828094476798, 1.0244181211562493, 1.0244181211562493]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {a_geom_sense: Left, desired_turn_deg: Negative}
     then: {a_sense: Right}
   - if: {a_geom_sense: Left, desired_turn_deg: Zero}
-    then: {a_sense: Right}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Left, desired_turn_deg: Positive}
     then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Negative}
-    then: {a_sense: Zero}
+    then: {a_sense: Left}
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
     then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
-    then: {a_sense: Right}
+    then: {a_sense: Zero}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Right, desired_turn_deg: Zero}
@@ -261,26 +261,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0319574344408444, -0.8401003993457371, -0.5821510947276874, -0.1061077413972277]
+      params: [-1.1502684111163406, -0.8214563093429796, -0.8143367509028345, -0.0550617169304949]
     - name: Zero
       type: triangle
-      params: [-0.7094368849824895, -0.03236718388530582, 0.28415152789241904]
+      params: [-0.807997753320594, -0.03236718388530582, 0.3933113551045143]
     - name: Right
       type: trapezoid
-      params: [0.040558877920836664, 0.5326397895946865, 0.6269995595079033, 1]
+      params: [0.053230201474099306, 0.448125014361606, 0.648328933505215, 0.9415102982297683]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [83.18680278849101, 172.94965391946442, 259.938276505405, 750.5681519758116]
+      params: [83.18680278849101, 143.53579797673135, 255.6453863858606, 987.6797946663296]
     - name: Medium
       type: triangle
-      params: [389.96438378236155, 702.501217834261, 765.427030054831]
+      params: [73.88858182910803, 794.8862258990904, 845.9974018628703]
     - name: High
       type: trapezoid
-      params: [606.4024232620716, 1073.1911343261804, 1192.3774904935399, 1218.2695953121759]
+      params: [665.4326747764228, 1064.0660999696536, 1218.2695953121759, 1218.2695953121759]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -289,13 +289,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-92.95751500049582, -90.19744327448383, -66.3320458849811, -5.734482179122019]
+      params: [-90.19744327448383, -90.19744327448383, -63.275996280134926, -5.734482179122019]
     - name: Zero
       type: triangle
-      params: [-60.065408100672414, -13.770798403913265, 47.07479893982982]
+      params: [-38.530278461708704, 5.560309411864652, 67.82437596214989]
     - name: Right
       type: trapezoid
-      params: [2.70097587164861, 61.4353111795034, 82.65419203194526, 100.76465320529707]
+      params: [27.747562803733345, 82.65419203194526, 86.23191789987128, 94.84069461223186]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -308,15 +308,15 @@ systems:
   - if: {a_sense: Zero, d_h_m: Low}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Medium}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: Low}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Right, d_h_m: Medium}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Right, d_h_m: High}
-    then: {dpsi_ca_deg: Left}
+    then: {dpsi_ca_deg: Right}
 - name: A4
   description: slow the closure when the threat is high and closing
   inputs:
@@ -325,26 +325,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03294758362715293, 0.20082348988219498, 0.29519882621728977, 0.462409073695627]
+      params: [0.04859642342143383, 0.19926320125167837, 0.28063270377164684, 0.582791857682389]
     - name: Medium
       type: triangle
-      params: [0.3262046989459259, 0.3750945323269588, 0.7954532821682359]
+      params: [0.25, 0.3750945323269588, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.3987289741982838, 0.75, 1.0444294407695243, 1.0722099050758351]
+      params: [0.315900833980928, 0.75, 1, 1.2185020814703458]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-77.70599175766168, -76.00603621908857, -19.599070286727603, -16.388659636221085]
+      params: [-75.35280594211102, -72.96777487751609, -25.016549143688593, -12.849319387992884]
     - name: Zero
       type: triangle
-      params: [-37.1037579442907, 3.50063892797499, 20]
+      params: [-24.88389679675633, 9.489388261799146, 14.37412802074365]
     - name: Positive
       type: trapezoid
-      params: [1.5463431748837602, 2.3108986352108785, 41.20659721883817, 53.2945035946951]
+      params: [-1.53660636276856, 1.5463431748837602, 46.86915850931095, 46.86915850931095]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -353,13 +353,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-13.171590189498634, -11.266571382585877, -2.518945041191139, -0.3833628500294278]
+      params: [-12.906460960460699, -9.386305242984013, -2.763543583365828, -2.3574141658155368]
     - name: Zero
       type: triangle
-      params: [-6.930655192124627, 0.08461954098706362, 3.8677763630578665]
+      params: [-4.19909105222749, -0.13367904692875904, 5.455611349462084]
     - name: Increase
       type: trapezoid
-      params: [0.5028609534069389, 5, 8.867743322587888, 9.215990744143037]
+      params: [0.024825476477015718, 5, 7.6056555557849705, 9.215990744143037]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -368,7 +368,7 @@ systems:
   - if: {a_threat: Low, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
-    then: {dvx_ca_mps: Zero}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Negative}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Zero}
@@ -390,26 +390,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-353.62860731804415, -261.0982654651968, 74.86338012271563, 119.00333926310529]
+      params: [-353.62860731804415, -279.38430480217164, -6.698434849602108, 115.41148216186906]
     - name: Level
       type: triangle
-      params: [-209.06705325613603, 0, 124.40777771322166]
+      params: [-332.61794897759853, -40.12724229250886, 90.85512896771195]
     - name: Below
       type: trapezoid
-      params: [33.318159319510876, 66.28396849292227, 272.11217948104473, 298.3409705066264]
+      params: [13.455647411126137, 55.11744507612658, 298.3409705066264, 354.58588250272095]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-254.19414910558922, -204.71625031062115, -50, 8.401675303347204]
+      params: [-254.19414910558922, -204.71625031062115, -13.091274298523507, 7.059312521112135]
     - name: Zero
       type: triangle
-      params: [-122.64045762980663, -102.13537111159482, 45.07684437224823]
+      params: [-178.32381927039592, -46.888395227037066, 31.294413911274518]
     - name: Positive
       type: trapezoid
-      params: [50, 50, 179.60774121630837, 232.92695848546657]
+      params: [26.29491260125088, 105.6476052963859, 197.73035452181725, 232.92695848546657]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -420,17 +420,17 @@ systems:
       params: [-1.133031955285971, -1.133031955285971, -0.5, -0.0896376553995629]
     - name: Zero
       type: triangle
-      params: [-0.6674101905902834, 0.533093077545758, 0.6764253667888602]
+      params: [-0.6674101905902834, 0.32383967227472166, 0.3508162005721744]
     - name: Climb
       type: trapezoid
-      params: [-0.354458886224393, 0.4432113355602039, 0.872279678020951, 0.9905273471798359]
+      params: [-0.049131980416681056, 0.5275747643618877, 0.8769446785866671, 0.8956048542656132]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {d_v_m: Above, dh_target_m: Negative}
     then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Zero}
-    then: {b_sense: Climb}
+    then: {b_sense: Descend}
   - if: {d_v_m: Above, dh_target_m: Positive}
     then: {b_sense: Climb}
   - if: {d_v_m: Level, dh_target_m: Negative}
@@ -454,26 +454,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-20.352832972800545, 10.163940949894304, 15.798752791168706, 175.5239281773132]
+      params: [-23.52715001272872, 2.785227419432047, 15.798752791168706, 175.5239281773132]
     - name: Medium
       type: triangle
-      params: [57.497386585230956, 152.18414058954477, 232.67560113958498]
+      params: [57.497386585230956, 170.41639900865238, 223.36101295936191]
     - name: High
       type: trapezoid
-      params: [161.1174101541424, 222.70377568633444, 260.50451874697904, 317.58011128440506]
+      params: [195.97559365734926, 207.94873328481575, 262.8483423466653, 318.56919816917787]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.68713458443975, -12.526008995574738, -3.8823077970977913, 1.2632475364939988]
+      params: [-11.27942989177614, -9.649373378347546, -2.8912396105134133, 1.2632475364939988]
     - name: Zero
       type: triangle
-      params: [-3, 1.1703022762688815, 2.776251211793591]
+      params: [-2.4314812301908306, 0.16931475947780494, 1.7857898463294208]
     - name: Positive
       type: trapezoid
-      params: [1.455442955255077, 3.0344443717548897, 9.498195070826188, 16.171944556346737]
+      params: [1.171831541060658, 5.1172709834345, 10.097195107781815, 16.198947422963233]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -481,13 +481,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.06267193413619113, 0.10599962280302307, 0.25, 0.43651947261163226]
+      params: [0.010831213095633029, 0.15145179933570238, 0.25078616070986853, 0.5156612190979794]
     - name: Medium
       type: triangle
-      params: [0.25485523359485956, 0.44868299271599926, 0.8464388428645615]
+      params: [0.22297666393564777, 0.4970870277066529, 0.810659278492892]
     - name: High
       type: trapezoid
-      params: [0.3249729408834401, 0.6956865767031242, 0.9656387503753816, 1.2034083641936388]
+      params: [0.42660486276320153, 0.7830752894659572, 1.0171741123783207, 1.1507460216739587]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -508,7 +508,7 @@ systems:
   - if: {abs_d_v_m: High, v_z_mps: Zero}
     then: {b_threat: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {b_threat: Low}
+    then: {b_threat: Medium}
 - name: B3
   description: 'altitude change: the sense, scaled by the threat'
   inputs:
@@ -517,25 +517,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.1793778077543025, -1.152104097678876, -0.5477705184896742, -0.25765572691999367]
+      params: [-1.2254980409954939, -1.1612652389442675, -0.37843955582984545, -0.25702173964573316]
     - name: Zero
       type: triangle
-      params: [-0.6707215675979559, -0.03754561811715096, 0.4545400584105134]
+      params: [-0.707583653846806, -0.24145016849493636, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [0.2072360435626387, 0.31763736441744855, 0.6714905891804888, 0.8054676196106451]
+      params: [0.2874122783050351, 0.4488452669878657, 0.6714905891804888, 0.8054676196106451]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03479881460213158, 0.09212289654056952, 0.24433480396660623, 0.5906218498396621]
+      params: [-0.03479881460213158, 0.12521292641636173, 0.19385618205249716, 0.5674533624135676]
     - name: Medium
       type: triangle
-      params: [0.2900909115262186, 0.535628391010268, 0.5532858087349519]
+      params: [0.15888250103878743, 0.5248556537870317, 0.571958468978371]
     - name: High
       type: trapezoid
-      params: [0.30217753224761223, 0.7561760284026395, 0.8361438858211869, 1.1307974927351414]
+      params: [0.3461359439552805, 0.7561760284026395, 0.7561760284026395, 1.1225946671063691]
   outputs:
   - name: dh_ca_m
     universe: [-450, 450]
@@ -544,18 +544,18 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-502.27688246748914, -445.1796630181849, -421.38076932785805, -21.196044197018473]
+      params: [-449.3600375414955, -445.1796630181849, -324.0042262637888, -21.196044197018473]
     - name: Zero
       type: triangle
-      params: [-225, 228.92068700845667, 483.54919956898976]
+      params: [-225, 86.7500064451387, 457.70971798943623]
     - name: Up
       type: trapezoid
-      params: [104.8931363170483, 251.0100014907, 438.4669308260825, 498.851199257217]
+      params: [104.8931363170483, 246.19171393982225, 438.4669308260825, 479.7975407318774]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_sense: Descend, b_threat: Low}
-    then: {dh_ca_m: Down}
+    then: {dh_ca_m: Up}
   - if: {b_sense: Descend, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: High}
@@ -567,7 +567,7 @@ systems:
   - if: {b_sense: Zero, b_threat: High}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: Low}
-    then: {dh_ca_m: Zero}
+    then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: High}
@@ -580,26 +580,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.1638129590531033, 0.03897309751277379, 0.31679389041947426, 0.5437126269045808]
+      params: [-0.19994141558209966, 0.0319905560088408, 0.2892266496754688, 0.49638212006380467]
     - name: Medium
       type: triangle
-      params: [0.016327906821844936, 0.5966963275165268, 0.75]
+      params: [0.03757774364715149, 0.5225006904785977, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5663841247108929, 0.8690536736537553, 1.034684641836481, 1.0688174656996605]
+      params: [0.5663841247108929, 0.7895076462515398, 1.029761884503713, 1.099516944433966]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.176232350655004, -11.462307507737883, -5.089064861476663, -0.6197152756365932]
+      params: [-12.431834251431345, -9.93464580186447, -5.65299165960543, 1.6565449064120976]
     - name: Zero
       type: triangle
-      params: [-5.422228412009896, 2.5217638210901225, 4.956159819805839]
+      params: [-5.422228412009896, 3.8208493710540736, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [-0.024960149146764886, 0.6981745126471761, 10.888933493176637, 14.566476970232715]
+      params: [0.389117231093617, 3.2389766655237815, 12.74381951460799, 14.759877079268552]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -608,13 +608,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-3.4949337284260307, -3.1078892533234397, -1.2068380992739438, 0.6100269472996355]
+      params: [-3.4949337284260307, -3.132035596866003, -1.511608451244312, 0.2225394506088127]
     - name: Zero
       type: triangle
-      params: [-1.2900093574745113, -0.7984574867316989, 3.246066011506349]
+      params: [-3.3532762669679586, 0.034704013630935726, 2.655753277807078]
     - name: Increase
       type: trapezoid
-      params: [1.6172453502625932, 1.6758048066393445, 4.315125743199287, 6.101264903869121]
+      params: [0.7634411946608805, 3.3490380200789613, 5.303334607289778, 6.333779039027409]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -623,17 +623,17 @@ systems:
   - if: {b_threat: Low, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Low, v_z_mps: Positive}
-    then: {dvz_ca_mps: Increase}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Negative}
     then: {dvz_ca_mps: Decrease}
   - if: {b_threat: Medium, v_z_mps: Zero}
     then: {dvz_ca_mps: Zero}
   - if: {b_threat: Medium, v_z_mps: Positive}
-    then: {dvz_ca_mps: Decrease}
+    then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Negative}
     then: {dvz_ca_mps: Increase}
   - if: {b_threat: High, v_z_mps: Zero}
-    then: {dvz_ca_mps: Zero}
+    then: {dvz_ca_mps: Decrease}
   - if: {b_threat: High, v_z_mps: Positive}
     then: {dvz_ca_mps: Decrease}
 - name: C1
@@ -645,26 +645,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-156.6953723756497, -56.305103398851344, 531.9397465324382, 600]
+      params: [-280.2366769309318, -39.703933774868986, 550.2103554067725, 600]
     - name: Medium
       type: triangle
-      params: [255.41806984067043, 791.1543128423922, 834.1587356380103]
+      params: [318.87595877959626, 823.0067090944192, 874.8668432504601]
     - name: High
       type: trapezoid
-      params: [717.1355734667977, 818.6948000390109, 1137.5702704244306, 1315.0439111508263]
+      params: [637.8018282521396, 832.2212507143923, 1220.6051494225878, 1374.849018643801]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-76.93255017715741, -68.58118080099297, -22.33222670172747, 31.598242531234742]
+      params: [-71.4297652073153, -63.27437906763421, -25.090506539733013, 35.17142512800667]
     - name: Zero
       type: triangle
-      params: [8.79857471634571, 16.242092986626893, 45.10337063121044]
+      params: [6.799938780102775, 11.653369021805723, 45.10337063121044]
     - name: Positive
       type: trapezoid
-      params: [0, 23.30781484327823, 48.60682879699317, 60]
+      params: [0, 20.81432073063637, 57.25727895071319, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -672,13 +672,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.16210078471922432, 0.07928377442426315, 0.1491662500132665, 0.5629935096374459]
+      params: [-0.2541537871036903, 0.07928377442426315, 0.23586453787996683, 0.5629935096374459]
     - name: Medium
       type: triangle
-      params: [0.2954096780452162, 0.5373665339262558, 0.7936291687058126]
+      params: [0.2638968360015306, 0.47080365661821416, 0.75]
     - name: High
       type: trapezoid
-      params: [0.4859762387187618, 0.6605331016501764, 0.939968974091574, 1.2221265187030803]
+      params: [0.5553247748995087, 0.6605331016501764, 0.9321905262910843, 1.3780075715864655]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -687,7 +687,7 @@ systems:
   - if: {d_h_m: Low, v_x_mps: Zero}
     then: {c_h_urgency: High}
   - if: {d_h_m: Low, v_x_mps: Positive}
-    then: {c_h_urgency: Medium}
+    then: {c_h_urgency: High}
   - if: {d_h_m: Medium, v_x_mps: Negative}
     then: {c_h_urgency: Low}
   - if: {d_h_m: Medium, v_x_mps: Zero}
@@ -709,26 +709,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 20.783255567725227, 85.96558024964128, 143.9238258523597]
+      params: [0, 33.66569251760827, 76.40076370055702, 123.74537892701692]
     - name: Medium
       type: triangle
-      params: [98.5012733503319, 181.5644091115117, 210.36308647074168]
+      params: [57.9548845738982, 145.82814321799245, 210.36308647074168]
     - name: High
       type: trapezoid
-      params: [216.40456626046597, 226.22462681881962, 250.21366878274046, 334.1208719067767]
+      params: [201.99602970623584, 225, 225, 328.5225223051282]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.725260548490123, -7.755870801068495, -7.364398716042816, -1.4853958746342015]
+      params: [-10.414845483863013, -10.264349436331814, -7.885180707695885, -0.23867719123012432]
     - name: Zero
       type: triangle
-      params: [-4.47340209043001, 0.340374837642608, 1.1993228158185976]
+      params: [-3.7128461068977816, -0.6377209381018974, 2.5525628794894524]
     - name: Positive
       type: trapezoid
-      params: [0, 4.046815115793629, 8.612192089222596, 11.173863856418457]
+      params: [0.530902551788865, 4.630926490757684, 9.663930914861146, 11.538285930374208]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -736,13 +736,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.04016639070627654, 0.09879706014412436, 0.45936115152464346, 0.4863681137375163]
+      params: [-0.07640267043392315, 0.28924616557637417, 0.4366684998594505, 0.5065455533066524]
     - name: Medium
       type: triangle
-      params: [0.26602795835555976, 0.6235346230647764, 0.7362178988279272]
+      params: [0.3594720947271878, 0.7217443515029118, 0.7362178988279272]
     - name: High
       type: trapezoid
-      params: [0.5575617452403974, 0.656194065972953, 0.9759430548645825, 1.0643624197916968]
+      params: [0.5451384058611651, 0.700907245126154, 0.9285482581870474, 1.1042598073874146]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -755,15 +755,15 @@ systems:
   - if: {abs_d_v_m: Medium, v_z_mps: Negative}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Low}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
-    then: {c_v_dominance: Medium}
+    then: {c_v_dominance: High}
 - name: C3
   description: W_h, the horizontal weight; W_v = 1 - W_h
   inputs:
@@ -772,25 +772,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10136612223985912, -0.04736414757627168, 0.33009430061701583, 0.5241708938015965]
+      params: [-0.10165359637356383, -0.03871946667738812, 0.33650385915733877, 0.5897695717979524]
     - name: Medium
       type: triangle
-      params: [0.3795709433550287, 0.5771975419189953, 0.9059707628540046]
+      params: [0.25289811345783914, 0.47267959250713626, 0.8625327982787945]
     - name: High
       type: trapezoid
-      params: [0.5192380998295791, 0.7231732522249344, 0.8360163119479419, 1.363111610798329]
+      params: [0.5192380998295791, 0.6959008048048003, 0.8251936596407548, 1.3286603297920845]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0.11225380969707041, 0.17750389251763465, 0.3369670703366307, 0.4538368311910377]
+      params: [0.023602486517265285, 0.023602486517265285, 0.3369670703366307, 0.3831320488860449]
     - name: Medium
       type: triangle
-      params: [0.3306301608716219, 0.4447943255851093, 0.7696327925127583]
+      params: [0.3947001318200894, 0.4720603758137342, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.5267960865174482, 0.7075268395548887, 0.8022870408568809, 0.8629799618235918]
+      params: [0.4491017571702725, 0.6076618833534703, 0.8425505703727169, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 0.3]
@@ -798,20 +798,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03205109160071309, 0.002672450841156082, 0.05055045425612033, 0.11034761696167057]
+      params: [-0.03205109160071309, 0.016545988826003204, 0.057331983867298014, 0.12691253650999448]
     - name: Medium
       type: triangle
-      params: [0.08705696630806568, 0.1583860065725311, 0.32866125721158385]
+      params: [0.04599902915412651, 0.1377072791244059, 0.2747443404815444]
     - name: High
       type: trapezoid
-      params: [0.15, 0.23398672176464436, 0.29288384339212725, 0.31118858560294693]
+      params: [0.16488953671231202, 0.2218005656450563, 0.3006152038297825, 0.31118858560294693]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
-    then: {w_h: Low}
+    then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: High}
     then: {w_h: Low}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
@@ -819,10 +819,10 @@ systems:
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
-    then: {w_h: Low}
+    then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: Medium}
-    then: {w_h: High}
-  - if: {c_h_urgency: High, c_v_dominance: High}
     then: {w_h: Low}
+  - if: {c_h_urgency: High, c_v_dominance: High}
+    then: {w_h: Medium}
