@@ -107,9 +107,9 @@ class Summary:
     extra_path_pct: tuple[float, ...]  # per manoeuvring aircraft
     time_avoiding_s: tuple[float, ...]  # per manoeuvring aircraft
     lowc: int = 0  # losses of well clear with the logic
+    lowc_without: int = 0  # ... and without avoidance
     # Alerts on non-conflicts whose flight without avoidance loses well clear.
     alerts_losing_well_clear: int = 0
-    lowc_without: int = 0  # ... and without avoidance
     # Avoiding time [s] summed over the aircraft, by what set the command (DECIDERS);
     # empty for results files of versions that did not record it.
     deciding_s: tuple[float, ...] = ()
