@@ -6,6 +6,7 @@ import os
 import random
 import subprocess
 import time
+from collections.abc import Iterable
 
 os.environ.setdefault("MAVLINK20", "1")
 
@@ -92,7 +93,7 @@ class Gcs:
         self.conn.close()
 
 
-def wait_bound(*ports: int, procs: tuple = (), timeout: float = 60.0) -> None:
+def wait_bound(*ports: int, procs: Iterable[subprocess.Popen] = (), timeout: float = 60.0) -> None:
     """Until a process listens on each UDP port (a companion has started): what a
     peer sends before that is lost. A fixed sleep raced a slow start (1.2 s here).
 
