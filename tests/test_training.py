@@ -117,6 +117,23 @@ def test_fis_alone_flight_is_charged_for_safety_only():
     assert training.alone_cost(model, genes, alone, "paper", cfg, 1.0) == 0.0
 
 
+def test_the_shortfall_is_charged_inside_well_clear_only():
+    """The safety cost's margin term: 2 x how deep the pass went into F3442's well
+    clear (``well_clear_ratio_equipped``), nothing for a pass that stayed outside,
+    however close in slant range; an NMAC costs its penalty on top."""
+    from fisra_companion.studies import training
+
+    def cost(ratio, nmac=False):
+        return training.safety_cost(
+            {"well_clear_ratio_equipped": ratio, "nmac_equipped": nmac,
+             "collision_equipped": False, "min_slant_equipped_m": 80.0}
+        )  # fmt: skip
+
+    assert cost(1.05) == cost(None) == 0.0  # 80 m straight over, 250 ft kept: no charge
+    assert cost(0.75) == pytest.approx(0.5)
+    assert cost(0.1, nmac=True) == pytest.approx(training.NMAC_PENALTY + 1.8)
+
+
 def test_a_missing_alone_file_is_a_one_line_error(tmp_path):
     res = run_cli(
         "fisra", "train", "--scenarios", *TRAIN, "--out", tmp_path / "x.yaml",

@@ -108,6 +108,21 @@ def test_the_layer_keeps_well_clear_where_the_ra_alone_does_not(name):
     assert ra_only["lowc_equipped"]  # the RA alone gets inside 2000 ft and 250 ft
     assert not with_layer["lowc_equipped"] and not with_layer["nmac"]
     assert with_layer["min_slant_equipped_m"] > ra_only["min_slant_equipped_m"]
+    # The depth of the pass into the volume, which the GA's shortfall charges.
+    assert ra_only["well_clear_ratio_equipped"] < 1 <= with_layer["well_clear_ratio_equipped"]
+
+
+def test_well_clear_ratio_is_the_least_of_max_h_v_over_the_flight():
+    """``well_clear_ratio_equipped``: min over time of max(h / 2000 ft, v / 250 ft),
+    recomputed here from the recorded positions, unmitigated and with the layer."""
+    sc = load_scenario(SCENARIOS / "crossing-90.yaml")
+    for factory in (None, fis_controller(load_fis(shipped_fis()), AvoidanceConfig())):
+        (r,), (run,) = run_scenarios([sc], factory)
+        s, end = run.states, round(sc.duration_s / run.batch.dt_s) + 1
+        h = np.hypot(s.p_n[:end, 0, 0] - s.p_n[:end, 0, 1], s.p_e[:end, 0, 0] - s.p_e[:end, 0, 1])
+        v = np.abs(s.p_d[:end, 0, 0] - s.p_d[:end, 0, 1])
+        expected = np.maximum(h / (2000 * FT), v / (250 * FT)).min()
+        assert r["well_clear_ratio_equipped"] == pytest.approx(expected, abs=1e-3)
 
 
 def test_escape_none_is_the_paper_logic_without_the_layer():

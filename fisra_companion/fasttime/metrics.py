@@ -119,6 +119,10 @@ def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
     nmac_eq = (nmac_t & equipped).any(axis=(0, 2))
     nmac_pair = (nmac_t & equipped).any(axis=0)  # (E, P): which pairs met
     lowc_eq = (lowc_t & equipped).any(axis=(0, 2))
+    # How far outside F3442's well clear the pairs with an aircraft that avoids stayed:
+    # the least over time of max(h / 2000 ft, v / 250 ft), below 1 a loss of well clear.
+    wc_ratio = np.where(equipped, np.maximum(h / WELL_CLEAR.horizontal_m,
+                                             v / WELL_CLEAR.vertical_m), big).min(axis=(0, 2), initial=big)  # fmt: skip
     slant_eq = np.where(equipped, slant, big)
     # The miss at the closest approach: the horizontal and vertical separation when the
     # pairs with an aircraft that avoids (else all pairs) are closest in slant range.
@@ -166,6 +170,7 @@ def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
                 "cpa_vertical_m": _finite(cpa_v[e]),
                 "lowc": bool(lowc[e]),
                 "lowc_equipped": bool(lowc_eq[e]),
+                "well_clear_ratio_equipped": _finite(wc_ratio[e]),
                 "alerted": {i: bool(a) for i, a in zip(ids, alert, strict=True)},
                 "path_length_m": _per(ids, lengths[e, :k]),
                 "path_cost_m": _per(ids, cost[e, :k]),

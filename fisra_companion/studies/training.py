@@ -14,7 +14,8 @@ population at once (each individual is a parameter lane of one FIS):
 
 - ``normalised`` (default, SPEC §6 erratum 6): 5 x the sum over aircraft of the
   extra path fraction versus no avoidance (capped at 5), + 10 per NMAC, + 10 per
-  collision, + 2 x max(0, 1 - min slant / 304.8 m). Any NMAC or collision
+  collision, + 2 x the shortfall from well clear, max(0, 1 - least max(h / 2000 ft,
+  v / 250 ft)) over the flight. Any NMAC or collision
   therefore costs more than any detour. Each individual also flies the ``alone``
   encounters (by default the paper's own training scenario, its head-on) without
   the escape, and ``alone_weight`` x the mean of that flight's safety terms (NMACs,
@@ -223,11 +224,14 @@ def override_share(result: dict) -> float:
 
 
 def safety_cost(result: dict) -> float:
-    """The ``normalised`` cost's safety terms: NMACs, collisions and the shortfall of
-    the least slant range from twice the NMAC radius."""
-    slant = result["min_slant_equipped_m"]
-    slant = math.inf if slant is None else slant
-    shortfall = max(0.0, 1.0 - slant / (2 * metrics.NMAC_HORIZONTAL_M))
+    """The ``normalised`` cost's safety terms: NMACs, collisions and the shortfall from
+    F3442's well clear (how deep the pass went into it, ``well_clear_ratio_equipped``)."""
+    ratio = result["well_clear_ratio_equipped"]
+    # Judged on the well-clear volume, not on slant range: until release 24 the term
+    # paid for slant up to 1,000 ft, which a climb buys only at 305 m, four times the
+    # 250 ft that keep well clear. The GA bought it: the trained file passed the 5,000
+    # set's intruders at a median 219 m vertical, at twice the path of release 16.
+    shortfall = 0.0 if ratio is None else max(0.0, 1.0 - ratio)
     return NMAC_PENALTY * (result["nmac_equipped"] + result["collision_equipped"]) + 2.0 * shortfall
 
 
