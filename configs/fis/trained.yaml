@@ -6,7 +6,7 @@ provenance:
   started_from: release21-wide.yaml
   seed: 1
   generations: 40
-  selected_generation: 40
+  selected_generation: 5
   ga:
     library: deap 1.4
     population: 24
@@ -23,7 +23,7 @@ provenance:
     alone_weight: 1.0
     override_weight: 1.0
     batch: 32
-  fitness: {name: normalised, start: 9.790919, best: 9.60695}
+  fitness: {name: normalised, start: 8.639009, best: 8.618531}
   training_scenarios: {count: 560, sha256: c3e2bd63587c5fe700df487ca652c8dfe30c6934390620cacb6f61241f721d64}
   alone_scenarios: [alone-00000.yaml, alone-00001.yaml, alone-00002.yaml, alone-00003.yaml, alone-00004.yaml, alone-00005.yaml,
     alone-00006.yaml, alone-00007.yaml, alone-00008.yaml, alone-00009.yaml, alone-00010.yaml, alone-00011.yaml, alone-00012.yaml,
@@ -36,15 +36,15 @@ provenance:
     fis_first: true
     fis_reference: desired
   validation:
-    generation: 40
+    generation: 5
     encounters: 150
     nmac: 21
     nmac_without: 150
     risk_ratio: 0.14
     induced_nmac: 0
     collisions: 23
-    median_extra_path_pct: 3.0986181412819827
-    fitness: 6.298251512903149
+    median_extra_path_pct: 2.4752803828908263
+    fitness: 5.269614200776683
   command: fisra train --scenarios configs/scenarios/train configs/scenarios/train-mixed configs/scenarios/train-recorded
     --validation configs/scenarios/validation configs/scenarios/validation-recorded --alone configs/scenarios/paper-head-on.yaml
     configs/scenarios/train-alone --start configs/fis/release21-wide.yaml --batch 32 --override-weight 1 --seed 1 --generations
@@ -71,26 +71,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-125.00035453187672, -82.04828591392983, -45.56620739387652, -18.56177681272097]
+      params: [-139.91888530497835, -95.97103008027985, -18.56177681272097, -10.445363210279153]
     - name: Ahead
       type: triangle
-      params: [-3.20880719924335, 2.221736296598417, 26.18566482263873]
+      params: [-3.20880719924335, -3.20880719924335, 26.18566482263873]
     - name: Right
       type: trapezoid
-      params: [42.21295992097082, 60, 140.74449001052102, 278.90838882674484]
+      params: [42.21295992097082, 60, 140.74449001052102, 251.93142571474107]
   - name: rel_heading_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-198.85089707511068, -101.17500974568065, -90, 3.935852977461444]
+      params: [-174.93355289124565, -126.47066938575085, -90, -15.416441075517286]
     - name: Zero
       type: triangle
-      params: [-136.33553813021456, 121.11926675433175, 128.34376685959867]
+      params: [-136.33553813021456, 108.71746397027967, 121.05499617810547]
     - name: Positive
       type: trapezoid
-      params: [-50.79286571194773, 64.27471648876163, 149.33852590388028, 187.87628431213832]
+      params: [-58.58064120906832, 67.9475732032513, 149.33852590388028, 212.1773268266304]
   outputs:
   - name: a_geom_sense
     universe: [-1, 1]
@@ -98,13 +98,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0509951194607017, -0.6286356968535338, -0.48550662402265843, -0.04688266257503078]
+      params: [-0.9210651902206795, -0.8034683759189317, -0.5, -0.0039788436299363905]
     - name: Zero
       type: triangle
-      params: [-0.38640807160935076, -0.0991211219723084, 0.8026812416175682]
+      params: [-0.3125995441850704, 0, 0.6418069815966823]
     - name: Right
       type: trapezoid
-      params: [-0.025078431049695316, 0.315828498589887, 1.11069042653493, 1.1317511165869887]
+      params: [-0.024111624925891233, 0.315828498589887, 1.11069042653493, 1.1556414707208256]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -117,13 +117,13 @@ systems:
   - if: {bearing_deg: Ahead, rel_heading_deg: Negative}
     then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Zero}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Right}
   - if: {bearing_deg: Ahead, rel_heading_deg: Positive}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Negative}
     then: {a_geom_sense: Zero}
   - if: {bearing_deg: Right, rel_heading_deg: Zero}
-    then: {a_geom_sense: Zero}
+    then: {a_geom_sense: Left}
   - if: {bearing_deg: Right, rel_heading_deg: Positive}
     then: {a_geom_sense: Left}
 - name: A2
@@ -135,26 +135,26 @@ systems:
     terms:
     - name: Negative
       type: trapezoid
-      params: [-252.47612626646156, -158.7338608817529, -102.23629095936009, 0.34508595308814805]
+      params: [-244.99705108584013, -166.41904478729003, -102.23629095936009, 0.34508595308814805]
     - name: Zero
       type: triangle
       params: [-90, -20.457718732119982, 51.79947237820429]
     - name: Positive
       type: trapezoid
-      params: [-2.2049320261625454, 143.11201851051675, 168.90203435556816, 222.1670215729347]
+      params: [-29.821619342218465, 143.11201851051675, 168.90203435556816, 222.1670215729347]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [-87.95324734298066, -87.95324734298066, 209.5815887079002, 696.3796931942153]
+      params: [-132.4524011124223, 23.373219598093186, 209.5815887079002, 696.3796931942153]
     - name: Medium
       type: triangle
-      params: [340.463708781421, 811.6289294591071, 1180.7341682468136]
+      params: [370.6556038236088, 652.0468530109355, 951.4862111030933]
     - name: High
       type: trapezoid
-      params: [564.2375957269802, 818.1907621844925, 991.9430147856197, 1044.0397120533148]
+      params: [612.7303784842579, 818.1907621844925, 991.9430147856197, 1044.0397120533148]
   outputs:
   - name: a_threat
     universe: [0, 1]
@@ -162,13 +162,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.15682915963690763, 0.0670075678598398, 0.31793000662077897, 0.5600914467257702]
+      params: [-0.11237770614063045, 0.04794085517452784, 0.35419059797969127, 0.5]
     - name: Medium
       type: triangle
-      params: [0.3435469026384115, 0.4687065982819063, 0.7262488952739472]
+      params: [0.3435469026384115, 0.4687065982819063, 0.75]
     - name: High
       type: trapezoid
-      params: [0.3088739409838816, 0.7406677018416499, 0.9561949944138655, 1.2216528712396137]
+      params: [0.2353999175509155, 0.6570950794808877, 0.9561949944138655, 1.1622297950076026]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -198,26 +198,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.2167543921148187, -0.7850038836899439, -0.5489665186255996, 0.057030864467290145]
+      params: [-1.2256629986265957, -0.9711344157666434, -0.5489665186255996, 0]
     - name: Zero
       type: triangle
-      params: [-0.3678399058851557, 0.49828104784695204, 0.6503795858537529]
+      params: [-0.3678399058851557, 0.4075411791791348, 0.6503795858537529]
     - name: Right
       type: trapezoid
-      params: [0.4269196832133785, 0.7459266031056305, 0.8374946457348769, 0.971868183874878]
+      params: [0.17183250739804015, 0.6287653953154919, 0.8863961267668163, 1.0230613752048934]
   - name: desired_turn_deg
     universe: [-180, 180]
     unit: deg
     terms:
     - name: Negative
       type: trapezoid
-      params: [-226.2151478778161, -147.7733116724928, -120.0055754379373, 18.5437871512296]
+      params: [-226.2151478778161, -180, -116.33203715143054, 18.5437871512296]
     - name: Zero
       type: triangle
-      params: [-25.540394250069575, 15.020511046720387, 95.06055317963126]
+      params: [-51.51086238044266, 3.91802430737254, 95.06055317963126]
     - name: Positive
       type: trapezoid
-      params: [-90.31747094994651, 39.23806597540741, 134.1349921377114, 180.20464839147212]
+      params: [-136.1317050551449, 39.23806597540741, 160.24217285651093, 180.20464839147212]
   outputs:
   - name: a_sense
     universe: [-1, 1]
@@ -225,13 +225,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.0769696820629828, -1, -0.16570855473311186, 0.15211570652813433]
+      params: [-1, -0.9727288125740354, -0.4504165303647211, 0.08549054301185818]
     - name: Zero
       type: triangle
       params: [-0.4688289366335454, 0, 0.763971347869621]
     - name: Right
       type: trapezoid
-      params: [0.0025918495541890803, 0.7674828094476798, 1.0244181211562493, 1.0244181211562493]
+      params: [0.0025918495541890803, 0.7071298982014143, 1, 1.0244181211562493]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -246,7 +246,7 @@ systems:
   - if: {a_geom_sense: Zero, desired_turn_deg: Zero}
     then: {a_sense: Zero}
   - if: {a_geom_sense: Zero, desired_turn_deg: Positive}
-    then: {a_sense: Zero}
+    then: {a_sense: Right}
   - if: {a_geom_sense: Right, desired_turn_deg: Negative}
     then: {a_sense: Left}
   - if: {a_geom_sense: Right, desired_turn_deg: Zero}
@@ -261,26 +261,26 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-1.1502684111163406, -0.8214563093429796, -0.8143367509028345, -0.0550617169304949]
+      params: [-1.0319574344408444, -0.9646094157989057, -0.5682844511317287, -0.0550617169304949]
     - name: Zero
       type: triangle
-      params: [-0.807997753320594, -0.03236718388530582, 0.3933113551045143]
+      params: [-0.7094368849824895, -0.03236718388530582, 0.28415152789241904]
     - name: Right
       type: trapezoid
-      params: [0.053230201474099306, 0.448125014361606, 0.648328933505215, 0.9415102982297683]
+      params: [0.040558877920836664, 0.448125014361606, 0.6032963110110429, 1]
   - name: d_h_m
     universe: [0, 1200]
     unit: m
     terms:
     - name: Low
       type: trapezoid
-      params: [83.18680278849101, 143.53579797673135, 255.6453863858606, 987.6797946663296]
+      params: [83.18680278849101, 146.44656749406982, 246.88958762064794, 797.9301011283478]
     - name: Medium
       type: triangle
-      params: [73.88858182910803, 794.8862258990904, 845.9974018628703]
+      params: [242.9409205043111, 750.8216990005003, 765.427030054831]
     - name: High
       type: trapezoid
-      params: [665.4326747764228, 1064.0660999696536, 1218.2695953121759, 1218.2695953121759]
+      params: [600, 1073.1911343261804, 1192.3774904935399, 1218.2695953121759]
   outputs:
   - name: dpsi_ca_deg
     universe: [-90, 90]
@@ -289,13 +289,13 @@ systems:
     terms:
     - name: Left
       type: trapezoid
-      params: [-90.19744327448383, -90.19744327448383, -63.275996280134926, -5.734482179122019]
+      params: [-90.19744327448383, -90.19744327448383, -64.2222097871431, 0]
     - name: Zero
       type: triangle
-      params: [-38.530278461708704, 5.560309411864652, 67.82437596214989]
+      params: [-50.35014617689477, 5.560309411864652, 61.10691262413753]
     - name: Right
       type: trapezoid
-      params: [27.747562803733345, 82.65419203194526, 86.23191789987128, 94.84069461223186]
+      params: [11.931269246197978, 55.204080833623856, 82.65419203194526, 100.76465320529707]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -306,15 +306,15 @@ systems:
   - if: {a_sense: Left, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Zero, d_h_m: Low}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: Medium}
-    then: {dpsi_ca_deg: Right}
+    then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Zero, d_h_m: High}
     then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: Low}
     then: {dpsi_ca_deg: Zero}
   - if: {a_sense: Right, d_h_m: Medium}
-    then: {dpsi_ca_deg: Zero}
+    then: {dpsi_ca_deg: Right}
   - if: {a_sense: Right, d_h_m: High}
     then: {dpsi_ca_deg: Right}
 - name: A4
@@ -325,26 +325,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.04859642342143383, 0.19926320125167837, 0.28063270377164684, 0.582791857682389]
+      params: [-0.03294758362715293, 0.16643111765606242, 0.3723922014504457, 0.5334402350161027]
     - name: Medium
       type: triangle
       params: [0.25, 0.3750945323269588, 0.7954532821682359]
     - name: High
       type: trapezoid
-      params: [0.315900833980928, 0.75, 1, 1.2185020814703458]
+      params: [0.3987289741982838, 0.75, 1, 1.0444294407695243]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-75.35280594211102, -72.96777487751609, -25.016549143688593, -12.849319387992884]
+      params: [-75.78544233765496, -72.96777487751609, -20.961234078496005, -12.849319387992884]
     - name: Zero
       type: triangle
-      params: [-24.88389679675633, 9.489388261799146, 14.37412802074365]
+      params: [-24.88389679675633, 3.50063892797499, 20]
     - name: Positive
       type: trapezoid
-      params: [-1.53660636276856, 1.5463431748837602, 46.86915850931095, 46.86915850931095]
+      params: [-5.853768493639962, 1.5463431748837602, 41.96123323943217, 46.86915850931095]
   outputs:
   - name: dvx_ca_mps
     universe: [-10, 10]
@@ -353,13 +353,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-12.906460960460699, -9.386305242984013, -2.763543583365828, -2.3574141658155368]
+      params: [-11.266571382585877, -11.266571382585877, -3.2739841128076423, -0.3833628500294278]
     - name: Zero
       type: triangle
-      params: [-4.19909105222749, -0.13367904692875904, 5.455611349462084]
+      params: [-4.641051152454248, 0.08461954098706362, 5.196370552133246]
     - name: Increase
       type: trapezoid
-      params: [0.024825476477015718, 5, 7.6056555557849705, 9.215990744143037]
+      params: [0.5028609534069389, 5, 8.867743322587888, 9.641153611935515]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -368,9 +368,9 @@ systems:
   - if: {a_threat: Low, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Low, v_x_mps: Positive}
-    then: {dvx_ca_mps: Decrease}
-  - if: {a_threat: Medium, v_x_mps: Negative}
     then: {dvx_ca_mps: Zero}
+  - if: {a_threat: Medium, v_x_mps: Negative}
+    then: {dvx_ca_mps: Decrease}
   - if: {a_threat: Medium, v_x_mps: Zero}
     then: {dvx_ca_mps: Zero}
   - if: {a_threat: Medium, v_x_mps: Positive}
@@ -390,26 +390,26 @@ systems:
     terms:
     - name: Above
       type: trapezoid
-      params: [-353.62860731804415, -279.38430480217164, -6.698434849602108, 115.41148216186906]
+      params: [-353.62860731804415, -300, 74.86338012271563, 119.00333926310529]
     - name: Level
       type: triangle
-      params: [-332.61794897759853, -40.12724229250886, 90.85512896771195]
+      params: [-237.0171942622595, 6.278848911284858, 124.40777771322166]
     - name: Below
       type: trapezoid
-      params: [13.455647411126137, 55.11744507612658, 298.3409705066264, 354.58588250272095]
+      params: [33.318159319510876, 66.28396849292227, 298.3409705066264, 303.23362969423465]
   - name: dh_target_m
     universe: [-200, 200]
     unit: m
     terms:
     - name: Negative
       type: trapezoid
-      params: [-254.19414910558922, -204.71625031062115, -13.091274298523507, 7.059312521112135]
+      params: [-254.19414910558922, -204.71625031062115, -50, 8.401675303347204]
     - name: Zero
       type: triangle
-      params: [-178.32381927039592, -46.888395227037066, 31.294413911274518]
+      params: [-95.7586027478338, -46.888395227037066, 20.09033522245206]
     - name: Positive
       type: trapezoid
-      params: [26.29491260125088, 105.6476052963859, 197.73035452181725, 232.92695848546657]
+      params: [50, 50, 195.39295099057833, 232.92695848546657]
   outputs:
   - name: b_sense
     universe: [-1, 1]
@@ -420,10 +420,10 @@ systems:
       params: [-1.133031955285971, -1.133031955285971, -0.5, -0.0896376553995629]
     - name: Zero
       type: triangle
-      params: [-0.6674101905902834, 0.32383967227472166, 0.3508162005721744]
+      params: [-0.6674101905902834, 0.32383967227472166, 0.6764253667888602]
     - name: Climb
       type: trapezoid
-      params: [-0.049131980416681056, 0.5275747643618877, 0.8769446785866671, 0.8956048542656132]
+      params: [-0.354458886224393, 0.4432113355602039, 0.872279678020951, 0.9905273471798359]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -454,26 +454,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-23.52715001272872, 2.785227419432047, 15.798752791168706, 175.5239281773132]
+      params: [-20.352832972800545, -8.14862510150861, 15.798752791168706, 175.5239281773132]
     - name: Medium
       type: triangle
-      params: [57.497386585230956, 170.41639900865238, 223.36101295936191]
+      params: [33.22866046348561, 170.41639900865238, 232.67560113958498]
     - name: High
       type: trapezoid
-      params: [195.97559365734926, 207.94873328481575, 262.8483423466653, 318.56919816917787]
+      params: [146.75309091734727, 207.94873328481575, 261.7866445662414, 318.56919816917787]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-11.27942989177614, -9.649373378347546, -2.8912396105134133, 1.2632475364939988]
+      params: [-12.526008995574738, -11.59257849872641, -2.8912396105134133, -0.9630577603658868]
     - name: Zero
       type: triangle
-      params: [-2.4314812301908306, 0.16931475947780494, 1.7857898463294208]
+      params: [-4.1509859033853775, 0.6696827384225095, 1.1703022762688815]
     - name: Positive
       type: trapezoid
-      params: [1.171831541060658, 5.1172709834345, 10.097195107781815, 16.198947422963233]
+      params: [1.455442955255077, 2.4671499247486564, 9.498195070826188, 16.171944556346737]
   outputs:
   - name: b_threat
     universe: [0, 1]
@@ -481,13 +481,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0.010831213095633029, 0.15145179933570238, 0.25078616070986853, 0.5156612190979794]
+      params: [0.06267193413619113, 0.10599962280302307, 0.25, 0.5]
     - name: Medium
       type: triangle
-      params: [0.22297666393564777, 0.4970870277066529, 0.810659278492892]
+      params: [0.25, 0.5, 0.8464388428645615]
     - name: High
       type: trapezoid
-      params: [0.42660486276320153, 0.7830752894659572, 1.0171741123783207, 1.1507460216739587]
+      params: [0.4180051570080322, 0.6956865767031242, 1.0171741123783207, 1.1243559143636401]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -517,25 +517,25 @@ systems:
     terms:
     - name: Descend
       type: trapezoid
-      params: [-1.2254980409954939, -1.1612652389442675, -0.37843955582984545, -0.25702173964573316]
+      params: [-1.1549371060387794, -1.152104097678876, -0.37843955582984545, -0.22685497197688573]
     - name: Zero
       type: triangle
-      params: [-0.707583653846806, -0.24145016849493636, 0.4545400584105134]
+      params: [-0.6707215675979559, -0.03754561811715096, 0.4545400584105134]
     - name: Climb
       type: trapezoid
-      params: [0.2874122783050351, 0.4488452669878657, 0.6714905891804888, 0.8054676196106451]
+      params: [0.22933683251390907, 0.31763736441744855, 0.6714905891804888, 0.8054676196106451]
   - name: b_threat
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03479881460213158, 0.12521292641636173, 0.19385618205249716, 0.5674533624135676]
+      params: [-0.03479881460213158, 0.05022785888816647, 0.19385618205249716, 0.5906218498396621]
     - name: Medium
       type: triangle
-      params: [0.15888250103878743, 0.5248556537870317, 0.571958468978371]
+      params: [0.2900909115262186, 0.5248556537870317, 0.5768395641657291]
     - name: High
       type: trapezoid
-      params: [0.3461359439552805, 0.7561760284026395, 0.7561760284026395, 1.1225946671063691]
+      params: [0.3389457629740624, 0.7561760284026395, 0.7561760284026395, 1.1225946671063691]
   outputs:
   - name: dh_ca_m
     universe: [-450, 450]
@@ -544,18 +544,18 @@ systems:
     terms:
     - name: Down
       type: trapezoid
-      params: [-449.3600375414955, -445.1796630181849, -324.0042262637888, -21.196044197018473]
+      params: [-445.1796630181849, -445.1796630181849, -309.0542014903404, -21.196044197018473]
     - name: Zero
       type: triangle
-      params: [-225, 86.7500064451387, 457.70971798943623]
+      params: [-225, 149.0992983349952, 417.8278929712146]
     - name: Up
       type: trapezoid
-      params: [104.8931363170483, 246.19171393982225, 438.4669308260825, 479.7975407318774]
+      params: [104.8931363170483, 207.65579365059085, 464.6708656534106, 496.52900379422215]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {b_sense: Descend, b_threat: Low}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Descend, b_threat: High}
@@ -567,7 +567,7 @@ systems:
   - if: {b_sense: Zero, b_threat: High}
     then: {dh_ca_m: Up}
   - if: {b_sense: Climb, b_threat: Low}
-    then: {dh_ca_m: Up}
+    then: {dh_ca_m: Zero}
   - if: {b_sense: Climb, b_threat: Medium}
     then: {dh_ca_m: Down}
   - if: {b_sense: Climb, b_threat: High}
@@ -580,26 +580,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.19994141558209966, 0.0319905560088408, 0.2892266496754688, 0.49638212006380467]
+      params: [-0.14311958226225138, 0.0319905560088408, 0.31679389041947426, 0.5437126269045808]
     - name: Medium
       type: triangle
-      params: [0.03757774364715149, 0.5225006904785977, 0.75]
+      params: [0.03757774364715149, 0.5615181172885371, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5663841247108929, 0.7895076462515398, 1.029761884503713, 1.099516944433966]
+      params: [0.5663841247108929, 0.75, 1.0217266574073887, 1.0688174656996605]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-12.431834251431345, -9.93464580186447, -5.65299165960543, 1.6565449064120976]
+      params: [-12.176232350655004, -9.951904351299039, -4.61509177436659, -0.6197152756365932]
     - name: Zero
       type: triangle
       params: [-5.422228412009896, 3.8208493710540736, 3.8208493710540736]
     - name: Positive
       type: trapezoid
-      params: [0.389117231093617, 3.2389766655237815, 12.74381951460799, 14.759877079268552]
+      params: [-0.024960149146764886, 2.018350585645398, 10.888933493176637, 14.566476970232715]
   outputs:
   - name: dvz_ca_mps
     universe: [-5, 5]
@@ -608,13 +608,13 @@ systems:
     terms:
     - name: Decrease
       type: trapezoid
-      params: [-3.4949337284260307, -3.132035596866003, -1.511608451244312, 0.2225394506088127]
+      params: [-3.132035596866003, -3.1078892533234397, -1.2068380992739438, 0.30501347364981773]
     - name: Zero
       type: triangle
-      params: [-3.3532762669679586, 0.034704013630935726, 2.655753277807078]
+      params: [-1.6749806581046802, -0.38554565994244366, 3.246066011506349]
     - name: Increase
       type: trapezoid
-      params: [0.7634411946608805, 3.3490380200789613, 5.303334607289778, 6.333779039027409]
+      params: [1.6172453502625932, 3.5329352401134826, 5.389459406311369, 5.935061079385144]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -645,26 +645,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-280.2366769309318, -39.703933774868986, 550.2103554067725, 600]
+      params: [-156.6953723756497, 0.5875615548907653, 531.9397465324382, 600]
     - name: Medium
       type: triangle
-      params: [318.87595877959626, 823.0067090944192, 874.8668432504601]
+      params: [334.5605737539562, 791.1543128423922, 874.8668432504601]
     - name: High
       type: trapezoid
-      params: [637.8018282521396, 832.2212507143923, 1220.6051494225878, 1374.849018643801]
+      params: [637.8018282521396, 818.6948000390109, 1220.6051494225878, 1315.0439111508263]
   - name: v_x_mps
     universe: [-60, 60]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-71.4297652073153, -63.27437906763421, -25.090506539733013, 35.17142512800667]
+      params: [-70.4617107037638, -68.58118080099297, -19.074031821531904, 31.598242531234742]
     - name: Zero
       type: triangle
-      params: [6.799938780102775, 11.653369021805723, 45.10337063121044]
+      params: [8.79857471634571, 10.330278164617644, 45.10337063121044]
     - name: Positive
       type: trapezoid
-      params: [0, 20.81432073063637, 57.25727895071319, 60]
+      params: [0, 23.30781484327823, 57.25727895071319, 60]
   outputs:
   - name: c_h_urgency
     universe: [0, 1]
@@ -672,13 +672,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.2541537871036903, 0.07928377442426315, 0.23586453787996683, 0.5629935096374459]
+      params: [-0.16210078471922432, 0.07928377442426315, 0.16980282174293404, 0.6140382082311538]
     - name: Medium
       type: triangle
-      params: [0.2638968360015306, 0.47080365661821416, 0.75]
+      params: [0.2638968360015306, 0.5562823155515227, 0.75]
     - name: High
       type: trapezoid
-      params: [0.5553247748995087, 0.6605331016501764, 0.9321905262910843, 1.3780075715864655]
+      params: [0.5553247748995087, 0.6605331016501764, 0.8305571645928508, 1.1904749996355044]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -709,26 +709,26 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [0, 33.66569251760827, 76.40076370055702, 123.74537892701692]
+      params: [0, 25.327341231686287, 85.96558024964128, 143.9238258523597]
     - name: Medium
       type: triangle
-      params: [57.9548845738982, 145.82814321799245, 210.36308647074168]
+      params: [98.5012733503319, 150, 210.36308647074168]
     - name: High
       type: trapezoid
-      params: [201.99602970623584, 225, 225, 328.5225223051282]
+      params: [204.54863153631283, 225, 250.21366878274046, 340.94050852299347]
   - name: v_z_mps
     universe: [-10, 10]
     unit: m/s
     terms:
     - name: Negative
       type: trapezoid
-      params: [-10.414845483863013, -10.264349436331814, -7.885180707695885, -0.23867719123012432]
+      params: [-10.414845483863013, -9.57494075943062, -7.364398716042816, -0.49929438542512433]
     - name: Zero
       type: triangle
-      params: [-3.7128461068977816, -0.6377209381018974, 2.5525628794894524]
+      params: [-4.47340209043001, 0.340374837642608, 1.7402016258217485]
     - name: Positive
       type: trapezoid
-      params: [0.530902551788865, 4.630926490757684, 9.663930914861146, 11.538285930374208]
+      params: [1.5657701608150478, 3.9953775696861418, 8.612192089222596, 11.173863856418457]
   outputs:
   - name: c_v_dominance
     universe: [0, 1]
@@ -736,13 +736,13 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.07640267043392315, 0.28924616557637417, 0.4366684998594505, 0.5065455533066524]
+      params: [-0.07640267043392315, 0.11298079733294215, 0.42268325149881847, 0.4863681137375163]
     - name: Medium
       type: triangle
-      params: [0.3594720947271878, 0.7217443515029118, 0.7362178988279272]
+      params: [0.26602795835555976, 0.6235346230647764, 0.7362178988279272]
     - name: High
       type: trapezoid
-      params: [0.5451384058611651, 0.700907245126154, 0.9285482581870474, 1.1042598073874146]
+      params: [0.5467709885653571, 0.700907245126154, 0.920704237333671, 1.0839548865000255]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
@@ -757,11 +757,11 @@ systems:
   - if: {abs_d_v_m: Medium, v_z_mps: Zero}
     then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: Medium, v_z_mps: Positive}
-    then: {c_v_dominance: Low}
+    then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Negative}
     then: {c_v_dominance: High}
   - if: {abs_d_v_m: High, v_z_mps: Zero}
-    then: {c_v_dominance: High}
+    then: {c_v_dominance: Medium}
   - if: {abs_d_v_m: High, v_z_mps: Positive}
     then: {c_v_dominance: High}
 - name: C3
@@ -772,25 +772,25 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.10165359637356383, -0.03871946667738812, 0.33650385915733877, 0.5897695717979524]
+      params: [-0.10165359637356383, -0.04736414757627168, 0.33009430061701583, 0.5897695717979524]
     - name: Medium
       type: triangle
-      params: [0.25289811345783914, 0.47267959250713626, 0.8625327982787945]
+      params: [0.25289811345783914, 0.5308146039771133, 0.8625327982787945]
     - name: High
       type: trapezoid
-      params: [0.5192380998295791, 0.6959008048048003, 0.8251936596407548, 1.3286603297920845]
+      params: [0.5192380998295791, 0.75, 0.8251936596407548, 1.3286603297920845]
   - name: c_v_dominance
     universe: [0, 1]
     terms:
     - name: Low
       type: trapezoid
-      params: [0.023602486517265285, 0.023602486517265285, 0.3369670703366307, 0.3831320488860449]
+      params: [0.037901687840144735, 0.11225380969707041, 0.23067481024845043, 0.4538368311910377]
     - name: Medium
       type: triangle
-      params: [0.3947001318200894, 0.4720603758137342, 0.7521304148667013]
+      params: [0.3306301608716219, 0.45319551002554975, 0.7521304148667013]
     - name: High
       type: trapezoid
-      params: [0.4491017571702725, 0.6076618833534703, 0.8425505703727169, 0.8629799618235918]
+      params: [0.4859722496738809, 0.6076618833534703, 0.8425505703727169, 0.8629799618235918]
   outputs:
   - name: w_h
     universe: [0, 0.3]
@@ -798,20 +798,20 @@ systems:
     terms:
     - name: Low
       type: trapezoid
-      params: [-0.03205109160071309, 0.016545988826003204, 0.057331983867298014, 0.12691253650999448]
+      params: [-0.03205109160071309, 0.028169184328302833, 0.057331983867298014, 0.14954319756877624]
     - name: Medium
       type: triangle
-      params: [0.04599902915412651, 0.1377072791244059, 0.2747443404815444]
+      params: [0.08705696630806568, 0.1377072791244059, 0.2747443404815444]
     - name: High
       type: trapezoid
-      params: [0.16488953671231202, 0.2218005656450563, 0.3006152038297825, 0.31118858560294693]
+      params: [0.15, 0.23398672176464436, 0.30850055727535436, 0.31118858560294693]
   operators: {and: min, or: max, implication: min, aggregation: max}
   defuzzification: {method: centroid, resolution: 101}
   rules:
   - if: {c_h_urgency: Low, c_v_dominance: Low}
     then: {w_h: High}
   - if: {c_h_urgency: Low, c_v_dominance: Medium}
-    then: {w_h: High}
+    then: {w_h: Low}
   - if: {c_h_urgency: Low, c_v_dominance: High}
     then: {w_h: Low}
   - if: {c_h_urgency: Medium, c_v_dominance: Low}
@@ -819,10 +819,10 @@ systems:
   - if: {c_h_urgency: Medium, c_v_dominance: Medium}
     then: {w_h: High}
   - if: {c_h_urgency: Medium, c_v_dominance: High}
-    then: {w_h: High}
-  - if: {c_h_urgency: High, c_v_dominance: Low}
-    then: {w_h: High}
-  - if: {c_h_urgency: High, c_v_dominance: Medium}
     then: {w_h: Low}
+  - if: {c_h_urgency: High, c_v_dominance: Low}
+    then: {w_h: Low}
+  - if: {c_h_urgency: High, c_v_dominance: Medium}
+    then: {w_h: High}
   - if: {c_h_urgency: High, c_v_dominance: High}
-    then: {w_h: Medium}
+    then: {w_h: Low}
