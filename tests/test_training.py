@@ -65,21 +65,20 @@ def test_short_run_improves_on_manual_and_records_provenance(runs):
 
 
 def test_same_seed_same_file_and_resume_is_exact(runs, tmp_path):
+    """Killed after 2 generations (a 2-generation run) and resumed to 3, the seed's run
+    ends in the whole run's file, its provenance too but for the command line: two
+    processes, one of them resumed, make the same file."""
     full = runs("full")
-    again = train(full.parent, "again")
-    # The same file but for its own --out path in the provenance's command; compared
-    # parsed, since YAML folds that long line at a place that depends on the path's length.
-    assert yaml.safe_load(full.read_text()) == yaml.safe_load(
-        again.read_text().replace("again", "full")
-    )
-    # Kill after 2 generations (simulated by a 2-generation run), then resume to 3.
     part = runs("part", generations=2)
     res = run_cli(
         "fisra", "train", "--scenarios", *TRAIN, "--validation", *VAL, "--out", tmp_path / "resumed.yaml",
         "--seed", 7, "--generations", 3, "--population", 4, "--resume", part.with_suffix(".ckpt"),
     )  # fmt: skip
     assert res.returncode == 0, res.stderr
-    assert without_provenance(tmp_path / "resumed.yaml") == without_provenance(full)
+    resumed, whole = (yaml.safe_load(p.read_text()) for p in (tmp_path / "resumed.yaml", full))
+    assert "--resume" in resumed["provenance"].pop("command")
+    whole["provenance"].pop("command")
+    assert resumed == whole
 
 
 def test_dask_local_cluster_equals_in_process(runs, tmp_path):
