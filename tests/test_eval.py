@@ -173,6 +173,12 @@ def test_paper_command_writes_figures_and_table(tmp_path):
     assert "no collision avoidance" in table and "manual FIS" in table
     assert (tmp_path / "fig5-7-8-trajectories-none.png").read_bytes()[:4] == b"\x89PNG"
     assert (tmp_path / "fig6-9-uav2-states-manual.png").exists()
+    # The paper's result sets (fig. 5-9): without avoidance and with the untrained FIS
+    # the UAVs collide; the shipped trained FIS, alone as the paper flies it, resolves.
+    # Release 24's first retrain passed the training suite and met the head-on at 107.7 m.
+    sets = json.loads((tmp_path / "results.json").read_text())
+    assert sets["none"]["nmac"] and sets["manual"]["nmac"]
+    assert not sets["trained"]["nmac"] and not sets["trained"]["collision"]
 
 
 def test_nmac_between_blind_aircraft_is_counted_apart(tmp_path):

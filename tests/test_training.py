@@ -109,7 +109,7 @@ def test_fis_alone_flight_is_charged_for_safety_only():
         model, genes, scenarios, baseline, "normalised", cfg, a, w
     )[0]
     flown = training.simulate_population(model, genes, alone, AvoidanceConfig(escape="none"))[0]
-    expected = training.safety_cost(flown[0])
+    expected = training.safety_cost(flown[0], alone=True)
     assert expected >= training.NMAC_PENALTY  # the manual FIS alone collides in it
     assert np.isclose(fitness(2.0) - fitness(0.0), 2.0 * expected)
     assert fitness(2.0, ()) == fitness(0.0)
@@ -119,18 +119,20 @@ def test_fis_alone_flight_is_charged_for_safety_only():
 def test_the_shortfall_is_charged_inside_well_clear_only():
     """The safety cost's margin term: 2 x how deep the pass went into F3442's well
     clear (``well_clear_ratio_equipped``), nothing for a pass that stayed outside,
-    however close in slant range; an NMAC costs its penalty on top."""
+    however close in slant range; an NMAC costs its penalty on top. The FIS flown
+    alone, with no escape behind it, is charged short of 1,000 ft of slant range."""
     from fisra_companion.studies import training
 
-    def cost(ratio, nmac=False):
+    def cost(ratio, nmac=False, alone=False):
         return training.safety_cost(
             {"well_clear_ratio_equipped": ratio, "nmac_equipped": nmac,
-             "collision_equipped": False, "min_slant_equipped_m": 80.0}
+             "collision_equipped": False, "min_slant_equipped_m": 80.0}, alone
         )  # fmt: skip
 
     assert cost(1.05) == cost(None) == 0.0  # 80 m straight over, 250 ft kept: no charge
     assert cost(0.75) == pytest.approx(0.5)
     assert cost(0.1, nmac=True) == pytest.approx(training.NMAC_PENALTY + 1.8)
+    assert cost(1.05, alone=True) == pytest.approx(2 * (1 - 80.0 / 304.8))
 
 
 def test_a_missing_alone_file_is_a_one_line_error(tmp_path):

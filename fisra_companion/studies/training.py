@@ -19,7 +19,8 @@ population at once (each individual is a parameter lane of one FIS):
   therefore costs more than any detour. Each individual also flies the ``alone``
   encounters (by default the paper's own training scenario, its head-on) without
   the escape, and ``alone_weight`` x the mean of that flight's safety terms (NMACs,
-  collisions, shortfall; not its path) is added. With ``override_weight``, each
+  collisions, and the shortfall from 1,000 ft of slant range, max(0, 1 - min slant /
+  304.8 m); not its path) is added. With ``override_weight``, each
   aircraft that avoided also costs that much x the share of its avoiding time that an
   escape, not the FIS's own command, decided (``DECIDERS``): the charge that makes
   the FIS resolve, not the escape behind it (issue 36);
@@ -223,15 +224,23 @@ def override_share(result: dict) -> float:
     return share
 
 
-def safety_cost(result: dict) -> float:
-    """The ``normalised`` cost's safety terms: NMACs, collisions and the shortfall from
-    F3442's well clear (how deep the pass went into it, ``well_clear_ratio_equipped``)."""
-    ratio = result["well_clear_ratio_equipped"]
-    # Judged on the well-clear volume, not on slant range: until release 24 the term
-    # paid for slant up to 1,000 ft, which a climb buys only at 305 m, four times the
-    # 250 ft that keep well clear. The GA bought it: the trained file passed the 5,000
-    # set's intruders at a median 219 m vertical, at twice the path of release 16.
-    shortfall = 0.0 if ratio is None else max(0.0, 1.0 - ratio)
+def safety_cost(result: dict, alone: bool = False) -> float:
+    """The ``normalised`` cost's safety terms: NMACs, collisions and the shortfall of the
+    pass from its margin. With the escape behind the FIS the margin is F3442's well clear
+    (how deep the pass went into it, ``well_clear_ratio_equipped``); for the FIS flown
+    ``alone`` it is 1,000 ft of slant range (twice the NMAC radius)."""
+    if alone:
+        # Alone, the FIS's own margin is all there is between it and an NMAC.
+        slant = result["min_slant_equipped_m"]
+        slant = math.inf if slant is None else slant
+        shortfall = max(0.0, 1.0 - slant / (2 * metrics.NMAC_HORIZONTAL_M))
+    else:
+        # Judged on the well-clear volume, not on slant range: until release 24 the term
+        # paid for slant up to 1,000 ft, which a climb buys only at 305 m, four times the
+        # 250 ft that keep well clear. The GA bought it: the trained file passed the
+        # 5,000 set's intruders a median 240 m apart vertically, at twice release 16's path.
+        ratio = result["well_clear_ratio_equipped"]
+        shortfall = 0.0 if ratio is None else max(0.0, 1.0 - ratio)
     return NMAC_PENALTY * (result["nmac_equipped"] + result["collision_equipped"]) + 2.0 * shortfall
 
 
@@ -280,7 +289,8 @@ def alone_cost(model, genes, alone, fitness, cfg, alone_weight: float) -> np.nda
     if not (alone_weight and fitness == "normalised" and alone):
         return np.zeros(len(genes))
     res = simulate_population(model, genes, list(alone), replace(cfg, escape="none"))
-    return alone_weight * np.array([np.mean([safety_cost(r) for r in rs]) for rs in res])
+    return alone_weight * np.array([np.mean([safety_cost(r, alone=True) for r in rs])
+                                    for rs in res])  # fmt: skip
 
 
 def batch_indices(n: int, size: int, seed: int, generation: int) -> np.ndarray | None:
