@@ -121,8 +121,8 @@ def encounter_metrics(run: Run, collision: Volume) -> list[dict]:
     lowc_eq = (lowc_t & equipped).any(axis=(0, 2))
     # How far outside F3442's well clear the pairs with an aircraft that avoids stayed:
     # the least over time of max(h / 2000 ft, v / 250 ft), below 1 a loss of well clear.
-    wc_ratio = np.where(equipped, np.maximum(h / WELL_CLEAR.horizontal_m,
-                                             v / WELL_CLEAR.vertical_m), big).min(axis=(0, 2), initial=big)  # fmt: skip
+    wc_ratio_t = np.maximum(h / WELL_CLEAR.horizontal_m, v / WELL_CLEAR.vertical_m)
+    wc_ratio = np.where(equipped, wc_ratio_t, big).min(axis=(0, 2), initial=big)
     slant_eq = np.where(equipped, slant, big)
     # The miss at the closest approach: the horizontal and vertical separation when the
     # pairs with an aircraft that avoids (else all pairs) are closest in slant range.
