@@ -8,6 +8,7 @@ from collections import Counter
 
 import numpy as np
 import pytest
+import yaml
 from conftest import SCENARIOS, run_cli
 from scipy import stats
 
@@ -163,6 +164,30 @@ def test_same_seed_same_files_and_bad_mix_is_one_line(tmp_path):
     assert "--symmetric: expected a fraction in [0, 1], got 1.5" in res.stderr
 
 
+def test_adsb_out_sets_the_broadcast_of_generated_traffic(tmp_path):
+    """``--adsb-out F`` in mixed generated traffic: every aircraft broadcasts with
+    p F. Only that draw's threshold moves, so the encounters are the default set's,
+    aircraft for aircraft, but for ``adsb_out``."""
+    sets = {}
+    for name, extra in (("default", ()), ("all", ("--adsb-out", 1)), ("none", ("--adsb-out", 0))):
+        res = run_cli("fisra", "generate", "--count", 30, "--seed", 4, "--out", tmp_path / name,
+                      *extra)  # fmt: skip
+        assert res.returncode == 0, res.stderr
+        sets[name] = [yaml.safe_load(p.read_text()) for p in sorted((tmp_path / name).glob("*"))]
+    out = {k: [a.get("adsb_out", True) for d in docs for a in d["aircraft"]]
+           for k, docs in sets.items()}  # fmt: skip
+    assert all(out["all"]) and not any(out["none"]) and 0 < sum(out["default"]) < len(out["all"])
+
+    def strip(doc):
+        return [{k: v for k, v in a.items() if k != "adsb_out"} for a in doc["aircraft"]]
+
+    assert [strip(d) for d in sets["all"]] == [strip(d) for d in sets["default"]]
+    res = run_cli("fisra", "generate", "--count", 1, "--seed", 1, "--out", tmp_path / "c",
+                  "--traffic", "legacy", "--adsb-out", 1)  # fmt: skip
+    assert res.returncode == 2 and res.stderr.count("\n") == 1
+    assert "--adsb-out: only with --traffic mixed or --from-recordings" in res.stderr
+
+
 def test_symmetric_conflicts_are_exact():
     """``--symmetric``: that fraction of the conflicts has no miss and equal speeds;
     head-ons are exactly opposite, converging aircraft evenly spaced at one height.
@@ -194,6 +219,7 @@ def test_symmetric_conflicts_are_exact():
 @pytest.mark.parametrize(("folder", "command"), [
     ("train", "--count 60 --seed 1 --symmetric 0.3 --stratified --prefix train"),
     ("validation", "--count 100 --seed 2 --prefix val"),
+    ("train-alone-generated", "--count 8 --seed 16 --adsb-out 1 --prefix alone-gen"),
     ("train-mixed", "--count 120 --seed 13 --stratified --prefix mix ; "
                     "--count 40 --seed 14 --stratified --prefix mix-ap --aircraft arduplane"),
 ])  # fmt: skip

@@ -167,6 +167,12 @@ def _generate(args: argparse.Namespace) -> int:
     mix = replace(mix, wind_mps=args.wind)
     if args.stratified and args.traffic != "mixed":
         raise UsageError("--stratified: only with --traffic mixed")
+    if args.adsb_out is not None and not 0.0 <= args.adsb_out <= 1.0:
+        raise UsageError(f"--adsb-out: expected a fraction in [0, 1], got {args.adsb_out}")
+    if args.adsb_out is not None and not args.from_recordings:
+        if args.traffic != "mixed":
+            raise UsageError("--adsb-out: only with --traffic mixed or --from-recordings")
+        mix = replace(mix, weights=replace(mix.weights, adsb_out=args.adsb_out))
     if args.from_recordings:
         return _from_recordings(args)
     paths = generate(args.count, args.seed, Path(args.out), args.prefix, mix, args.stratified)
@@ -190,12 +196,11 @@ def _from_recordings(args: argparse.Namespace) -> int:
     from fisra_companion.formats.recordings import PATTERNS
     from fisra_companion.studies import recorded
 
-    if not 0.0 <= args.adsb_out <= 1.0:
-        raise UsageError(f"--adsb-out: expected a fraction in [0, 1], got {args.adsb_out}")
     files = expand_folders(args.from_recordings, PATTERNS, "--from-recordings")
     try:
         paths = recorded.generate(files, args.count, args.seed, Path(args.out), args.prefix,
-                                  adsb_out=args.adsb_out, wind_mps=args.wind)  # fmt: skip
+                                  adsb_out=0.5 if args.adsb_out is None else args.adsb_out,
+                                  wind_mps=args.wind)  # fmt: skip
     except ValueError as exc:
         raise UsageError(f"--from-recordings: {exc}") from None
     return _written(paths, args)
@@ -269,8 +274,10 @@ def add_parsers(sub) -> None:
                      help="build encounters from recorded ADS-B traffic (JSON records, readsb "
                           "traces, Beast captures, tlogs; files or folders): the intruder flies "
                           "a cut of a real track")  # fmt: skip
-    gen.add_argument("--adsb-out", type=float, default=0.5, metavar="FRACTION",
-                     help="with --from-recordings: fraction of intruders that broadcast ADS-B (default 0.5)")  # fmt: skip
+    gen.add_argument("--adsb-out", type=float, metavar="FRACTION",
+                     help="fraction of aircraft that broadcast ADS-B: of the intruders with "
+                          "--from-recordings (default 0.5), of every aircraft in mixed "
+                          "generated traffic (default 0.7)")  # fmt: skip
     gen.add_argument("--wind", type=float, default=0.0, metavar="MAX_MPS",
                      help="draw each encounter's wind: speed uniform in [0, MAX_MPS] m/s, from "
                           "any direction (default 0: calm; at most 14, below the UAVs' 15 m/s)")  # fmt: skip
