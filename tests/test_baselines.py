@@ -96,3 +96,43 @@ def test_a_descent_is_not_credited_with_separation_below_the_floor():
     assert vertical_sense(*args) == -1.0
     assert vertical_sense(*args, floor_m=30.0) == 1.0
     assert vertical_command(desired, h, -1.0, 30.0).h_c == 30.0
+
+
+def test_geometric_predicts_the_perceived_pairs_only_and_picks_as_the_full_grid_does():
+    """``baselines.geometric`` predicts only the pairs it perceives; its choice must be
+    the one the whole (M, C, K) grid gives with the unseen slots masked, including an
+    ownship that perceives nothing (no change: the smallest manoeuvre wins the tie)."""
+    import numpy as np
+
+    from fisra_companion.core import baselines
+    from fisra_companion.core.angles import wrap_pi
+    from fisra_companion.core.dynamics import Command
+    from fisra_companion.core.resolution import command_miss
+
+    rng = np.random.default_rng(5)
+    m, k = 7, 4
+    own_pos = rng.uniform(-500, 500, (m, 3)) * [1, 1, 0.1] + [0, 0, -300]
+    int_pos = own_pos[:, None] + rng.uniform(-1500, 1500, (m, k, 3)) * [1, 1, 0.05]
+    int_vel = rng.uniform(-30, 30, (m, k, 3)) * [1, 1, 0.1]
+    psi_d, own_h, own_v = rng.uniform(-np.pi, np.pi, m), -own_pos[:, 2], rng.uniform(18, 30, m)
+    seen = rng.random((m, k)) < 0.5
+    seen[0] = False
+    climb = rng.uniform(2, 5, m)
+    args = (900.0, 170.0)  # DMOD, ZTHR [m]
+    got = baselines.geometric(own_pos, psi_d, own_h, own_v, int_pos, int_vel, seen, climb, 0.3,
+                              *args, floor_m=100.0, offset_mps=1.5)  # fmt: skip
+    dpsi, dh = (g.ravel() for g in np.meshgrid(np.radians(baselines.HEADINGS_DEG),
+                                              baselines.HEIGHTS_M, indexing="ij"))  # fmt: skip
+    psi, h = wrap_pi(psi_d[:, None] + dpsi), np.maximum(own_h[:, None] + dh, 100.0)
+    cand = Command(
+        psi[..., None], h[..., None], np.broadcast_to(own_v[:, None, None], h[..., None].shape)
+    )
+    miss = command_miss(own_pos[:, None, None], own_h[:, None, None], cand, int_pos[:, None],
+                        int_vel[:, None], 0.3, climb[:, None, None], *args, 1.5)  # fmt: skip
+    worst = np.where(seen[:, None], miss, np.inf).min(-1)
+    best = np.argmax(np.minimum(worst, 1.5) - 1e-3 * (np.abs(dpsi) / np.pi + np.abs(dh) / 100), -1)
+    rows = np.arange(m)
+    np.testing.assert_array_equal(got.psi_c, psi[rows, best])
+    np.testing.assert_array_equal(got.h_c, h[rows, best])
+    assert got.psi_c[0] == psi_d[0] and got.h_c[0] == own_h[0]
+    assert len(set(best[1:].tolist())) > 1  # the draw exercises more than one choice

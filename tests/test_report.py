@@ -206,3 +206,20 @@ def test_the_miss_at_the_closest_approach_over_the_resolutions():
     old = result("old", False, True, alerted=True)
     _, rows = report.resolution_table({"old": [old]})
     assert rows[0][2] == "1" and rows[0][h] == rows[0][v] == "n/a"
+
+
+def test_a_report_into_the_same_folder_leaves_no_figures_of_the_last_one(tmp_path):
+    """The encounter figures go to ``encounters/<k>/``, k the logic's index: a
+    numbered folder an earlier report wrote, which this one does not, is removed,
+    and nothing else in ``out`` is touched."""
+    png = tmp_path / "plots" / "enc-1.png"
+    png.parent.mkdir()
+    png.write_bytes(b"\x89PNG")
+    out = tmp_path / "out"
+    for stale in ("encounters/3", "encounters/0"):
+        (out / stale).mkdir(parents=True)
+        (out / stale / "old.png").write_bytes(b"x")
+    (out / "encounters" / "notes").mkdir()
+    copied = report._copy_encounters({"none": [], "fis:trained.yaml": [png]}, out)
+    assert copied == {"fis:trained.yaml": [out / "encounters" / "1" / "enc-1.png"]}
+    assert sorted(p.name for p in (out / "encounters").iterdir()) == ["1", "notes"]

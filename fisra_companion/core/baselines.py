@@ -134,11 +134,16 @@ def geometric(
     psi = wrap_pi(desired_psi[:, None] + dpsi)  # (M, C)
     h = np.maximum(own_h[:, None] + dh, floor_m)
     v = np.broadcast_to(own_v[:, None], psi.shape)
-    cand = Command(psi[..., None], h[..., None], v[..., None])  # (M, C, 1) against (M, 1, K)
-    miss = command_miss(own_pos[:, None, None], own_h[:, None, None], cand, int_pos[:, None],
-                        int_vel[:, None], k_h, np.asarray(climb_max)[..., None, None], dmod, zthr,
-                        np.asarray(offset_mps)[..., None, None])  # fmt: skip
-    worst = np.where(seen[:, None, :], miss, np.inf).min(-1)  # (M, C)
+    # Predicted for the perceived pairs only, (P, C): most of the (M, K) slots of a
+    # batch are padding or unseen, and the prediction is this logic's whole cost.
+    m, k = np.nonzero(seen)
+    climb = np.broadcast_to(climb_max, own_h.shape)[m, None]
+    offset = np.broadcast_to(offset_mps, own_h.shape)[m, None]
+    miss = command_miss(own_pos[m, None], own_h[m, None], Command(psi[m], h[m], v[m]),
+                        int_pos[m, k, None], int_vel[m, k, None], k_h, climb, dmod, zthr,
+                        offset)  # fmt: skip
+    worst = np.full(psi.shape, np.inf)  # (M, C)
+    np.minimum.at(worst, m, miss)
     score = np.minimum(worst, 1.5) - 1e-3 * (
         np.abs(dpsi) / np.pi + np.abs(dh) / 100.0
     )  # beyond 1.5x is "clear"

@@ -552,7 +552,9 @@ def write(
 
 def _copy_encounters(encounters: dict[str, list[Path]], out: Path) -> dict[str, list[Path]]:
     """Copy each label's encounter figures into ``out/encounters/<k>/`` (k: the label's
-    index, since labels hold characters no folder name should)."""
+    index, since labels hold characters no folder name should). A numbered folder of
+    an earlier report into the same ``out`` that this one does not write is removed:
+    with a logic added, its figures would sit there under another logic's number."""
     import shutil
 
     copied = {}
@@ -561,4 +563,8 @@ def _copy_encounters(encounters: dict[str, list[Path]], out: Path) -> dict[str, 
             folder = out / "encounters" / str(k)
             folder.mkdir(parents=True, exist_ok=True)
             copied[label] = [Path(shutil.copy2(p, folder / p.name)) for p in pngs]
+    written = {pngs[0].parent for pngs in copied.values()}
+    for folder in (out / "encounters").glob("*"):
+        if folder.is_dir() and folder.name.isdigit() and folder not in written:
+            shutil.rmtree(folder)
     return copied
