@@ -167,10 +167,10 @@ def _generate(args: argparse.Namespace) -> int:
     mix = replace(mix, wind_mps=args.wind)
     if args.stratified and args.traffic != "mixed":
         raise UsageError("--stratified: only with --traffic mixed")
-    if args.adsb_out is not None and not 0.0 <= args.adsb_out <= 1.0:
-        raise UsageError(f"--adsb-out: expected a fraction in [0, 1], got {args.adsb_out}")
-    if args.adsb_out is not None and not args.from_recordings:
-        if args.traffic != "mixed":
+    if args.adsb_out is not None:
+        if not 0.0 <= args.adsb_out <= 1.0:
+            raise UsageError(f"--adsb-out: expected a fraction in [0, 1], got {args.adsb_out}")
+        if not args.from_recordings and args.traffic != "mixed":
             raise UsageError("--adsb-out: only with --traffic mixed or --from-recordings")
         mix = replace(mix, weights=replace(mix.weights, adsb_out=args.adsb_out))
     if args.from_recordings:
